@@ -1,0 +1,66 @@
+"""One exception root for relcheck, with built-in mixins.
+
+Every error a user can cause is a :class:`RelcheckError`; the CLI turns it into one
+clear message and exit code 2.  Messages name the offending key path, the value, what
+was expected and a hint.
+"""
+from __future__ import annotations
+
+
+class RelcheckError(Exception):
+    """Root of every relcheck error."""
+
+    exit_code = 2
+
+
+class DesignError(RelcheckError, ValueError):
+    """A design file or design object is malformed.
+
+    ``path`` is the key path (e.g. ``plant.maps.transmit.A``), ``value`` the offending
+    value, ``expected`` what the format documents and ``hint`` how to fix it.
+    """
+
+    def __init__(self, path: str, message: str, *, value=None, expected: str | None = None,
+                 hint: str | None = None, source: str | None = None):
+        self.path = path
+        self.value = value
+        self.expected = expected
+        self.hint = hint
+        self.source = source
+        self.message = message
+        super().__init__(self.render())
+
+    def render(self) -> str:
+        where = f"{self.source}: " if self.source else ""
+        text = f"{where}{self.path}: {self.message}" if self.path else f"{where}{self.message}"
+        if self.value is not None:
+            shown = repr(self.value)
+            if len(shown) > 120:
+                shown = shown[:117] + "..."
+            text += f" (got {shown})"
+        if self.expected:
+            text += f"; expected {self.expected}"
+        if self.hint:
+            text += f". Hint: {self.hint}"
+        return text
+
+
+class DesignFileError(DesignError, OSError):
+    """The design file cannot be read (missing, not text, not TOML)."""
+
+
+class UsageError(RelcheckError, ValueError):
+    """A command-line usage error (bad option value, refusing to overwrite...)."""
+
+
+class LimitExceeded(RelcheckError, RuntimeError):
+    """A configured limit (observer state cap, memory) was exceeded."""
+
+
+class InternalError(RelcheckError, AssertionError):
+    """A solver model that does not replay, or another broken internal invariant.
+
+    Never a verdict: shown loudly so that the bug is reported.
+    """
+
+    exit_code = 4

@@ -1,0 +1,76 @@
+"""Finite transition systems (Def. 1) on which synthesis, observers and compositions work.
+
+A :class:`FiniteSystem` ``S = (X, X0, U, r)`` has states ``0..n_states-1`` and inputs
+``0..n_inputs-1``; ``r`` is stored as flat arrays ``(src, inp, dst)`` sorted by
+``(src, inp)`` with an offset table, so that ``r(x, u)`` is a slice.  ``U(x) = {u :
+r(x, u) ≠ ∅}`` is :meth:`enabled`.  Labels map ids back to the design's terms.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+import numpy as np
+
+
+@dataclass
+class FiniteSystem:
+    n_states: int
+    n_inputs: int
+    initial: np.ndarray            # state ids
+    src: np.ndarray                # int64, sorted by (src, inp)
+    inp: np.ndarray
+    dst: np.ndarray
+    state_label: Callable[[int], object] = field(default=lambda i: i, repr=False)
+    input_label: Callable[[int], object] = field(default=lambda j: j, repr=False)
+    name: str = ""
+
+    def __post_init__(self):
+        key = self.src * self.n_inputs + self.inp
+        if len(key) > 1 and np.any(np.diff(key) < 0):
+            order = np.lexsort((self.dst, self.inp, self.src))
+            self.src, self.inp, self.dst = self.src[order], self.inp[order], self.dst[order]
+            key = key[order]
+        # offsets[x*U + u] .. offsets[x*U+u+1] is r(x, u)
+        self.offsets = np.searchsorted(key, np.arange(self.n_states * self.n_inputs + 1))
+
+    @staticmethod
+    def from_transitions(n_states: int, n_inputs: int, initial: Sequence[int],
+                         transitions, **kw) -> "FiniteSystem":
+        """Build from an iterable of ``(x, u, x')`` triples (duplicates removed)."""
+        arr = np.array(sorted(set(map(tuple, transitions))), dtype=np.int64).reshape(-1, 3)
+        return FiniteSystem(n_states, n_inputs, np.array(sorted(set(initial)), dtype=np.int64),
+                            arr[:, 0].copy(), arr[:, 1].copy(), arr[:, 2].copy(), **kw)
+
+    @property
+    def n_transitions(self) -> int:
+        return int(len(self.src))
+
+    def post(self, x: int, u: int) -> np.ndarray:
+        """r(x, u)."""
+        k = x * self.n_inputs + u
+        return self.dst[self.offsets[k]:self.offsets[k + 1]]
+
+    def enabled_matrix(self) -> np.ndarray:
+        """Boolean (n_states × n_inputs): ``u ∈ U(x)``."""
+        counts = np.diff(self.offsets)
+        return (counts > 0).reshape(self.n_states, self.n_inputs)
+
+    def enabled(self, x: int) -> list[int]:
+        """U(x) = {u : r(x, u) ≠ ∅} (Def. 1)."""
+        return [u for u in range(self.n_inputs) if self.offsets[x * self.n_inputs + u + 1] > self.offsets[x * self.n_inputs + u]]
+
+    def reachable(self) -> np.ndarray:
+        """Boolean mask of the states reachable from X0."""
+        seen = np.zeros(self.n_states, dtype=bool)
+        stack = list(map(int, self.initial))
+        seen[stack] = True
+        first = self.offsets[np.arange(self.n_states) * self.n_inputs]
+        last = self.offsets[np.arange(self.n_states) * self.n_inputs + self.n_inputs]
+        while stack:
+            x = stack.pop()
+            for y in self.dst[first[x]:last[x]]:
+                if not seen[y]:
+                    seen[y] = True
+                    stack.append(int(y))
+        return seen
