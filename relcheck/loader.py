@@ -7,6 +7,7 @@ what was expected and a hint (:class:`relcheck.errors.DesignError`).
 """
 from __future__ import annotations
 
+import math
 import tomllib
 from fractions import Fraction
 from importlib import resources
@@ -17,7 +18,7 @@ from .design import (DOMAIN_SEMANTICS, NORMS, SPEC_KINDS, TIE_RULES, AffineMap, 
                      InputMatching, InputSet, LinearConstraint, Output, Plant, Region,
                      Relation, Specification)
 from .errors import DesignError, DesignFileError
-from .numbers import parse_number, toml_float
+from .numbers import fmt, parse_number, toml_float
 
 EMBEDDED = {"mizoguchi-ushio-2016": "mizoguchi-ushio-2016.toml",
             "quantized-inputs": "quantized-inputs.toml"}
@@ -25,6 +26,58 @@ DEFAULT_DESIGN = "mizoguchi-ushio-2016"
 FORMAT_VERSION = 1
 MAX_DIM = 16
 MAX_LIST = 100000
+MAX_CELLS = 10 ** 8          # lattice cells of one grid abstraction (per mode)
+MAX_FILE_BYTES = 64 * 2 ** 20
+
+
+def _plain(v):
+    """Value as shown in an error message: exact numbers as ``4/125``, not
+    ``Fraction(4, 125)``."""
+    if isinstance(v, Fraction):
+        return _ShownNumber(v)
+    if isinstance(v, list):
+        return [_plain(x) for x in v]
+    if isinstance(v, tuple):
+        return tuple(_plain(x) for x in v)
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
+    return v
+
+
+class _ShownNumber(str):
+    """An exact number in an error value: a ``str`` (``"4/125"``, JSON-friendly) whose
+    repr has no quotes, so the message reads ``(got [1/2, 0])``."""
+
+    def __new__(cls, q: Fraction):
+        return super().__new__(cls, fmt(q))
+
+    def __repr__(self):
+        return str.__str__(self)
+
+
+class _BadFloat:
+    """A TOML float literal that has no exact finite value (``nan``, ``inf``, an
+    exponent beyond the documented range).  Parsing keeps it as this marker so that
+    the validator reports it with its key path instead of a bare TOML error."""
+
+    __slots__ = ("text", "reason")
+
+    def __init__(self, text: str, reason: str):
+        self.text, self.reason = text, reason
+
+    def __repr__(self):
+        return self.text
+
+
+def _parse_float(text: str):
+    try:
+        return toml_float(text)
+    except ValueError as e:
+        return _BadFloat(text, str(e))
+
+
+def _derr(path: str, message: str, *, value=None, source=None, **kw) -> DesignError:
+    return DesignError(path, message, value=_plain(value), source=source, **kw)
 
 
 class _Table:
@@ -33,7 +86,7 @@ class _Table:
 
     def __init__(self, data, path: str, source: str):
         if not isinstance(data, dict):
-            raise DesignError(path, "must be a table", value=data, expected="a TOML table",
+            raise _derr(path, "must be a table", value=data, expected="a TOML table",
                               source=source)
         self.data, self.path, self.source, self.used = data, path, source, set()
 
@@ -41,7 +94,7 @@ class _Table:
         return f"{self.path}.{key}" if self.path else key
 
     def err(self, key: str | None, msg: str, **kw) -> DesignError:
-        return DesignError(self.sub(key) if key else self.path, msg, source=self.source, **kw)
+        return _derr(self.sub(key) if key else self.path, msg, source=self.source, **kw)
 
     def has(self, key: str) -> bool:
         return key in self.data
@@ -84,35 +137,49 @@ class _Table:
 
 
 def _num(v, path, source) -> Fraction:
+    if isinstance(v, _BadFloat):
+        raise _derr(path, f"not an exact number: {v.reason}", value=v,
+                    expected="a finite integer, decimal or fraction", source=source)
     try:
         return parse_number(v)
     except ValueError as e:
-        raise DesignError(path, f"not an exact number: {e}", value=v,
+        raise _derr(path, f"not an exact number: {e}", value=v,
                           expected="an integer, a decimal (0.032) or a fraction string (\"1/3\")",
                           source=source) from None
 
 
 def _vector(v, path, source, n=None) -> tuple[Fraction, ...]:
     if not isinstance(v, list):
-        raise DesignError(path, "must be a list of numbers", value=v, source=source)
+        raise _derr(path, "must be a list of numbers", value=v, source=source)
     if n is not None and len(v) != n:
-        raise DesignError(path, f"has length {len(v)}", value=v, expected=f"length {n}", source=source)
+        raise _derr(path, f"has length {len(v)}", value=v, expected=f"length {n}", source=source)
     if len(v) > MAX_LIST:
-        raise DesignError(path, "list too long", expected=f"at most {MAX_LIST} entries", source=source)
+        raise _derr(path, "list too long", expected=f"at most {MAX_LIST} entries", source=source)
     return tuple(_num(x, f"{path}[{i}]", source) for i, x in enumerate(v))
+
+
+def _vec_or_scalar(v, path, source, n=None) -> tuple[Fraction, ...]:
+    """A vector, or a bare number meaning a 1-vector (only allowed when ``n`` is 1 or
+    unknown)."""
+    if isinstance(v, list):
+        return _vector(v, path, source, n)
+    if n is not None and n != 1:
+        raise _derr(path, f"a single number is a 1-vector here, but vectors have {n} entries",
+                    value=v, expected=f"a list of {n} numbers", source=source)
+    return (_num(v, path, source),)
 
 
 def _matrix(v, path, source, rows=None, cols=None) -> tuple[tuple[Fraction, ...], ...]:
     if not isinstance(v, list) or not v or not all(isinstance(r, list) for r in v):
-        raise DesignError(path, "must be a non-empty list of rows", value=v,
+        raise _derr(path, "must be a non-empty list of rows", value=v,
                           expected="a matrix such as [[1, 0], [0, 1]]", source=source)
     if rows is not None and len(v) != rows:
-        raise DesignError(path, f"has {len(v)} rows", value=v, expected=f"{rows} rows", source=source)
+        raise _derr(path, f"has {len(v)} rows", value=v, expected=f"{rows} rows", source=source)
     width = cols if cols is not None else len(v[0])
     out = []
     for i, r in enumerate(v):
         if len(r) != width:
-            raise DesignError(f"{path}[{i}]", f"row has {len(r)} entries", value=r,
+            raise _derr(f"{path}[{i}]", f"row has {len(r)} entries", value=r,
                               expected=f"{width} entries (one per column)", source=source)
         out.append(_vector(r, f"{path}[{i}]", source))
     return tuple(out)
@@ -123,7 +190,7 @@ def _box(t: _Table, n: int) -> Box:
     hi = _vector(t.get("hi", required=True), t.sub("hi"), t.source, n)
     for i, (a, b) in enumerate(zip(lo, hi)):
         if a > b:
-            raise t.err("hi", f"hi[{i}] < lo[{i}]", value=[str(a), str(b)], expected="lo ≤ hi")
+            raise t.err("hi", f"hi[{i}] < lo[{i}]", value=[a, b], expected="lo ≤ hi")
     t.finish()
     return Box(lo, hi)
 
@@ -140,7 +207,9 @@ def _point_or_box(t: _Table, n: int):
 def _plant(t: _Table) -> Plant:
     n = t.get("dimension", required=True)
     if not isinstance(n, int) or isinstance(n, bool) or not 1 <= n <= MAX_DIM:
-        raise t.err("dimension", "must be an integer", value=n, expected=f"1 ≤ n ≤ {MAX_DIM}")
+        raise t.err("dimension", f"must be an integer between 1 and {MAX_DIM} (a TOML integer such as 2, not 2.0)"
+                    if not isinstance(n, int) or isinstance(n, bool) else f"must lie between 1 and {MAX_DIM}",
+                    value=n, expected=f"an integer 1 ≤ n ≤ {MAX_DIM}")
     modes = t.get("modes", ["default"])
     if (not isinstance(modes, list) or not modes or not all(isinstance(m, str) and m for m in modes)):
         raise t.err("modes", "must be a non-empty list of names", value=modes)
@@ -158,12 +227,14 @@ def _plant(t: _Table) -> Plant:
         A = _matrix(mt.get("A", required=True), mt.sub("A"), t.source)
         if len(A) != n or any(len(r) != n for r in A):
             raise mt.err("A", f"A must be square {n}×{n} (the state dimension)",
-                         value=[[str(x) for x in r] for r in A], hint="A maps ξ ∈ ℝⁿ to ℝⁿ")
+                         value=[list(r) for r in A], hint="A maps ξ ∈ ℝⁿ to ℝⁿ")
         B = _matrix(mt.get("B", required=True), mt.sub("B"), t.source, rows=n, cols=m)
         c = _vector(mt.get("c"), mt.sub("c"), t.source, n) if mt.has("c") else None
         E = W = None
         if mt.has("E") or mt.has("W"):
             E = _matrix(mt.get("E", required=True), mt.sub("E"), t.source, rows=n)
+            if not E[0]:
+                raise mt.err("E", "E needs at least one column (one per disturbance component)")
             W = _box(mt.table("W", required=True), len(E[0]))
         mt.finish()
         maps[name] = AffineMap(A=A, B=B, c=c, E=E, W=W)
@@ -228,7 +299,12 @@ def _plant(t: _Table) -> Plant:
         for i, s in enumerate(initial):
             if s.point is not None and not domain.contains(s.point):
                 raise t.err(f"initial[{i}].point", "initial state outside plant.domain",
-                            value=[str(x) for x in s.point])
+                            value=list(s.point),
+                            expected=f"inside [{', '.join(map(fmt, domain.lo))}] × [{', '.join(map(fmt, domain.hi))}]")
+            if s.box is not None and not (domain.contains(s.box.lo) and domain.contains(s.box.hi)):
+                raise t.err(f"initial[{i}].box", "initial box not inside plant.domain",
+                            value=[list(s.box.lo), list(s.box.hi)],
+                            expected=f"inside [{', '.join(map(fmt, domain.lo))}] × [{', '.join(map(fmt, domain.hi))}]")
     t.finish()
     return Plant(n=n, modes=modes, maps=maps, edges=edges, inputs=inputs, outputs=outputs,
                  initial=tuple(initial), domain=domain)
@@ -247,6 +323,8 @@ def _inputs(t: _Table) -> InputSet:
                         else (_num(v, f"{t.sub('values')}[{i}]", t.source),))
         if len({len(r) for r in rows}) != 1:
             raise t.err("values", "inputs have different dimensions", value=vals)
+        if not rows[0]:
+            raise t.err("values", "an input vector is empty", value=vals, expected="at least one component")
         if len(set(rows)) != len(rows):
             raise t.err("values", "inputs repeat", value=vals)
         t.finish()
@@ -255,8 +333,10 @@ def _inputs(t: _Table) -> InputSet:
     hi = t.get("hi", required=True)
     lo = _vector(lo if isinstance(lo, list) else [lo], t.sub("lo"), t.source)
     hi = _vector(hi if isinstance(hi, list) else [hi], t.sub("hi"), t.source, len(lo))
+    if not lo:
+        raise t.err("lo", "the input box has no component", value=[], expected="at least one component")
     if any(a > b for a, b in zip(lo, hi)):
-        raise t.err("hi", "the input box is empty", value=[str(x) for x in hi], expected="lo ≤ hi")
+        raise t.err("hi", "the input box is empty", value=list(hi), expected="lo ≤ hi")
     t.finish()
     return InputSet("box", box=Box(lo, hi))
 
@@ -279,7 +359,7 @@ def _outputs(t: _Table, n: int, modes) -> dict:
             C = _matrix(ot.get("C", required=True), ot.sub("C"), t.source, cols=n)
             step = ot.number("step", default=1)
             if step <= 0:
-                raise ot.err("step", "the quantization step must be positive", value=str(step))
+                raise ot.err("step", "the quantization step must be positive", value=step)
             ties = ot.string("ties", default="half-up", choices=TIE_RULES)
             out = Output("quantized", C=C, step=step, ties=ties)
             dim = len(C)
@@ -321,15 +401,22 @@ def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
     eta = _vector(eta_v if isinstance(eta_v, list) else [eta_v] * n, t.sub("eta"), t.source, n)
     for i, e in enumerate(eta):
         if e <= 0:
-            raise t.err("eta", f"η must be positive on every axis (axis {i})", value=str(e),
+            raise t.err("eta", f"η must be positive on every axis (axis {i})", value=e,
                         hint="the lattice spacing is 2η > 0")
     lo = _vector(t.get("lo", required=True), t.sub("lo"), t.source, n)
     hi = _vector(t.get("hi", required=True), t.sub("hi"), t.source, n)
+    cells = 1
     for i in range(n):
+        if lo[i] > hi[i]:
+            raise t.err("hi", f"hi[{i}] < lo[{i}]", value=[lo[i], hi[i]], expected="lo ≤ hi")
         k0, k1 = _lattice_values(lo[i], hi[i], eta[i])
+        cells *= max(k1 - k0 + 1, 0)
         if k0 > k1:
             raise t.err("hi", f"the domain holds no lattice point on axis {i}",
-                        value=[str(lo[i]), str(hi[i])], hint="widen [lo, hi] or refine η")
+                        value=[lo[i], hi[i]], hint="widen [lo, hi] or refine η")
+    if cells > MAX_CELLS:
+        raise t.err("eta", f"the lattice has {cells} cells per mode", value=list(eta),
+                    expected=f"at most {MAX_CELLS}", hint="coarsen η or shrink [lo, hi]")
     ties = t.string("ties", default="half-up", choices=TIE_RULES)
     ood = t.string("out_of_domain", default="block", choices=DOMAIN_SEMANTICS)
     inp = t.get("inputs", "plant")
@@ -344,15 +431,23 @@ def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
             vals = it.get("values")
             if not isinstance(vals, list) or not vals:
                 raise it.err("values", "the abstract input set is empty", value=vals)
-            inputs = tuple(_vector(v, f"{it.sub('values')}[{i}]", t.source, plant.m) if isinstance(v, list)
-                           else (_num(v, f"{it.sub('values')}[{i}]", t.source),) for i, v in enumerate(vals))
+            inputs = tuple(_vec_or_scalar(v, f"{it.sub('values')}[{i}]", t.source, plant.m)
+                           for i, v in enumerate(vals))
+            if len(set(inputs)) != len(inputs):
+                raise it.err("values", "abstract inputs repeat", value=vals)
         else:
             if plant.inputs.kind != "box":
                 raise it.err("grid", "a grid of inputs needs a box input set in plant.inputs")
             g = it.get("grid", required=True)
             g = _vector(g if isinstance(g, list) else [g], it.sub("grid"), t.source, plant.m)
             if any(x <= 0 for x in g):
-                raise it.err("grid", "grid steps must be positive", value=[str(x) for x in g])
+                raise it.err("grid", "grid steps must be positive", value=list(g))
+            count = 1
+            for lo_u, hi_u, s_u in zip(plant.inputs.box.lo, plant.inputs.box.hi, g):
+                count *= max(math.floor(hi_u / s_u) - math.ceil(lo_u / s_u) + 1, 0)
+            if count > MAX_LIST:
+                raise it.err("grid", f"the input grid has {count} points", value=list(g),
+                             expected=f"at most {MAX_LIST}", hint="use a coarser grid step")
             inputs = _grid_points(plant.inputs.box, g)
             if not inputs:
                 raise it.err("grid", "the grid has no point in the input box")
@@ -378,13 +473,13 @@ def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
             it.finish()
             for j, (x, e) in enumerate(zip(p, eta)):
                 if (x / (2 * e)).denominator != 1:
-                    raise it.err("point", f"coordinate {j} is not a lattice point 2ηk", value=str(x))
+                    raise it.err("point", f"coordinate {j} is not a lattice point 2ηk", value=x)
             initial.append((mode, p))
     box = Box(lo, hi)
     for mode, p in initial:
         if not box.contains(p):
             raise t.err("initial", "an initial state lies outside the abstraction's domain",
-                        value=[str(x) for x in p], expected=f"inside [{', '.join(map(str, lo))}] × [{', '.join(map(str, hi))}]")
+                        value=list(p), expected=f"inside [{', '.join(map(fmt, lo))}] × [{', '.join(map(fmt, hi))}]")
     t.finish()
     return GridAbstraction(name=name, eta=eta, domain=box, ties=ties, out_of_domain=ood,
                            inputs=tuple(inputs), initial=tuple(initial))
@@ -415,7 +510,7 @@ def _dmap(v, path, source) -> DMap:
     norm = t.string("norm", default="inf", choices=("inf", "1"))
     t.finish()
     if scale < 0 or offset < 0:
-        raise t.err(None, "d maps into ℝ≥0: scale and offset must be ≥ 0", value=[str(scale), str(offset)])
+        raise t.err(None, "d maps into ℝ≥0: scale and offset must be ≥ 0", value=[scale, offset])
     return DMap(scale, offset, norm)
 
 
@@ -430,22 +525,22 @@ def _relation(name: str, t: _Table, design_abs: dict, plant: Plant) -> Relation:
     beta = t.number("beta", required=True)
     lam = t.number("lambda", default=0)
     if kappa < 0:
-        raise t.err("kappa", "κ must be ≥ 0", value=str(kappa), hint="κ ∈ ℝ≥0 (Def. 2)")
+        raise t.err("kappa", "κ must be ≥ 0", value=kappa, hint="κ ∈ ℝ≥0 (Def. 2)")
     if not 0 <= beta < 1:
-        raise t.err("beta", "β must lie in [0, 1)", value=str(beta), hint="β ∈ [0, 1[ (Def. 2)")
+        raise t.err("beta", "β must lie in [0, 1)", value=beta, hint="β ∈ [0, 1[ (Def. 2)")
     if lam < 0:
-        raise t.err("lambda", "λ must be ≥ 0", value=str(lam))
+        raise t.err("lambda", "λ must be ≥ 0", value=lam)
     norm = t.string("norm", default="inf", choices=NORMS)
     w = t.get("weights")
     weights = None
     if w is not None:
         weights = _vector(w, t.sub("weights"), t.source, plant.n)
         if any(x <= 0 for x in weights):
-            raise t.err("weights", "weights must be positive", value=[str(x) for x in weights])
+            raise t.err("weights", "weights must be positive", value=list(weights))
     scale = t.number("scale", default=1)
     offset = t.number("offset", default=0)
     if offset < 0:
-        raise t.err("offset", "the radius offset must be ≥ 0", value=str(offset))
+        raise t.err("offset", "the radius offset must be ≥ 0", value=offset)
     inp = t.get("inputs", "identity")
     if inp in ("identity", "nearest"):
         matching = InputMatching(inp)
@@ -475,13 +570,12 @@ def _relation(name: str, t: _Table, design_abs: dict, plant: Plant) -> Relation:
 
 def _pairs(v, path, source, m):
     if not isinstance(v, list) or not v:
-        raise DesignError(path, "must be a non-empty list of [first, second] input pairs", value=v, source=source)
+        raise _derr(path, "must be a non-empty list of [first, second] input pairs", value=v, source=source)
     out = []
     for i, pr in enumerate(v):
         if not isinstance(pr, list) or len(pr) != 2:
-            raise DesignError(f"{path}[{i}]", "must be a pair [first, second]", value=pr, source=source)
-        a, b = (_vector(x, f"{path}[{i}]", source, m) if isinstance(x, list) else (_num(x, f"{path}[{i}]", source),)
-                for x in pr)
+            raise _derr(f"{path}[{i}]", "must be a pair [first, second]", value=pr, source=source)
+        a, b = (_vec_or_scalar(x, f"{path}[{i}][{j}]", source, m) for j, x in enumerate(pr))
         out.append((a, b))
     return tuple(out)
 
@@ -543,16 +637,16 @@ def _controller(t: _Table | None, plant: Plant) -> ControllerSpec:
 def parse_design(text: str, source: str = "<string>") -> Design:
     """Parse and validate a design from TOML text."""
     try:
-        data = tomllib.loads(text, parse_float=toml_float)
+        data = tomllib.loads(text, parse_float=_parse_float)
     except tomllib.TOMLDecodeError as e:
         raise DesignFileError("", f"malformed TOML: {e}", source=source,
                               hint="fix the syntax at the line and column given") from None
     except ValueError as e:
         raise DesignFileError("", f"malformed TOML number: {e}", source=source) from None
     top = _Table(data, "", source)
-    fmt = top.get("format", FORMAT_VERSION)
-    if fmt != FORMAT_VERSION:
-        raise top.err("format", "unsupported format version", value=fmt, expected=str(FORMAT_VERSION))
+    version = top.get("format", FORMAT_VERSION)
+    if type(version) is not int or version != FORMAT_VERSION:
+        raise top.err("format", "unsupported format version", value=version, expected=f"the integer {FORMAT_VERSION}")
     title = top.string("title", default="untitled design")
     reference = top.string("reference", default="")
     plant = _plant(top.table("plant", required=True))
@@ -578,6 +672,22 @@ def parse_design(text: str, source: str = "<string>") -> Design:
                   controller=controller, reference=reference, source=source)
 
 
+def _embedded_text(name: str) -> str:
+    """Text of an embedded design.  Read next to this module first (works for editable
+    and regular installs, even while ``relcheck`` is a namespace package, where
+    ``importlib.resources.files`` fails on editable path hooks); fall back to
+    :mod:`importlib.resources` for zipped installs."""
+    fname = EMBEDDED[name]
+    here = Path(__file__).resolve().parent / "designs" / fname
+    try:
+        if here.is_file():
+            return here.read_text("utf-8")
+        return resources.files(__package__ or "relcheck").joinpath("designs").joinpath(fname).read_text("utf-8")
+    except (OSError, ValueError, TypeError) as e:
+        raise DesignFileError("", f"embedded design {name!r} is not available ({fname})", source=name,
+                              hint="reinstall relcheck; embedded designs ship in relcheck/designs/") from e
+
+
 def load_design(spec: str | Path | None = None) -> Design:
     """Load a design by embedded name (``mizoguchi-ushio-2016``) or file path.
 
@@ -586,14 +696,20 @@ def load_design(spec: str | Path | None = None) -> Design:
         spec = DEFAULT_DESIGN
     name = str(spec)
     if name in EMBEDDED:
-        text = resources.files("relcheck.designs").joinpath(EMBEDDED[name]).read_text("utf-8")
-        return parse_design(text, source=name)
+        return parse_design(_embedded_text(name), source=name)
     path = Path(name)
     if not path.exists():
         raise DesignFileError("", f"design file not found: {name}", source=None,
                               hint="give a path to a .toml design or an embedded name: " + ", ".join(EMBEDDED))
     if path.is_dir():
         raise DesignFileError("", f"{name} is a directory, not a design file", source=None)
+    try:
+        size = path.stat().st_size
+    except OSError as e:
+        raise DesignFileError("", f"cannot read {name}: {e.strerror}", source=None) from None
+    if size > MAX_FILE_BYTES:
+        raise DesignFileError("", f"{name} is too large for a design file ({size} bytes)", source=name,
+                              expected=f"at most {MAX_FILE_BYTES} bytes")
     try:
         raw = path.read_bytes()
     except OSError as e:
@@ -602,7 +718,7 @@ def load_design(spec: str | Path | None = None) -> Design:
         raise DesignFileError("", "not a text file (it contains NUL bytes)", source=name,
                               hint="a design file is UTF-8 TOML text")
     try:
-        text = raw.decode("utf-8")
+        text = raw.decode("utf-8-sig")  # a leading BOM is tolerated
     except UnicodeDecodeError as e:
         raise DesignFileError("", f"not UTF-8 text (byte {e.start})", source=name,
                               hint="a design file is UTF-8 TOML text") from None
