@@ -1,0 +1,48 @@
+"""What an obligation run needs: the design, its built abstractions and relation models,
+and the run options (timeout, engine, band, SMT-LIB2 capture)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+from functools import cached_property
+
+from ..abstraction import GridSystem, build_abstraction
+from ..design import Design
+from ..relations import RelationModel
+
+
+@dataclass
+class Options:
+    timeout_s: float = 60.0
+    engine: str = "auto"          # auto | symbolic | explicit
+    keep_smt2: bool = False
+    decompose: bool = True
+
+    @property
+    def timeout_ms(self) -> int:
+        return max(1, int(self.timeout_s * 1000))
+
+
+@dataclass
+class CheckContext:
+    design: Design
+    options: Options = field(default_factory=Options)
+    overrides: dict = field(default_factory=dict)   # e.g. {"c": Relation(...)} for tightest search
+
+    @cached_property
+    def grids(self) -> dict[str, GridSystem]:
+        names = {self.design.relations[r].abstraction for r in ("c", "o")}
+        return {n: build_abstraction(self.design, n) for n in sorted(names)}
+
+    def relation(self, role: str) -> RelationModel:
+        rel = self.overrides.get(role, self.design.relations[role])
+        return RelationModel(rel, self.grids[rel.abstraction], self.design.plant)
+
+    def plant_inputs(self):
+        p = self.design.plant
+        return p.inputs.values if p.inputs.kind == "finite" else None
+
+    def band(self, role: str) -> tuple[Fraction, Fraction]:
+        """The reachable band [κ, κ/(1−β)] of the error bound (READING.md, decision 8)."""
+        r = self.relation(role).rel
+        return r.kappa, r.kappa / (1 - r.beta)

@@ -1,0 +1,192 @@
+"""Exact replay of counterexamples, outside the solver.
+
+Each function re-derives the violation from the design with :class:`fractions.Fraction`
+arithmetic and the *built* finite abstraction (its transition table, not the SMT
+encoding of rounding), and returns a :class:`Counterexample` only if the violation is
+real; ``None`` means the model does not replay (an internal error for the caller).
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+
+from ..grid import quantize
+from ..numbers import fmt
+from ..relations import RelationModel
+from .result import Counterexample
+
+
+def _s(v):
+    return [str(Fraction(x)) for x in v]
+
+
+def _pt(v):
+    return "(" + ", ".join(fmt(Fraction(x)) for x in v) + ")"
+
+
+def plant_output(plant, mode, xi):
+    """H(ξ, m): the quantized output of the mode, or its constant (exact)."""
+    out = plant.outputs[mode]
+    if out.kind == "constant":
+        return tuple(out.value)
+    return tuple(quantize(sum((c * x for c, x in zip(row, xi)), Fraction(0)), out.step, out.ties) for row in out.C)
+
+
+def _succ_in_mode(grid, sid, j, mode):
+    return [grid.state_of(x)[1] for x in grid.system.post(sid, j) if grid.state_of(x)[0] == mode]
+
+
+def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
+    grid, plant, rel = rm.grid, rm.plant, rm.rel
+    lat = grid.lattice
+    if not lat.contains_k(k) or eps < kappa:
+        return None
+    xhat = lat.point(k)
+    if not rm.within(xhat, xi, rm.radius(eps)):
+        return None
+    sid = grid.state_id(mode, k)
+    if j not in grid.system.enabled(sid):
+        return None
+    uhat = grid.inputs[j]
+    branches = []
+    for ui, u in enumerate(cands):
+        bound = kappa + rel.beta * eps + rel.lam * rm.d(uhat, u)
+        found = None
+        for ei, e in enumerate(plant.edges_from(mode)):
+            if (ui, ei) not in ws:
+                continue
+            w = ws[(ui, ei)] or None
+            amap = plant.maps[e.map]
+            if w is not None and not amap.W.contains(w):
+                continue
+            xp = amap.apply(xi, u, w)
+            succ = _succ_in_mode(grid, sid, j, e.target)
+            if all(not rm.within(lat.point(kk), xp, bound) for kk in succ):
+                found = {"plant_input": _s(u), "edge": f"{e.source}→{e.target} ({e.map})",
+                         "plant_successor": _s(xp), "w": _s(w) if w else None,
+                         "abstract_successors": [{"index": list(kk), "point": _s(lat.point(kk)),
+                                                  "distance": rm.distance_text(lat.point(kk), xp)} for kk in succ],
+                         "bound": str(bound)}
+                break
+        if found is None:
+            return None
+        branches.append(found)
+    b = branches[0] if branches else {}
+    summary = (f"cell {_pt(xhat)} (index {list(k)}) in mode {mode}, input û = {_pt(uhat)}, plant state ξ = {_pt(xi)}"
+               f" at ε = {fmt(eps)}: " + (
+                   f"along {b['edge']} the plant reaches {_pt(b['plant_successor'])}, but no abstract successor lies "
+                   f"within κ + βε + λd = {fmt(Fraction(b['bound']))} (distances: "
+                   + ", ".join(s["distance"] for s in b["abstract_successors"]) + ")" if b else
+                   "no plant input is matched to û"))
+    return Counterexample({"mode": mode, "cell": {"index": list(k), "point": _s(xhat)}, "abstract_input": _s(uhat),
+                           "plant_state": _s(xi), "epsilon": str(eps), "branches": branches}, summary, replayed=True)
+
+
+def replay_acsr_step(rm: RelationModel, mode, u, k, xi, eps, ws, kappa):
+    grid, plant, rel = rm.grid, rm.plant, rm.rel
+    lat = grid.lattice
+    if not lat.contains_k(k) or eps < kappa:
+        return None
+    if plant.inputs.kind == "box" and not plant.inputs.box.contains(u):
+        return None
+    if plant.inputs.kind == "finite" and tuple(u) not in plant.inputs.values:
+        return None
+    xc = lat.point(k)
+    if not rm.within(xi, xc, rm.radius(eps)):
+        return None
+    sid = grid.state_id(mode, k)
+    cands = rm.candidates(mode, u, grid.inputs)
+    branches = []
+    for uc in cands:
+        j = grid.inputs.index(tuple(uc))
+        if j not in grid.system.enabled(sid):
+            branches.append({"abstract_input": _s(uc), "reason": "disabled at the cell"})
+            continue
+        bound = kappa + rel.beta * eps + rel.lam * rm.d(u, uc)
+        found = None
+        for ei, e in enumerate(plant.edges_from(mode)):
+            amap = plant.maps[e.map]
+            w_opts = [ws[key] for key in ws if key[1] == ei] or [[]]
+            for w in w_opts:
+                w = w or None
+                if w is not None and not amap.W.contains(w):
+                    continue
+                xp = amap.apply(xi, u, w)
+                succ = _succ_in_mode(grid, sid, j, e.target)
+                if all(not rm.within(xp, lat.point(kk), bound) for kk in succ):
+                    found = {"abstract_input": _s(uc), "edge": f"{e.source}→{e.target} ({e.map})",
+                             "plant_successor": _s(xp), "w": _s(w) if w else None, "bound": str(bound),
+                             "abstract_successors": [{"index": list(kk), "point": _s(lat.point(kk)),
+                                                      "distance": rm.distance_text(xp, lat.point(kk))} for kk in succ]}
+                    break
+            if found:
+                break
+        if found is None:
+            return None
+        branches.append(found)
+    b = branches[0] if branches else None
+    if b is None:
+        what = "no abstract input is matched to u"
+    elif "reason" in b:
+        what = f"the matched abstract input {b['abstract_input']} is disabled at the cell"
+    else:
+        what = (f"along {b['edge']} the plant reaches {_pt(b['plant_successor'])}, but no abstract successor lies within "
+                f"κ' + β'ε + λ'ď = {fmt(Fraction(b['bound']))} (distances: "
+                + ", ".join(s["distance"] for s in b["abstract_successors"]) + ")")
+    summary = f"plant state ξ = {_pt(xi)} in mode {mode} with input u = {_pt(u)}, related at ε = {fmt(eps)} to cell {_pt(xc)}: {what}"
+    return Counterexample({"mode": mode, "cell": {"index": list(k), "point": _s(xc)}, "plant_input": _s(u),
+                           "plant_state": _s(xi), "epsilon": str(eps), "branches": branches}, summary, replayed=True)
+
+
+def _dist_to_initial(rm, s, pt):
+    """Exact nearest point of a plant initial entry to ``pt`` (clamping is exact for the
+    weighted ∞, 1 and 2 norms on a box)."""
+    if s.point is not None:
+        return s.point
+    return tuple(min(max(Fraction(c), lo), hi) for c, lo, hi in zip(pt, s.box.lo, s.box.hi))
+
+
+def replay_init_acasr(rm: RelationModel, mode, pt, kappa):
+    for s in rm.plant.initial:
+        if s.mode == mode and rm.within(pt, _dist_to_initial(rm, s, pt), rm.radius(kappa)):
+            return None
+    return Counterexample({"mode": mode, "abstract_initial": _s(pt), "kappa": str(kappa)},
+                          f"abstract initial state {_pt(pt)} in mode {mode} has no plant initial state within "
+                          f"ρ(κ) = {fmt(rm.radius(kappa))}", replayed=True)
+
+
+def replay_init_acsr(rm: RelationModel, mode, x0, kappa):
+    ok_entry = any(s.mode == mode and (s.point == tuple(x0) if s.point is not None else s.box.contains(x0))
+                   for s in rm.plant.initial)
+    if not ok_entry:
+        return None
+    for m, pt in rm.grid.spec.initial:
+        if m == mode and rm.within(x0, pt, rm.radius(kappa)):
+            return None
+    return Counterexample({"mode": mode, "plant_initial": _s(x0), "kappa": str(kappa)},
+                          f"plant initial state {_pt(x0)} in mode {mode} has no abstract initial state within "
+                          f"ρ(κ) = {fmt(rm.radius(kappa))}", replayed=True)
+
+
+def replay_monotone(rm: RelationModel, k, xi, e1, e2):
+    if not (rm.rel.kappa <= e1 <= e2):
+        return None
+    pt = rm.grid.lattice.point(k)
+    if rm.within(pt, xi, rm.radius(e1)) and not rm.within(pt, xi, rm.radius(e2)):
+        return Counterexample({"cell": {"index": list(k), "point": _s(pt)}, "plant_state": _s(xi),
+                               "epsilon": str(e1), "epsilon_prime": str(e2)},
+                              f"(cell {_pt(pt)}, ξ = {_pt(xi)}) is in R({fmt(e1)}) but not in R({fmt(e2)})", replayed=True)
+    return None
+
+
+def replay_output_consistency(rm: RelationModel, mode, k, x1, x2, eps):
+    pt = rm.grid.lattice.point(k)
+    rho = rm.radius(eps)
+    if eps < rm.rel.kappa or not rm.within(x1, pt, rho) or not rm.within(x2, pt, rho):
+        return None
+    h1, h2 = plant_output(rm.plant, mode, x1), plant_output(rm.plant, mode, x2)
+    if h1 == h2:
+        return None
+    return Counterexample({"mode": mode, "cell": {"index": list(k), "point": _s(pt)}, "epsilon": str(eps),
+                           "x1": _s(x1), "x2": _s(x2), "H_x1": _s(h1), "H_x2": _s(h2)},
+                          f"cell {_pt(pt)} in mode {mode}: ξ1 = {_pt(x1)} and ξ2 = {_pt(x2)} are both within "
+                          f"{fmt(rho)} of it but H(ξ1) = {_pt(h1)} ≠ H(ξ2) = {_pt(h2)}", replayed=True)
