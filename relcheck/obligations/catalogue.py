@@ -1,0 +1,85 @@
+"""The catalogue of proof obligations: one row per condition of the paper.
+
+Each row has a stable id, the paper reference, the statement with its quantifier order
+(a template filled with the design's numbers) and its checker.  Adding an obligation is
+adding a row.  The state-feedback, observer and closed-loop obligations (spec.asr,
+side.restrictive-rc, thm1..thm4, ctrl.nonblocking) are rows of the certify pipeline
+(:mod:`relcheck.certify`) because they need the synthesised controller.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+from ..numbers import fmt
+from . import relation_checks as rc
+from . import side
+from .context import CheckContext
+from .result import Result
+
+
+@dataclass(frozen=True)
+class Obligation:
+    id: str
+    reference: str
+    statement: str                          # template, filled by :meth:`render`
+    check: Callable[[CheckContext], Result]
+    role: str = ""                          # c | o | "" (which relation's numbers to substitute)
+
+    def render(self, ctx: CheckContext) -> str:
+        vals = {}
+        for role in ("c", "o"):
+            r = ctx.relation(role).rel
+            vals.update({f"{role}_kappa": fmt(r.kappa), f"{role}_beta": fmt(r.beta), f"{role}_lambda": fmt(r.lam),
+                         f"{role}_norm": {"inf": "∞", "1": "1", "2": "2"}[r.norm]})
+        return self.statement.format(**vals)
+
+    def run(self, ctx: CheckContext) -> Result:
+        res = self.check(ctx)
+        res.id = self.id
+        res.reference = self.reference
+        res.statement = self.render(ctx)
+        return res
+
+
+CATALOGUE: tuple[Obligation, ...] = (
+    Obligation("c.acasr.monotone", "Def. 3", "R(ε) ⊆ R(ε') for all {c_kappa} ≤ ε ≤ ε'",
+               lambda ctx: rc.monotone(ctx, "c", "c.acasr.monotone"), "c"),
+    Obligation("c.acasr.init", "Def. 3, cond. 1", "∀x̂0 ∈ X̂0 ∃x0 ∈ X0: (x̂0, x0) ∈ R_X({c_kappa})",
+               rc.acasr_init, "c"),
+    Obligation("c.acasr.step", "Def. 3, cond. 2",
+               "∀ε ≥ {c_kappa} ∀(x̂, x) ∈ R_X(ε) ∀û ∈ Û(x̂) ∃u ∈ U(x): (x̂, x, û, u) ∈ R(ε) ∧ "
+               "∀x' ∈ r(x, u) ∃x̂' ∈ r̂(x̂, û): ‖x̂' − x'‖_{c_norm} ≤ {c_kappa} + {c_beta}·ε + {c_lambda}·d(û, u)",
+               rc.acasr_step, "c"),
+    Obligation("o.acsr.monotone", "Def. 2", "Ř(ε) ⊆ Ř(ε') for all {o_kappa} ≤ ε ≤ ε'",
+               lambda ctx: rc.monotone(ctx, "o", "o.acsr.monotone"), "o"),
+    Obligation("o.acsr.init", "Def. 2, cond. 1", "∀x0 ∈ X0 ∃x̌0 ∈ X̌0: (x0, x̌0) ∈ Ř_X({o_kappa})",
+               rc.acsr_init, "o"),
+    Obligation("o.acsr.step", "Def. 2, cond. 2",
+               "∀ε ≥ {o_kappa} ∀(x, x̌) ∈ Ř_X(ε) ∀u ∈ U(x) ∃ǔ ∈ Ǔ(x̌): (x, x̌, u, ǔ) ∈ Ř(ε) ∧ "
+               "∀x' ∈ r(x, u) ∃x̌' ∈ ř(x̌, ǔ): ‖x' − x̌'‖_{o_norm} ≤ {o_kappa} + {o_beta}·ε + {o_lambda}·ď(u, ǔ)",
+               rc.acsr_step, "o"),
+    Obligation("o.output-consistency", "Sec. 3, output condition",
+               "∀ε ≥ {o_kappa} ∀x1, x2 ∈ X ∀x̌ ∈ X̌: (x1, x̌) ∈ Ř_X(ε) ∧ (x2, x̌) ∈ Ř_X(ε) ⇒ H(x1) = H(x2)",
+               rc.output_consistency, "o"),
+    Obligation("side.d-bar", "eq. assum_map", "∀û ∈ Û ∀u ∈ U ∀ǔ ∈ Ǔ: d̄(û, ǔ) ≥ d(û, u) + ď(u, ǔ)", side.d_bar),
+    Obligation("side.uniform-input-r", "eq. assum_R(epsilon)",
+               "∀ε ≥ {c_kappa} ∀û ∈ Û ∃u ∈ U ∀(x̂, x) ∈ R_X(ε): û ∈ Û(x̂) ⇒ (x̂, x, û, u) ∈ R(ε)", side.uniform_input_r),
+    Obligation("side.uniform-input-rcheck", "eq. assum_Rcheck(epsilon)",
+               "∀ε ≥ {o_kappa} ∀u ∈ U ∃ǔ ∈ Ǔ ∀(x, x̌) ∈ Ř_X(ε): u ∈ U(x) ⇒ (x, x̌, u, ǔ) ∈ Ř(ε)",
+               side.uniform_input_rcheck),
+)
+
+BY_ID = {o.id: o for o in CATALOGUE}
+
+
+def run_obligations(ctx: CheckContext, only=None, progress=None) -> list[Result]:
+    """Run the catalogue's obligations (or those in ``only``) in order."""
+    out = []
+    for ob in CATALOGUE:
+        if only and ob.id not in only:
+            continue
+        if progress:
+            progress(ob.id)
+        out.append(ob.run(ctx))
+    return out
