@@ -56,7 +56,7 @@ def _ex(values):
 
 # ============================================================ Def. 3 step (acASR)
 def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
-               oid: str = "c.acasr.step") -> Result:
+               oid: str = "c.acasr.step", sup_kappa: list | None = None) -> Result:
     """Def. 3, cond. 2, for R(ε) from Ŝ to S:
 
     ∀ε ≥ κ ∀(x̂, x) ∈ R_X(ε) ∀û ∈ Û(x̂) ∃u ∈ U(x): (x̂, x, û, u) ∈ R(ε) ∧
@@ -80,12 +80,13 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                 else:
                     cands = rm.candidates(mode, uhat, plant_inputs)
                 for piece in _acasr_pieces(rm, mode, cands, ctx.options.decompose):
-                    q = run.query(f"{mode}:u{j}:{piece['label']}")
+                    q = run.query(f"{mode}:u{j}:{piece['label']}", optimize=sup_kappa is not None)
                     q.comments.append(f"mode {mode}, abstract input {_ex(uhat)}, piece {piece['label']}")
                     cell = sym_cell(q, grid, "c")
                     xi = [q.real(f"xi{i}") for i in range(plant.n)]
                     eps = q.real("eps")
-                    q.add(eps >= q.const(kappa))
+                    kap = _kappa_term(q, kappa, sup_kappa)
+                    q.add(eps >= kap)
                     if eps_max is not None:
                         q.add(eps <= q.const(eps_max))
                     q.add(rm.smt_within(q, cell.point, xi, q.const(rel.scale) * eps + q.const(rel.offset)))
@@ -96,7 +97,7 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                     for ui, u in enumerate(cands):
                         if piece["u"] is not None and ui != piece["u"]:
                             continue
-                        bound = q.const(kappa + rel.lam * rm.d(uhat, u)) + q.const(rel.beta) * eps
+                        bound = kap + q.const(rel.lam * rm.d(uhat, u)) + q.const(rel.beta) * eps
                         per_e = []
                         for ei, e in enumerate(plant.edges_from(mode)):
                             if piece["e"] is not None and ei != piece["e"]:
@@ -114,6 +115,9 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                         fails.append(q.Or(*per_e))
                     q.add(q.And(*fails))
                     r = run.solve(q)
+                    if sup_kappa is not None:
+                        _collect_sup(q, r, kap, sup_kappa, run)
+                        continue
                     if r == smt.SAT:
                         k = [int(v) for v in q.values(cell.k)]
                         xiv = q.values(xi)
@@ -152,7 +156,7 @@ def _acasr_pieces(rm, mode, cands, decompose):
 
 # ============================================================= Def. 2 step (acSR)
 def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
-              oid: str = "o.acsr.step") -> Result:
+              oid: str = "o.acsr.step", sup_kappa: list | None = None) -> Result:
     """Def. 2, cond. 2, for Ř(ε) from S to Š:
 
     ∀ε ≥ κ' ∀(x, x̌) ∈ Ř_X(ε) ∀u ∈ U(x) ∃ǔ ∈ Ǔ(x̌): (x, x̌, u, ǔ) ∈ Ř(ε) ∧
@@ -177,11 +181,13 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                 else:
                     cands = [(c, "sel") for c in grid.inputs]
                 for piece in _acsr_pieces(rm, mode, cands, ctx.options.decompose):
-                    q = run.query(f"{mode}:u{ui if ui is not None else 'box'}:{piece['label']}")
+                    q = run.query(f"{mode}:u{ui if ui is not None else 'box'}:{piece['label']}",
+                                  optimize=sup_kappa is not None)
                     cell = sym_cell(q, grid, "c")
                     xi = [q.real(f"xi{i}") for i in range(plant.n)]
                     eps = q.real("eps")
-                    q.add(eps >= q.const(kappa))
+                    kap = _kappa_term(q, kappa, sup_kappa)
+                    q.add(eps >= kap)
                     if eps_max is not None:
                         q.add(eps <= q.const(eps_max))
                     q.add(rm.smt_within(q, xi, cell.point, q.const(rel.scale) * eps + q.const(rel.offset)))
@@ -201,7 +207,7 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                             continue
                         succs = sym_successors(q, grid, cell, mode, uc, f"s{ci}")
                         en = sym_enabled(q, grid, succs)
-                        bound = q.const(kappa) + q.const(rel.beta) * eps + q.const(rel.lam) * rm.smt_d(q, u_terms, uc)
+                        bound = kap + q.const(rel.beta) * eps + q.const(rel.lam) * rm.smt_d(q, u_terms, uc)
                         if piece["kind"] == "blocked":
                             clauses.append(q.Not(en))
                             continue
@@ -225,6 +231,9 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                         clauses.append(fail)
                     q.add(q.And(*clauses))
                     r = run.solve(q)
+                    if sup_kappa is not None:
+                        _collect_sup(q, r, kap, sup_kappa, run)
+                        continue
                     if r == smt.SAT:
                         k = [int(v) for v in q.values(cell.k)]
                         xiv = q.values(xi)
@@ -244,6 +253,28 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
     return Result(oid, "Def. 2, cond. 2", "", verdict, tm.seconds, run.queries, "symbolic",
                   "SMT: lattice indices as bounded integers, ε as a real ≥ κ", cex,
                   "; ".join(run.unknown[:3]), smt2=run.smt2)
+
+
+def _kappa_term(q, kappa, sup_kappa):
+    """κ as a constant, or (tightest-κ search) as a variable ≥ 0 to be maximised."""
+    if sup_kappa is None:
+        return q.const(kappa)
+    k = q.real("kappa")
+    q.add(k >= 0)
+    q.maximize(k)
+    return k
+
+
+def _collect_sup(q, r, kap, out, run):
+    """Record the supremum of the violating κ of one piece: ``(value, attained)``;
+    ``None`` value = violated for every κ; no entry when the piece never fails."""
+    if r == smt.SAT:
+        opt = q.objective_value()
+        if opt is None:
+            out.append((q.name, None, False))
+        else:
+            val, strict = opt
+            out.append((q.name, val, not strict))
 
 
 def _nearest_sel(q, rm, uvars, uc, inputs):
