@@ -31,10 +31,12 @@ MAX_FILE_BYTES = 64 * 2 ** 20
 
 
 def _plain(v):
-    """Value as shown in an error message: exact numbers as ``4/125``, not
-    ``Fraction(4, 125)``."""
+    """Value as shown in an error message: exact numbers as ``0.005`` (not
+    ``Fraction(1, 200)``), booleans as TOML spells them."""
+    if isinstance(v, bool):
+        return _Shown("true" if v else "false")
     if isinstance(v, Fraction):
-        return _ShownNumber(v)
+        return _Shown(fmt(v))
     if isinstance(v, list):
         return [_plain(x) for x in v]
     if isinstance(v, tuple):
@@ -44,12 +46,9 @@ def _plain(v):
     return v
 
 
-class _ShownNumber(str):
-    """An exact number in an error value: a ``str`` (``"4/125"``, JSON-friendly) whose
-    repr has no quotes, so the message reads ``(got [1/2, 0])``."""
-
-    def __new__(cls, q: Fraction):
-        return super().__new__(cls, fmt(q))
+class _Shown(str):
+    """A value rendered for an error message: a ``str`` (JSON-friendly) whose repr has
+    no quotes, so the message reads ``(got [0.5, 0])``."""
 
     def __repr__(self):
         return str.__str__(self)
@@ -140,12 +139,27 @@ def _num(v, path, source) -> Fraction:
     if isinstance(v, _BadFloat):
         raise _derr(path, f"not an exact number: {v.reason}", value=v,
                     expected="a finite integer, decimal or fraction", source=source)
+    if isinstance(v, str) and not set(v) <= _NUMBER_CHARS:
+        raise _derr(path, "not an exact number: text that is not a number literal (relcheck never "
+                    "evaluates expressions)", value=v,
+                    expected="an integer, a decimal (0.032) or a fraction string (\"1/3\")", source=source)
     try:
         return parse_number(v)
     except ValueError as e:
-        raise _derr(path, f"not an exact number: {e}", value=v,
+        why = str(e)
+        if why.startswith("not a number"):
+            why = why[len("not a number"):].lstrip(": ")
+        why = why if why.startswith("(") else ": " + why
+        raise _derr(path, f"not an exact number{' ' if why.startswith('(') else ''}{why}", value=v,
                           expected="an integer, a decimal (0.032) or a fraction string (\"1/3\")",
                           source=source) from None
+
+
+_NUMBER_CHARS = set("0123456789+-./eE_ \t\n\r\f\v")
+
+
+def _entries(k: int) -> str:
+    return f"{k} entry" if k == 1 else f"{k} entries"
 
 
 def _vector(v, path, source, n=None) -> tuple[Fraction, ...]:
@@ -179,8 +193,8 @@ def _matrix(v, path, source, rows=None, cols=None) -> tuple[tuple[Fraction, ...]
     out = []
     for i, r in enumerate(v):
         if len(r) != width:
-            raise _derr(f"{path}[{i}]", f"row has {len(r)} entries", value=r,
-                              expected=f"{width} entries (one per column)", source=source)
+            raise _derr(f"{path}[{i}]", f"row has {_entries(len(r))}", value=r,
+                        expected=f"{_entries(width)} (one per column)", source=source)
         out.append(_vector(r, f"{path}[{i}]", source))
     return tuple(out)
 
@@ -720,6 +734,8 @@ def load_design(spec: str | Path | None = None) -> Design:
     try:
         text = raw.decode("utf-8-sig")  # a leading BOM is tolerated
     except UnicodeDecodeError as e:
-        raise DesignFileError("", f"not UTF-8 text (byte {e.start})", source=name,
+        line = raw.count(b"\n", 0, e.start) + 1
+        col = e.start - (raw.rfind(b"\n", 0, e.start) + 1) + 1
+        raise DesignFileError("", f"not UTF-8 text (byte {e.start}, line {line}, column {col})", source=name,
                               hint="a design file is UTF-8 TOML text") from None
     return parse_design(text, source=name)
