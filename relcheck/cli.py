@@ -55,6 +55,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--engine", choices=("auto", "symbolic", "explicit"), default="auto")
     c.add_argument("--tightest", action="store_true", help="also compute the tightest κ for the claimed β")
     c.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    from .commands import add_parsers
+    add_parsers(sub, _design_arg, _positive)
     return p
 
 

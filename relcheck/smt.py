@@ -217,3 +217,23 @@ def check_smt2(text: str, timeout_ms: int = DEFAULT_TIMEOUT_MS) -> str:
     s.from_string(text)
     r = s.check()
     return SAT if r == z3.sat else UNSAT if r == z3.unsat else UNKNOWN
+
+
+class Scratch(Query):
+    """A reusable query for many small feasibility checks (push/pop), e.g. the observer's
+    candidate filter: one context, one solver."""
+
+    def push(self):
+        self.solver.push()
+
+    def pop(self):
+        self.solver.pop()
+
+    def feasible(self, *fs) -> str:
+        """``sat``/``unsat``/``unknown`` of the conjunction ``fs`` (on top of what is added)."""
+        self.solver.push()
+        try:
+            self.add(*fs)
+            return self.check()
+        finally:
+            self.solver.pop()

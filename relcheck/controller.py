@@ -1,0 +1,219 @@
+"""The output-feedback controller bar-S_C = bold-S_C ×_{bold-R_C(ε)} S̃ (Defs. 6, 7, Thm. 4),
+built reachable-only and output-determined (READING.md, decision 7).
+
+A controller state is ``(bold-x̂_C, x̃)``: the candidate set of Ŝ_C states (R̂_C is the
+identity, so bold-x̂ = bold-x̂_C) and the observer state.  The controller applies an input
+``û_C`` enabled for *every* candidate (the paper's key idea, Sec. 4); the plant receives
+the matched u and the observer the matched ǔ.  On a measurement y' the observer moves to
+``x̃' = r̃(x̃, ǔ, y')`` and the candidates to the successors ``x̂' ∈ r̂_C(x̂_C, û_C)`` that are
+consistent, through bold-R(ε) (eq. def_bf_R(epsilon)), with some plant state: ∃ξ related
+to a current candidate (ε1* = κ/(1−β)) and to a current observer candidate
+(ε2* = κ'/(1−β')), whose successor x' satisfies H(x') = y', (x̂', x') ∈ R_X(ε1*) and
+(x', x̌') ∈ Ř_X(ε2*) for some x̌' ∈ x̃'.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+from . import smt
+from .errors import LimitExceeded
+from .observer import Observer, band_top, max_d, output_range, smt_output_is
+from .obligations.encoding import sym_plant_succ
+from .relations import RelationModel
+
+
+@dataclass
+class OFController:
+    c: RelationModel
+    o: RelationModel
+    sc: object                  # synthesis.ControllerAutomaton (Ŝ_C)
+    observer: Observer
+    eps1: Fraction
+    eps2: Fraction
+    cap: int
+    states: list = field(default_factory=list)      # id -> (frozenset of Ŝ_C indices, observer id)
+    index: dict = field(default_factory=dict)
+    initial: list = field(default_factory=list)
+    choice: dict = field(default_factory=dict)      # id -> Ŝ_C input index or None (blocking)
+    trans: dict = field(default_factory=dict)       # id -> {y: id}
+    parent: dict = field(default_factory=dict)      # id -> (id, input, y) of its first discovery
+    queries: int = 0
+    seconds: float = 0.0
+
+    def __post_init__(self):
+        self.q = smt.Scratch("controller-update", timeout_ms=60_000, expect=smt.SAT)
+        sysc = self.sc.system()
+        self._enabled = sysc.enabled_matrix()
+        self._sysc = sysc
+        self._by_sid = {s: i for i, s in enumerate(self.sc.states)}
+
+    @property
+    def cgrid(self):
+        return self.c.grid
+
+    def intern(self, key) -> int:
+        if key not in self.index:
+            if len(self.states) >= self.cap:
+                raise LimitExceeded(f"controller state cap exceeded: more than {self.cap} reachable controller states "
+                                    f"(controller.observer_cap = {self.cap})")
+            self.index[key] = len(self.states)
+            self.states.append(key)
+        return self.index[key]
+
+    def matched_inputs(self, v: int, cands):
+        """(Ŝ input index, plant input u, o-input index) for controller input v."""
+        base = {self.sc.base_input(i, v) for i in cands}
+        if len(base) != 1:
+            return None
+        j = base.pop()
+        uhat = self.cgrid.inputs[j]
+        plant = self.c.plant
+        if plant.inputs.kind == "finite":
+            us = self.c.candidates(plant.modes[0], uhat, plant.inputs.values)
+        else:
+            us = [tuple(uhat)]
+        if not us:
+            return None
+        u = tuple(us[0])
+        os_ = self.o.candidates(plant.modes[0], u, self.o.grid.inputs)
+        if not os_:
+            return None
+        return j, u, self.o.grid.inputs.index(tuple(os_[0]))
+
+    def choose(self, cands) -> int | None:
+        """û_C ∈ ∩_{x̂_C ∈ bold-x̂_C} Û_C(x̂_C) (first by index), or None when blocking."""
+        ok = None
+        for i in cands:
+            en = set(map(int, self._enabled[i].nonzero()[0]))
+            ok = en if ok is None else ok & en
+        for v in sorted(ok or ()):
+            if self.matched_inputs(v, cands) is not None:
+                return v
+        return None
+
+    def build(self):
+        """Explore the reachable controller (BFS)."""
+        t0 = time.perf_counter()
+        plant = self.c.plant
+        obs_init = self.observer.initial_beliefs()
+        for s in plant.initial:
+            from .obligations.replay import plant_output
+            y0 = plant_output(plant, s.mode, s.point)
+            b0 = obs_init[y0]
+            cands = set()
+            for i in self.sc.initial:
+                mode, k = self.cgrid.state_of(self.sc.states[i])
+                if mode == s.mode and self.c.within(self.cgrid.lattice.point(k), s.point, self.c.radius(self.c.rel.kappa)):
+                    cands.add(i)
+            qid = self.intern((frozenset(cands), b0))
+            if qid not in self.initial:
+                self.initial.append(qid)
+        todo = list(self.initial)
+        seen = set(todo)
+        while todo:
+            qid = todo.pop(0)
+            cands, b = self.states[qid]
+            v = self.choose(cands) if cands else None
+            self.choice[qid] = v
+            if v is None:
+                self.trans[qid] = {}
+                continue
+            j, u, jo = self.matched_inputs(v, cands)
+            succ = {}
+            for y, b2 in self.observer.successors(b, jo).items():
+                c2 = self._update(cands, b, v, j, u, y, b2)
+                q2 = self.intern((frozenset(c2), b2))
+                succ[y] = q2
+                if q2 not in seen:
+                    seen.add(q2)
+                    self.parent[q2] = (qid, v, y)
+                    todo.append(q2)
+            self.trans[qid] = succ
+        self.seconds = time.perf_counter() - t0
+        return self
+
+    def _update(self, cands, b, v, j, u, y, b2) -> set:
+        plant, grid, lat = self.c.plant, self.cgrid, self.cgrid.lattice
+        out = set()
+        for i in sorted(cands):
+            sid = self.sc.states[i]
+            mode, k = grid.state_of(sid)
+            nexts = {self.sc.states[int(t)]: int(t) for t in self._sysc.post(i, v)}
+            for e in plant.edges_from(mode):
+                kp = lat.round_point(plant.maps[e.map].apply(lat.point(k), grid.inputs[j]))
+                if not lat.contains_k(kp):
+                    continue
+                dst = grid.state_id(e.target, kp)
+                if dst not in nexts or nexts[dst] in out:
+                    continue
+                if self._consistent(sid, e, dst, u, y, b, b2):
+                    out.add(nexts[dst])
+        return out
+
+    def _consistent(self, sid, e, dst, u, y, b, b2) -> bool:
+        c, o, plant, q = self.c, self.o, self.c.plant, self.q
+        grid, ogrid = self.cgrid, self.o.grid
+        mode, k = grid.state_of(sid)
+        m2, k2 = grid.state_of(dst)
+        tag = f"c{self.queries}"
+        self.queries += 1
+        xi = [q.real(f"{tag}_xi{i}") for i in range(plant.n)]
+        xp, _ = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), tag)
+        c1 = lambda pt, terms, eps: c.smt_within(q, [q.const(x) for x in pt], terms, q.const(c.radius(eps)))
+        o1 = lambda terms, pt, eps: o.smt_within(q, terms, [q.const(x) for x in pt], q.const(o.radius(eps)))
+        now = [o1(xi, ogrid.lattice.point(ogrid.state_of(s)[1]), self.eps2) for s in sorted(self.observer.beliefs[b])
+               if ogrid.state_of(s)[0] == mode]
+        nxt = [o1(xp, ogrid.lattice.point(ogrid.state_of(s)[1]), self.eps2) for s in sorted(self.observer.beliefs[b2])
+               if ogrid.state_of(s)[0] == m2]
+        r = q.feasible(c1(grid.lattice.point(k), xi, self.eps1), q.Or(*now),
+                       c1(grid.lattice.point(k2), xp, self.eps1), q.Or(*nxt), smt_output_is(q, plant, m2, xp, y, tag))
+        if r == smt.UNKNOWN:
+            raise LimitExceeded(f"controller update query undecided: {q.reason}")
+        return r == smt.SAT
+
+    # ------------------------------------------------------------------ reporting
+    def trace(self, qid) -> list:
+        """The inputs and measurements leading from an initial state to ``qid``."""
+        steps = []
+        while qid in self.parent:
+            p, v, y = self.parent[qid]
+            steps.append({"from": p, "input": [str(x) for x in self.sc.inputs[v]], "measurement": [str(x) for x in y], "to": qid})
+            qid = p
+        return list(reversed(steps))
+
+    def candidates_of(self, qid) -> list:
+        return [self.cgrid.describe_state(self.sc.states[i]) for i in sorted(self.states[qid][0])]
+
+    def to_json(self) -> dict:
+        """The final controller: states, initial, transitions on (input, measurement), the
+        input chosen in each state (deterministic order)."""
+        from .numbers import to_json_number
+        out = {"format": 1, "kind": "relcheck.output-feedback-controller",
+               "eps_band": {"c": to_json_number(self.eps1), "o": to_json_number(self.eps2)},
+               "inputs": [[to_json_number(x) for x in u] for u in self.sc.inputs],
+               "initial": list(self.initial), "states": []}
+        for qid, (cands, b) in enumerate(self.states):
+            v = self.choice.get(qid)
+            out["states"].append({
+                "id": qid,
+                "candidates": [{"mode": d["mode"], "point": d["point"]} for d in self.candidates_of(qid)],
+                "observer": b,
+                "observer_candidates": [{"mode": d["mode"], "point": d["point"]} for d in self.observer.describe(b)],
+                "input": None if v is None else v,
+                "transitions": [{"measurement": [to_json_number(x) for x in y], "to": t}
+                                for y, t in sorted(self.trans.get(qid, {}).items())],
+            })
+        return out
+
+
+def build_controller(ctx, sc, cap=None) -> OFController:
+    c, o = ctx.relation("c"), ctx.relation("o")
+    plant = ctx.design.plant
+    cap = cap or ctx.design.controller.observer_cap
+    finite = plant.inputs.values if plant.inputs.kind == "finite" else None
+    eps2 = band_top(o, max_d(o, finite, o.grid.inputs))
+    eps1 = band_top(c, max_d(c, c.grid.inputs, finite) if finite is not None else c.rel.d.offset)
+    obs = Observer(o, eps2, cap)
+    return OFController(c, o, sc, obs, eps1, eps2, cap).build()

@@ -1,0 +1,383 @@
+"""Obligations on the observer and the output-feedback controller (Thms. 2–4, Sec. 4).
+
+All are checked over the *reachable* implementable systems built by
+:mod:`relcheck.observer` and :mod:`relcheck.controller`, at least over the reachable band
+of the error bound (READING.md, decision 8): ε1 ∈ [κ, κ/(1−β)] for R and
+ε2 ∈ [κ', κ'/(1−β')] for Ř.  thm2 and thm4 are SMT queries over the continuous plant,
+one per (reachable state, mode, plant input, plant edge); thm3 is exact and finite.
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+
+from .. import smt
+from ..errors import InternalError
+from ..numbers import fmt
+from ..relations import smt_round
+from .encoding import sym_plant_succ
+from .replay import plant_output
+from .result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result, Timer
+
+
+def sym_output(q, plant, mode, x_terms, tag):
+    """Integer variables ``k_r`` with ``H(x) = step · k`` (quantized), or the constant."""
+    out = plant.outputs[mode]
+    if out.kind == "constant":
+        return None, tuple(out.value)
+    ks = []
+    for r, row in enumerate(out.C):
+        kv = q.int(f"{tag}_y{r}")
+        q.add(smt_round(q, kv, q.lin([c / out.step for c in row], x_terms), out.ties))
+        ks.append(kv)
+    return ks, None
+
+
+def output_equals(q, plant, mode, ks, const, y):
+    if const is not None:
+        return q.true() if tuple(const) == tuple(y) else q.false()
+    out = plant.outputs[mode]
+    fs = []
+    for kv, yv in zip(ks, y):
+        t = Fraction(yv) / out.step
+        if t.denominator != 1:
+            return q.false()
+        fs.append(kv == int(t))
+    return q.And(*fs)
+
+
+def _pt(v):
+    return "(" + ", ".join(fmt(Fraction(x)) for x in v) + ")"
+
+
+# ===================================================================== Thm. 2
+def thm2_observer(ctx, obs, *, band=True) -> Result:
+    """Thm. 2: R'(ε) = {(x, x̃, u, ǔ) : ∃x̌ ∈ x̃: (x, x̌, u, ǔ) ∈ Ř(ε)} is a (κ',β',λ')-acSR from
+    (S, Y, H) to the reachable observer S̃:  ∀ε ∈ [κ', ε2*] ∀(x, x̃) ∈ R'_X(ε) ∀u ∃ǔ:
+    ∀x' ∈ r(x, u): (x', r̃(x̃, ǔ, H(x'))) ∈ R'_X(κ' + β'ε + λ'ď(u, ǔ)).  Negated per
+    (observer state, mode, u, edge): a related plant state whose successor is far from
+    every candidate of the observer's successor for its own measurement (or whose
+    measurement the observer has no successor for)."""
+    rm, plant, grid = obs.rm, obs.rm.plant, obs.grid
+    rel = rm.rel
+    queries, unknown, cex = 0, [], None
+    with Timer() as tm:
+        states = sorted({b for b in range(len(obs.beliefs))})
+        for b in states:
+            for j in range(len(grid.inputs)):
+                us = obs.plant_inputs_for(j)
+                if us is None:
+                    us = [None]
+                succ = obs.successors(b, j)
+                for u in us:
+                    for mode in plant.modes:
+                        xs = [s for s in sorted(obs.beliefs[b]) if grid.state_of(s)[0] == mode]
+                        if not xs:
+                            continue
+                        for ei, e in enumerate(plant.edges_from(mode)):
+                            queries += 1
+                            q = smt.Query(f"thm2.observer:b{b}:j{j}:{mode}:e{ei}", timeout_ms=ctx.options.timeout_ms)
+                            xi = [q.real(f"xi{i}") for i in range(plant.n)]
+                            eps = q.real("eps")
+                            q.add(eps >= q.const(rel.kappa))
+                            if band:
+                                q.add(eps <= q.const(obs.eps_star))
+                            rho = q.const(rel.scale) * eps + q.const(rel.offset)
+                            q.add(q.Or(*[rm.smt_within(q, xi, [q.const(c) for c in grid.lattice.point(grid.state_of(s)[1])], rho)
+                                         for s in xs]))
+                            if u is None:
+                                u_terms, ucons = obs._u_terms(q, j, "in")
+                                q.add(ucons)
+                            else:
+                                u_terms = list(u)
+                            xp, ws = sym_plant_succ(q, plant, plant.maps[e.map], xi, u_terms, "p")
+                            bound = q.const(rel.kappa) + q.const(rel.beta) * eps + q.const(rel.lam) * rm.smt_d(q, u_terms, grid.inputs[j])
+                            rb = q.const(rel.scale) * bound + q.const(rel.offset)
+                            ks, const = sym_output(q, plant, e.target, xp, "y")
+                            cases, known = [], []
+                            for y, b2 in succ.items():
+                                eq = output_equals(q, plant, e.target, ks, const, y)
+                                known.append(eq)
+                                far = [rm.smt_beyond(q, xp, [q.const(c) for c in grid.lattice.point(grid.state_of(s)[1])], rb)
+                                       for s in sorted(obs.beliefs[b2]) if grid.state_of(s)[0] == e.target]
+                                cases.append(q.And(eq, *far))
+                            cases.append(q.And(*[q.Not(k) for k in known]))
+                            q.add(q.Or(*cases))
+                            r = q.check()
+                            if r == smt.UNKNOWN:
+                                unknown.append(f"{q.name}: {q.reason}")
+                            elif r == smt.SAT:
+                                xiv, epsv = q.values(xi), q.value(eps)
+                                uv = tuple(q.values(u_terms)) if u is None else tuple(u)
+                                wv = q.values(ws) if ws else None
+                                cex = _replay_thm2(obs, b, j, mode, e, xs, xiv, epsv, uv, wv, band)
+                                if cex is None:
+                                    raise InternalError(f"thm2.observer: model of {q.name} does not replay")
+                                break
+                        if cex:
+                            break
+                    if cex:
+                        break
+                if cex:
+                    break
+            if cex:
+                break
+    verdict = VIOLATED if cex else (UNKNOWN if unknown else HOLDS)
+    return Result("thm2.observer", "Thm. 2 (eq. def_R'(epsilon))", "", verdict, tm.seconds, queries, "symbolic",
+                  "SMT per (observer state, o-input, mode, edge)" + (", ε in the band" if band else ", every ε ≥ κ'"),
+                  cex, "; ".join(unknown[:3]))
+
+
+def _replay_thm2(obs, b, j, mode, e, xs, xi, eps, u, w, band):
+    rm, plant, grid = obs.rm, obs.rm.plant, obs.grid
+    rel = rm.rel
+    if eps < rel.kappa or (band and eps > obs.eps_star):
+        return None
+    near = [s for s in xs if rm.within(xi, grid.lattice.point(grid.state_of(s)[1]), rm.radius(eps))]
+    if not near:
+        return None
+    amap = plant.maps[e.map]
+    xp = amap.apply(xi, u, w)
+    y = plant_output(plant, e.target, xp)
+    succ = obs.successors(b, j)
+    bound = rel.kappa + rel.beta * eps + rel.lam * rm.d(u, grid.inputs[j])
+    if y in succ:
+        cands = [s for s in sorted(obs.beliefs[succ[y]]) if grid.state_of(s)[0] == e.target]
+        if any(rm.within(xp, grid.lattice.point(grid.state_of(s)[1]), rm.radius(bound)) for s in cands):
+            return None
+        what = f"no candidate of the observer's successor for y' = {_pt(y)} lies within {fmt(rm.radius(bound))}"
+    else:
+        what = f"the observer has no successor for the measurement y' = {_pt(y)}"
+    return Counterexample({"observer_state": b, "observer_candidates": obs.describe(b), "o_input": [str(x) for x in grid.inputs[j]],
+                           "plant_state": [str(x) for x in xi], "mode": mode, "plant_input": [str(x) for x in u],
+                           "epsilon": str(eps), "edge": f"{e.source}→{e.target}", "plant_successor": [str(x) for x in xp],
+                           "measurement": [str(x) for x in y]},
+                          f"observer state {b}: plant state {_pt(xi)} (mode {mode}, ε = {fmt(eps)}) moves along "
+                          f"{e.source}→{e.target} to {_pt(xp)} and {what}", replayed=True)
+
+
+# ===================================================================== Thm. 3
+def _D(K, cands, b):
+    """max over observer candidates x̌ of min over controller candidates x̂ (same mode)
+    of ‖x̂ − x̌‖ (∞ when some x̌ has no candidate of its mode)."""
+    c, o = K.c, K.o
+    worst = Fraction(0)
+    for s in K.observer.beliefs[b]:
+        mo, ko = o.grid.state_of(s)
+        po = o.grid.lattice.point(ko)
+        best = None
+        for i in cands:
+            mc, kc = c.grid.state_of(K.sc.states[i])
+            if mc != mo:
+                continue
+            dv = c.norm_value([a - bb for a, bb in zip(c.grid.lattice.point(kc), po)])
+            best = dv if best is None or dv < best else best
+        if best is None:
+            return None
+        worst = max(worst, best)
+    return worst
+
+
+def thm3_bold_rc(ctx, K) -> Result:
+    """Thm. 3: bold-R_C(ε) (eq. def_bf_RC(epsilon)) is a (κ+κ', max{β,β'}, max{λ,λ'})-acASR
+    from bold-S_C to S̃, on the reachable controller.  With equal norms, unit radii and the
+    ∞/1-norm, (bold-x̂, x̃) ∈ bold-R_X(ε) iff D = max_{x̌∈x̃} min_{x̂∈bold-x̂} ‖x̂ − x̌‖ ≤ ε
+    (two balls meet iff their centres are within the sum of the radii), so the conditions
+    are exact and finite: D(q0) ≤ κ+κ' and D(q') ≤ κ+κ' + max β · max(D(q), κ+κ') +
+    max λ · d̄(û, ǔ) along every reachable transition, with every bold successor non-empty."""
+    c, o = K.c.rel, K.o.rel
+    with Timer() as tm:
+        if c.norm != o.norm or c.norm == "2" or (c.weights or None) != (o.weights or None) or \
+                (c.scale, c.offset, o.scale, o.offset) != (1, 0, 1, 0):
+            return Result("thm3.bold-rc", "Thm. 3", "", UNKNOWN, tm.seconds, 0, "exact", "",
+                          reason="thm3 needs equal ∞/1 norms and weights and unit radii for R and Ř")
+        k0 = c.kappa + o.kappa
+        bmax, lmax = max(c.beta, o.beta), max(c.lam, o.lam)
+        dbar = ctx.design.controller.dbar
+        cex = None
+        for qid in K.initial:
+            cands, b = K.states[qid]
+            D = _D(K, cands, b)
+            if not cands or D is None or D > k0:
+                cex = Counterexample({"state": qid, "D": None if D is None else str(D), "bound": str(k0)},
+                                     f"initial controller state {qid}: its candidates cover the observer's only within "
+                                     f"{'∞' if D is None else fmt(D)} > κ+κ' = {fmt(k0)}", replayed=True)
+                break
+        for qid in range(len(K.states)):
+            if cex:
+                break
+            cands, b = K.states[qid]
+            v = K.choice.get(qid)
+            if v is None or not cands:
+                continue
+            D = _D(K, cands, b)
+            j, u, jo = K.matched_inputs(v, cands)
+            bound = k0 + bmax * max(D, k0) + lmax * dbar(K.c.grid.inputs[j], K.o.grid.inputs[jo])
+            for y, q2 in K.trans[qid].items():
+                c2, b2 = K.states[q2]
+                D2 = _D(K, c2, b2) if c2 else None
+                if D2 is None or D2 > bound:
+                    cex = Counterexample({"state": qid, "successor": q2, "measurement": [str(x) for x in y],
+                                          "D": str(D), "D_successor": None if D2 is None else str(D2), "bound": str(bound),
+                                          "trace": K.trace(q2)},
+                                         f"controller state {qid} → {q2} on y' = {_pt(y)}: the successor's candidates cover "
+                                         f"the observer's within {'∞ (no candidate)' if D2 is None else fmt(D2)} > {fmt(bound)}",
+                                         replayed=True)
+                    break
+    return Result("thm3.bold-rc", "Thm. 3 (eq. def_bf_RC(epsilon))", "", VIOLATED if cex else HOLDS, tm.seconds, 0,
+                  "exact", "finite, over the reachable controller", cex)
+
+
+# ===================================================================== Sec. 4
+def ctrl_nonblocking(ctx, K) -> Result:
+    """Sec. 4: every reachable controller state has an input enabled for all its
+    candidates (∃û_C ∀x̂_C ∈ bold-x̂_C: r̂_C(x̂_C, û_C) ≠ ∅), and a non-empty candidate set."""
+    with Timer() as tm:
+        bad = [q for q in range(len(K.states)) if K.choice.get(q) is None]
+    cex = None
+    if bad:
+        q = bad[0]
+        cands = K.states[q][0]
+        per = {str(i): [str(v) for v in sorted(map(int, K._enabled[i].nonzero()[0]))] for i in sorted(cands)}
+        cex = Counterexample({"state": q, "candidates": K.candidates_of(q), "enabled_inputs_per_candidate": per,
+                              "trace": K.trace(q), "blocking_states": bad},
+                             f"controller state {q} blocks: " + ("it has no candidate" if not cands else
+                             f"no input is enabled for all its {len(cands)} candidates") +
+                             f" ({len(bad)} blocking state(s))", replayed=True)
+    return Result("ctrl.nonblocking", "Sec. 4 (the key idea)", "", VIOLATED if cex else HOLDS, tm.seconds, 0,
+                  "exact", "finite, over the reachable controller", cex)
+
+
+# ===================================================================== Thm. 4
+def thm4_closed_loop(ctx, K, *, band=True) -> Result:
+    """Thm. 4: bar-R_C(ε) (eq. def_bf_RCbar(epsilon)) is a (κ+κ', max{β,β'}, max{λ,λ'})-acASR
+    from bar-S_C to (S, Y, H), on the reachable controller:
+
+    ∀q ∀ε1 ∈ [κ, ε1*] ∀ε2 ∈ [κ', ε2*] ∀x with (x̂, x) ∈ R_X(ε1), (x, x̌) ∈ Ř_X(ε2) for some
+    x̂ ∈ bold-x̂, x̌ ∈ x̃, for the controller's input and the matched u, ∀x' ∈ r(x, u):
+    the successor q' = δ(q, H(x')) exists and ∃ε1' ∈ [κ, ε1*] ∃ε2' ∈ [κ', ε2*] with
+    ε1' + ε2' ≤ κ+κ' + max β (ε1+ε2) + max λ d̄, x̂' ∈ bold-x̂', x̌' ∈ x̃': (x̂', x') ∈ R_X(ε1'),
+    (x', x̌') ∈ Ř_X(ε2').  (Without ``band``: ε1 ≥ κ, ε2 ≥ κ' unbounded and no upper limits
+    on ε1', ε2'.)  The successors staying in the band makes the certificate inductive."""
+    c, o = K.c, K.o
+    plant = c.plant
+    cr, orl = c.rel, o.rel
+    bmax, lmax = max(cr.beta, orl.beta), max(cr.lam, orl.lam)
+    dbar = ctx.design.controller.dbar
+    queries, unknown, cex = 0, [], None
+    with Timer() as tm:
+        for qid in range(len(K.states)):
+            cands, b = K.states[qid]
+            v = K.choice.get(qid)
+            if v is None or not cands:
+                continue          # reported by ctrl.nonblocking
+            j, u, jo = K.matched_inputs(v, cands)
+            dterm = lmax * dbar(c.grid.inputs[j], o.grid.inputs[jo])
+            obs_c = sorted(K.observer.beliefs[b])
+            for mode in plant.modes:
+                xh = [K.sc.states[i] for i in sorted(cands) if c.grid.state_of(K.sc.states[i])[0] == mode]
+                xc = [s for s in obs_c if o.grid.state_of(s)[0] == mode]
+                if not xh or not xc:
+                    continue
+                for ei, e in enumerate(plant.edges_from(mode)):
+                    queries += 1
+                    q = smt.Query(f"thm4.closed-loop:q{qid}:{mode}:e{ei}", timeout_ms=ctx.options.timeout_ms)
+                    xi = [q.real(f"xi{i}") for i in range(plant.n)]
+                    e1, e2 = q.real("eps1"), q.real("eps2")
+                    q.add(e1 >= q.const(cr.kappa), e2 >= q.const(orl.kappa))
+                    if band:
+                        q.add(e1 <= q.const(K.eps1), e2 <= q.const(K.eps2))
+                    pt = lambda g, s: [q.const(x) for x in g.lattice.point(g.state_of(s)[1])]
+                    q.add(q.Or(*[c.smt_within(q, pt(c.grid, s), xi, q.const(cr.scale) * e1 + q.const(cr.offset)) for s in xh]))
+                    q.add(q.Or(*[o.smt_within(q, xi, pt(o.grid, s), q.const(orl.scale) * e2 + q.const(orl.offset)) for s in xc]))
+                    xp, ws = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), "p")
+                    B = q.const(cr.kappa + orl.kappa + dterm) + q.const(bmax) * (e1 + e2)
+                    ks, const = sym_output(q, plant, e.target, xp, "y")
+                    cases, known = [], []
+                    for y, q2 in K.trans[qid].items():
+                        eq = output_equals(q, plant, e.target, ks, const, y)
+                        known.append(eq)
+                        c2, b2 = K.states[q2]
+                        h2 = [K.sc.states[i] for i in sorted(c2) if c.grid.state_of(K.sc.states[i])[0] == e.target]
+                        o2 = [s for s in sorted(K.observer.beliefs[b2]) if o.grid.state_of(s)[0] == e.target]
+                        bad = []
+                        for sh in h2:
+                            d1 = _dist_term(q, c, pt(c.grid, sh), xp, cr)
+                            for so in o2:
+                                d2 = _dist_term(q, o, xp, pt(o.grid, so), orl)
+                                m1 = q.If(d1 > q.const(cr.kappa), d1, q.const(cr.kappa))
+                                m2 = q.If(d2 > q.const(orl.kappa), d2, q.const(orl.kappa))
+                                conds = [m1 + m2 > B]
+                                if band:
+                                    conds += [d1 > q.const(K.eps1), d2 > q.const(K.eps2)]
+                                bad.append(q.Or(*conds))
+                        cases.append(q.And(eq, *bad))
+                    cases.append(q.And(*[q.Not(k) for k in known]))
+                    q.add(q.Or(*cases))
+                    r = q.check()
+                    if r == smt.UNKNOWN:
+                        unknown.append(f"{q.name}: {q.reason}")
+                    elif r == smt.SAT:
+                        vals = dict(xi=q.values(xi), e1=q.value(e1), e2=q.value(e2), w=q.values(ws) if ws else None)
+                        cex = _replay_thm4(K, qid, mode, e, xh, xc, u, dterm, band, **vals)
+                        if cex is None:
+                            raise InternalError(f"thm4.closed-loop: model of {q.name} does not replay")
+                        break
+                if cex:
+                    break
+            if cex:
+                break
+    verdict = VIOLATED if cex else (UNKNOWN if unknown else HOLDS)
+    return Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", verdict, tm.seconds, queries, "symbolic",
+                  "SMT per (controller state, mode, edge)" + (", ε1, ε2 in the band" if band else ", every ε ≥ κ+κ'"),
+                  cex, "; ".join(unknown[:3]))
+
+
+def _dist_term(q, rm, a, b, rel):
+    """‖W(a − b)‖ as a term (∞ or 1 norm), divided by the radius scale and offset removed
+    so that it compares with ε directly."""
+    w = rm.weights
+    diffs = [q.const(wi) * (q.to_real(x) - q.to_real(y)) for wi, x, y in zip(w, a, b)]
+    absd = [q.abs(t) for t in diffs]
+    tot = absd[0]
+    for t in absd[1:]:
+        tot = tot + t if rel.norm == "1" else q.If(t > tot, t, tot)
+    return (tot - q.const(rel.offset)) * q.const(1 / rel.scale)
+
+
+def _replay_thm4(K, qid, mode, e, xh, xc, u, dterm, band, xi, e1, e2, w):
+    c, o, plant = K.c, K.o, K.c.plant
+    cr, orl = c.rel, o.rel
+    if e1 < cr.kappa or e2 < orl.kappa or (band and (e1 > K.eps1 or e2 > K.eps2)):
+        return None
+    if not any(c.within(c.grid.lattice.point(c.grid.state_of(s)[1]), xi, c.radius(e1)) for s in xh):
+        return None
+    if not any(o.within(xi, o.grid.lattice.point(o.grid.state_of(s)[1]), o.radius(e2)) for s in xc):
+        return None
+    xp = plant.maps[e.map].apply(xi, u, w)
+    y = plant_output(plant, e.target, xp)
+    B = cr.kappa + orl.kappa + dterm + max(cr.beta, orl.beta) * (e1 + e2)
+    trans = K.trans[qid]
+    if y in trans:
+        c2, b2 = K.states[trans[y]]
+        for i in c2:
+            sh = K.sc.states[i]
+            if c.grid.state_of(sh)[0] != e.target:
+                continue
+            d1 = (c.norm_value([a - bb for a, bb in zip(c.grid.lattice.point(c.grid.state_of(sh)[1]), xp)]) - cr.offset) / cr.scale
+            for so in K.observer.beliefs[b2]:
+                if o.grid.state_of(so)[0] != e.target:
+                    continue
+                d2 = (o.norm_value([a - bb for a, bb in zip(xp, o.grid.lattice.point(o.grid.state_of(so)[1]))]) - orl.offset) / orl.scale
+                if max(cr.kappa, d1) + max(orl.kappa, d2) <= B and (not band or (d1 <= K.eps1 and d2 <= K.eps2)):
+                    return None
+        what = f"no pair of successor candidates relates x' within κ+κ'+max β·ε = {fmt(B)}"
+    else:
+        what = f"the controller has no successor for the measurement y' = {_pt(y)}"
+    return Counterexample({"state": qid, "trace": K.trace(qid), "candidates": K.candidates_of(qid),
+                           "observer_candidates": K.observer.describe(K.states[qid][1]),
+                           "plant_state": [str(x) for x in xi], "mode": mode, "epsilon1": str(e1), "epsilon2": str(e2),
+                           "plant_input": [str(x) for x in u], "edge": f"{e.source}→{e.target} ({e.map})",
+                           "plant_successor": [str(x) for x in xp], "measurement": [str(x) for x in y], "bound": str(B)},
+                          f"controller state {qid} (reached by {len(K.trace(qid))} steps): plant state {_pt(xi)} "
+                          f"(ε1 = {fmt(e1)}, ε2 = {fmt(e2)}) moves along {e.source}→{e.target} to {_pt(xp)} and {what}",
+                          replayed=True)
