@@ -74,7 +74,7 @@ def successor_indices(Amap: AffineMap, u, lat: Lattice, kgrid, ties: str) -> lis
     for i in range(lat.n):
         a, b, D = _row_integer_form(Amap, u, lat, i)
         bound = sum(abs(aj) * max(abs(lo), abs(hi)) for aj, lo, hi in zip(a, lat.k_lo, lat.k_hi)) + abs(b)
-        if 2 * bound + D < _INT64_SAFE and 2 * D < _INT64_SAFE:
+        if 2 * bound + D < _INT64_SAFE and 2 * D < _INT64_SAFE and all(abs(aj) < _INT64_SAFE for aj in a) and abs(b) < _INT64_SAFE:
             T = np.full(kgrid[0].shape, b, dtype=np.int64)
             for aj, kj in zip(a, kgrid):
                 if aj:

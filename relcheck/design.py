@@ -21,6 +21,8 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Mapping
 
+from .numbers import parse_number
+
 Vec = tuple[Fraction, ...]
 Mat = tuple[Vec, ...]
 
@@ -88,7 +90,7 @@ class InputSet:
 
     @staticmethod
     def finite(values) -> "InputSet":
-        return InputSet("finite", tuple(tuple(Fraction(x) for x in v) for v in values))
+        return InputSet("finite", tuple(tuple(parse_number(x) for x in v) for v in values))
 
     @property
     def dim(self) -> int:
@@ -108,11 +110,11 @@ class Output:
 
     @staticmethod
     def quantized(C, step=Fraction(1), ties="half-up") -> "Output":
-        return Output("quantized", C=C, step=Fraction(step), ties=ties)
+        return Output("quantized", C=tuple(tuple(parse_number(x) for x in r) for r in C), step=parse_number(step), ties=ties)
 
     @staticmethod
     def constant(value) -> "Output":
-        return Output("constant", value=tuple(Fraction(v) for v in value))
+        return Output("constant", value=tuple(parse_number(v) for v in value))
 
 
 @dataclass(frozen=True)

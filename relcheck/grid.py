@@ -18,6 +18,8 @@ from .design import GridAbstraction
 
 def round_ratio(t: Fraction, ties: str) -> int:
     """Nearest integer to the exact rational ``t`` with the tie rule ``ties``."""
+    if ties not in ("half-up", "half-down", "half-even", "half-away", "half-toward-zero"):
+        raise ValueError(f"unknown tie rule {ties!r}")
     t = Fraction(t)
     fl = math.floor(t)
     frac = t - fl
@@ -41,7 +43,7 @@ def round_int_array(T: np.ndarray, D: int, ties: str) -> np.ndarray:
     integer ``D > 0`` (exact: integer arithmetic only)."""
     T = np.asarray(T)
     two_t = 2 * T
-    q, r = np.divmod(two_t + D, 2 * D)        # q = floor(T/D + 1/2): half-up
+    q, r = (two_t + D) // (2 * D), (two_t + D) % (2 * D)   # q = floor(T/D + 1/2): half-up (object arrays too)
     tie = r == 0
     if ties == "half-up":
         return q

@@ -9,15 +9,15 @@ from __future__ import annotations
 import re
 from fractions import Fraction
 
-_DECIMAL = re.compile(r"[+-]?(?:\d+(?:_\d+)*)?(?:\.\d+(?:_\d+)*)?(?:[eE][+-]?\d+)?")
-_INT = re.compile(r"[+-]?\d+")
+_DECIMAL = re.compile(r"[+-]?(?:[0-9]+(?:_[0-9]+)*)?(?:\.[0-9]+(?:_[0-9]+)*)?(?:[eE][+-]?[0-9]+)?")
+_INT = re.compile(r"[+-]?[0-9]+")
 _MAX_LEN = 200
 _MAX_EXP = 400
 
 
 def _parse_decimal(text: str) -> Fraction | None:
     t = text.replace("_", "")
-    if not t or not _DECIMAL.fullmatch(text) or not re.search(r"\d", t.split("e")[0].split("E")[0]):
+    if not t or not _DECIMAL.fullmatch(text) or not re.search(r"[0-9]", t.split("e")[0].split("E")[0]):
         return None
     mant, _, exp = t.lower().partition("e")
     if exp and abs(int(exp)) > _MAX_EXP:

@@ -404,9 +404,6 @@ def _minimal(dim, A, B, C, hi):
             .replace("CMAT", C).replace("ZERO", "[" + ", ".join(["0"] * dim) + "]").replace("HI", hi))
 
 
-@pytest.mark.xfail(strict=True, raises=TypeError,
-                   reason="grid.round_int_array uses np.divmod, which object (big-integer) arrays do not "
-                          "support, so the exact big-integer path of abstraction.successor_indices fails")
 def test_big_denominators_take_the_exact_object_path():
     design = parse_design(_minimal(1, '[["1/12157665459056928801"]]', "[[1]]", "[[1]]", "[1]"))  # 3⁴⁰
     gs = build_abstraction(design, "c")
@@ -414,9 +411,6 @@ def test_big_denominators_take_the_exact_object_path():
     assert builder_successors(gs) == ref
 
 
-@pytest.mark.xfail(strict=True, raises=OverflowError,
-                   reason="abstraction.successor_indices bounds |a_j|·max|k_j| but multiplies a_j (beyond int64) "
-                          "with an int64 array when the axis holds only k = 0")
 def test_huge_coefficient_on_a_one_point_axis():
     design = parse_design(_minimal(2, "[[0.5, 100000000000000000000], [0, 0.5]]", "[[1], [0]]", "[[1, 0]]",
                                    "[1, 0]"))
