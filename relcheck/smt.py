@@ -124,6 +124,12 @@ class Query:
                 f = self.false()
             self.solver.add(f)
 
+    def push(self):
+        self.solver.push()
+
+    def pop(self):
+        self.solver.pop()
+
     def maximize(self, term):
         if not self.optimize:
             raise TypeError("maximize needs Query(optimize=True)")
@@ -222,12 +228,6 @@ def check_smt2(text: str, timeout_ms: int = DEFAULT_TIMEOUT_MS) -> str:
 class Scratch(Query):
     """A reusable query for many small feasibility checks (push/pop), e.g. the observer's
     candidate filter: one context, one solver."""
-
-    def push(self):
-        self.solver.push()
-
-    def pop(self):
-        self.solver.pop()
 
     def feasible(self, *fs) -> str:
         """``sat``/``unsat``/``unknown`` of the conjunction ``fs`` (on top of what is added)."""

@@ -79,19 +79,29 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                         rm.candidates(mode, uhat, None)
                 else:
                     cands = rm.candidates(mode, uhat, plant_inputs)
+                # the common part of every piece of (mode, û): built once, pieces pushed on top
+                q = run.query(f"{mode}:u{j}", optimize=sup_kappa is not None)
+                run.queries -= 1
+                cell = sym_cell(q, grid, "c")
+                xi = [q.real(f"xi{i}") for i in range(plant.n)]
+                eps = q.real("eps")
+                kap = _kappa_term(q, kappa, sup_kappa)
+                q.add(eps >= kap)
+                if eps_max is not None:
+                    q.add(eps <= q.const(eps_max))
+                q.add(rm.smt_within(q, cell.point, xi, q.const(rel.scale) * eps + q.const(rel.offset)))
+                succs = sym_successors(q, grid, cell, mode, uhat, "s")
+                q.add(sym_enabled(q, grid, succs))
+                edges = plant.edges_from(mode)
+                plant_succ = {}
+                for ui, u in enumerate(cands):
+                    for ei, e in enumerate(edges):
+                        plant_succ[(ui, ei)] = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), f"u{ui}e{ei}")
                 for piece in _acasr_pieces(rm, mode, cands, ctx.options.decompose):
-                    q = run.query(f"{mode}:u{j}:{piece['label']}", optimize=sup_kappa is not None)
-                    q.comments.append(f"mode {mode}, abstract input {_ex(uhat)}, piece {piece['label']}")
-                    cell = sym_cell(q, grid, "c")
-                    xi = [q.real(f"xi{i}") for i in range(plant.n)]
-                    eps = q.real("eps")
-                    kap = _kappa_term(q, kappa, sup_kappa)
-                    q.add(eps >= kap)
-                    if eps_max is not None:
-                        q.add(eps <= q.const(eps_max))
-                    q.add(rm.smt_within(q, cell.point, xi, q.const(rel.scale) * eps + q.const(rel.offset)))
-                    succs = sym_successors(q, grid, cell, mode, uhat, "s")
-                    q.add(sym_enabled(q, grid, succs))
+                    run.queries += 1
+                    q.name = f"{oid}:{mode}:u{j}:{piece['label']}"
+                    q.comments = [f"mode {mode}, abstract input {_ex(uhat)}, piece {piece['label']}"]
+                    q.push()
                     wvars = {}
                     fails = []
                     for ui, u in enumerate(cands):
@@ -99,10 +109,10 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                             continue
                         bound = kap + q.const(rel.lam * rm.d(uhat, u)) + q.const(rel.beta) * eps
                         per_e = []
-                        for ei, e in enumerate(plant.edges_from(mode)):
+                        for ei, e in enumerate(edges):
                             if piece["e"] is not None and ei != piece["e"]:
                                 continue
-                            xp, ws = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), f"u{ui}e{ei}")
+                            xp, ws = plant_succ[(ui, ei)]
                             wvars[(ui, ei)] = ws
                             same = [s for s in succs if s.edge.target == e.target]
                             if piece["atom"] is not None:
@@ -117,6 +127,7 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                     r = run.solve(q)
                     if sup_kappa is not None:
                         _collect_sup(q, r, kap, sup_kappa, run)
+                        q.pop()
                         continue
                     if r == smt.SAT:
                         k = [int(v) for v in q.values(cell.k)]
@@ -127,6 +138,8 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                         if cex is None:
                             raise InternalError(f"{oid}: solver model for {q.name} does not replay exactly: "
                                                 f"k={k} xi={_ex(xiv)} eps={epsv}")
+                    q.pop()
+                    if cex:
                         break
                 if cex:
                     break
