@@ -193,32 +193,39 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                     cands = [(c, None) for c in rm.candidates(mode, u, grid.inputs)]
                 else:
                     cands = [(c, "sel") for c in grid.inputs]
+                q = run.query(f"{mode}:u{ui if ui is not None else 'box'}", optimize=sup_kappa is not None)
+                run.queries -= 1
+                cell = sym_cell(q, grid, "c")
+                xi = [q.real(f"xi{i}") for i in range(plant.n)]
+                eps = q.real("eps")
+                kap = _kappa_term(q, kappa, sup_kappa)
+                q.add(eps >= kap)
+                if eps_max is not None:
+                    q.add(eps <= q.const(eps_max))
+                q.add(rm.smt_within(q, xi, cell.point, q.const(rel.scale) * eps + q.const(rel.offset)))
+                if u is None:
+                    uvars = [q.real(f"u{p}") for p in range(plant.m)]
+                    box = plant.inputs.box
+                    for p, uv in enumerate(uvars):
+                        q.add(uv >= q.const(box.lo[p]), uv <= q.const(box.hi[p]))
+                    u_terms = uvars
+                else:
+                    uvars = None
+                    u_terms = list(u)
+                edges = plant.edges_from(mode)
+                cand_succ = [sym_successors(q, grid, cell, mode, uc, f"s{ci}") for ci, (uc, sel) in enumerate(cands)]
+                plant_succ = {(ci, ei): sym_plant_succ(q, plant, plant.maps[e.map], xi, u_terms, f"c{ci}e{ei}")
+                              for ci in range(len(cands)) for ei, e in enumerate(edges)}
                 for piece in _acsr_pieces(rm, mode, cands, ctx.options.decompose):
-                    q = run.query(f"{mode}:u{ui if ui is not None else 'box'}:{piece['label']}",
-                                  optimize=sup_kappa is not None)
-                    cell = sym_cell(q, grid, "c")
-                    xi = [q.real(f"xi{i}") for i in range(plant.n)]
-                    eps = q.real("eps")
-                    kap = _kappa_term(q, kappa, sup_kappa)
-                    q.add(eps >= kap)
-                    if eps_max is not None:
-                        q.add(eps <= q.const(eps_max))
-                    q.add(rm.smt_within(q, xi, cell.point, q.const(rel.scale) * eps + q.const(rel.offset)))
-                    if u is None:
-                        uvars = [q.real(f"u{p}") for p in range(plant.m)]
-                        box = plant.inputs.box
-                        for p, uv in enumerate(uvars):
-                            q.add(uv >= q.const(box.lo[p]), uv <= q.const(box.hi[p]))
-                        u_terms = uvars
-                    else:
-                        uvars = None
-                        u_terms = list(u)
+                    run.queries += 1
+                    q.name = f"{oid}:{mode}:u{ui if ui is not None else 'box'}:{piece['label']}"
+                    q.push()
                     wvars = {}
                     clauses = []
                     for ci, (uc, sel) in enumerate(cands):
                         if piece["c"] is not None and ci != piece["c"]:
                             continue
-                        succs = sym_successors(q, grid, cell, mode, uc, f"s{ci}")
+                        succs = cand_succ[ci]
                         en = sym_enabled(q, grid, succs)
                         bound = kap + q.const(rel.beta) * eps + q.const(rel.lam) * rm.smt_d(q, u_terms, uc)
                         if piece["kind"] == "blocked":
@@ -227,10 +234,10 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                         per_e = [] if piece["kind"] == "edge" else [q.Not(en)]
                         if piece["kind"] == "edge":
                             q.add(en)
-                        for ei, e in enumerate(plant.edges_from(mode)):
+                        for ei, e in enumerate(edges):
                             if piece["e"] is not None and ei != piece["e"]:
                                 continue
-                            xp, ws = sym_plant_succ(q, plant, plant.maps[e.map], xi, u_terms, f"c{ci}e{ei}")
+                            xp, ws = plant_succ[(ci, ei)]
                             wvars[(ci, ei)] = ws
                             same = [s for s in succs if s.edge.target == e.target]
                             if piece["atom"] is not None:
@@ -246,6 +253,7 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                     r = run.solve(q)
                     if sup_kappa is not None:
                         _collect_sup(q, r, kap, sup_kappa, run)
+                        q.pop()
                         continue
                     if r == smt.SAT:
                         k = [int(v) for v in q.values(cell.k)]
@@ -257,6 +265,8 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                         if cex is None:
                             raise InternalError(f"{oid}: solver model for {q.name} does not replay exactly: "
                                                 f"k={k} xi={_ex(xiv)} eps={epsv} u={_ex(uv)}")
+                    q.pop()
+                    if cex:
                         break
                 if cex:
                     break
