@@ -125,6 +125,13 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("relcheck: interrupted", file=sys.stderr)
         return 130
+    except Exception as e:  # a bug: loud, one line, traceback on request
+        import os
+        if os.environ.get("RELCHECK_DEBUG"):
+            raise
+        print(f"relcheck: INTERNAL ERROR (please report; RELCHECK_DEBUG=1 shows the traceback): "
+              f"{type(e).__name__}: {e}", file=sys.stderr)
+        return 4
 
 
 def _extra_commands():

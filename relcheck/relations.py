@@ -68,6 +68,13 @@ class RelationModel:
         """Inputs of the second system related to ``u_first`` in ``mode`` (finite)."""
         mt = self.rel.matching
         u_first = tuple(Fraction(x) for x in u_first)
+        if second_inputs is None:   # the plant's input set is a box
+            box = self.plant.inputs.box
+            if mt.kind == "identity":
+                return [u_first] if box.contains(u_first) else []
+            if mt.kind == "pairs":
+                return [b for a, b in mt.by_mode.get(mode, mt.pairs) if tuple(a) == u_first and box.contains(b)]
+            raise ValueError("the nearest matching maps plant inputs to abstract inputs (use it on the o-relation)")
         if mt.kind == "identity":
             return [u for u in second_inputs if tuple(u) == u_first]
         if mt.kind == "nearest":
