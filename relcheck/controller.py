@@ -124,6 +124,7 @@ class OFController:
             succ = {}
             for y, b2 in self.observer.successors(b, jo).items():
                 c2 = self._update(cands, b, v, j, u, y, b2)
+                b2 = self._refine(cands, b, u, y, b2, c2)
                 q2 = self.intern((frozenset(c2), b2))
                 succ[y] = q2
                 if q2 not in seen:
@@ -152,11 +153,103 @@ class OFController:
                     out.add(nexts[dst])
         return out
 
+    def _refine(self, cands, b, u, y, b2, c2) -> int:
+        """The observer component of the composed state: the candidates of x̃' = r̃(x̃, ǔ, y')
+        that some plant state consistent with *both* current components reaches within the
+        bands of a successor candidate (Def. 4: the composition keeps only related pairs).
+        Sound: the o-state the plant is related to always survives.  Def. 5 admits every
+        such non-empty subset as a successor of S̃."""
+        c, o, plant, q = self.c, self.o, self.c.plant, self.q
+        grid, ogrid = self.cgrid, self.o.grid
+        keep = set()
+        for s2 in sorted(self.observer.beliefs[b2]):
+            m2, k2 = ogrid.state_of(s2)
+            tgt = [self.sc.states[i] for i in c2 if grid.state_of(self.sc.states[i])[0] == m2]
+            if not tgt:
+                continue
+            ok = False
+            for i in sorted(cands):
+                sid = self.sc.states[i]
+                mode, k = grid.state_of(sid)
+                for e in plant.edges_from(mode):
+                    if e.target != m2:
+                        continue
+                    now = [s for s in sorted(self.observer.beliefs[b]) if ogrid.state_of(s)[0] == mode]
+                    if not now:
+                        continue
+                    if self._lp_ok():
+                        cw, ow = c.weights, o.weights
+                        res = self._consistent_lp(
+                            e, u, y,
+                            [[(cw, grid.lattice.point(k), c.radius(self.eps1))],
+                             [(ow, ogrid.lattice.point(ogrid.state_of(s)[1]), o.radius(self.eps2)) for s in now]],
+                            [[(ow, ogrid.lattice.point(k2), o.radius(self.eps2))],
+                             [(cw, grid.lattice.point(grid.state_of(t)[1]), c.radius(self.eps1)) for t in tgt]], m2)
+                        if res is not None:
+                            if res:
+                                ok = True
+                                break
+                            continue
+                    tag = f"r{self.queries}"
+                    self.queries += 1
+                    xi = [q.real(f"{tag}_xi{t}") for t in range(plant.n)]
+                    xp, _ = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), tag)
+                    cpt = lambda pt: [q.const(x) for x in pt]
+                    r = q.feasible(
+                        c.smt_within(q, cpt(grid.lattice.point(k)), xi, q.const(c.radius(self.eps1))),
+                        q.Or(*[o.smt_within(q, xi, cpt(ogrid.lattice.point(ogrid.state_of(s)[1])), q.const(o.radius(self.eps2)))
+                               for s in now]),
+                        o.smt_within(q, xp, cpt(ogrid.lattice.point(k2)), q.const(o.radius(self.eps2))),
+                        q.Or(*[c.smt_within(q, cpt(grid.lattice.point(grid.state_of(t)[1])), xp, q.const(c.radius(self.eps1)))
+                               for t in tgt]),
+                        smt_output_is(q, plant, m2, xp, y, tag))
+                    if r == smt.UNKNOWN:
+                        raise LimitExceeded(f"controller refinement query undecided: {q.reason}")
+                    if r == smt.SAT:
+                        ok = True
+                        break
+                if ok:
+                    break
+            if ok:
+                keep.add(s2)
+        if not keep:
+            return b2      # nothing consistent: keep the observer's own successor (thm4 will tell)
+        return self.observer.intern(frozenset(keep))
+
+    def _lp_ok(self) -> bool:
+        c, o = self.c.rel, self.o.rel
+        return c.norm == "inf" and o.norm == "inf"
+
+    def _consistent_lp(self, e, u, y, xi_ball_sets, xp_ball_sets, m2):
+        """∃ choice of one ball per set: the LP route (None: fall back to SMT)."""
+        import itertools
+        from .consistency import consistent_inf
+        plant = self.c.plant
+        for xb in itertools.product(*xi_ball_sets):
+            for pb in itertools.product(*xp_ball_sets):
+                self.queries += 1
+                r = consistent_inf(plant, plant.maps[e.map], u, list(xb), list(pb), m2, y)
+                if r is None:
+                    return None
+                if r:
+                    return True
+        return False
+
     def _consistent(self, sid, e, dst, u, y, b, b2) -> bool:
         c, o, plant, q = self.c, self.o, self.c.plant, self.q
         grid, ogrid = self.cgrid, self.o.grid
         mode, k = grid.state_of(sid)
         m2, k2 = grid.state_of(dst)
+        if self._lp_ok():
+            cw, ow = c.weights, o.weights
+            now = [(ow, ogrid.lattice.point(ogrid.state_of(s)[1]), o.radius(self.eps2))
+                   for s in sorted(self.observer.beliefs[b]) if ogrid.state_of(s)[0] == mode]
+            nxt = [(ow, ogrid.lattice.point(ogrid.state_of(s)[1]), o.radius(self.eps2))
+                   for s in sorted(self.observer.beliefs[b2]) if ogrid.state_of(s)[0] == m2]
+            res = self._consistent_lp(e, u, y, [[(cw, grid.lattice.point(k), c.radius(self.eps1))], now],
+                                      [[(cw, grid.lattice.point(k2), c.radius(self.eps1))], nxt], m2)
+            if res is not None:
+                return res
         tag = f"c{self.queries}"
         self.queries += 1
         xi = [q.real(f"{tag}_xi{i}") for i in range(plant.n)]

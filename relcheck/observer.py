@@ -150,6 +150,28 @@ class Observer:
         uc = grid.inputs[j]
         ok = False
         us = self.plant_inputs_for(j)
+        if rm.rel.norm == "inf" and (us is not None or len(uc) == 1):
+            # exact LP route (relcheck.lp); the successor radius uses the largest ď of the
+            # matched inputs (a superset filter, sound for Thm. 2, which is checked)
+            from .consistency import consistent_inf, nearest_cell
+            w = rm.weights
+            r_now = rm.radius(self.eps_star)
+            cells = [(tuple(u), None) for u in us] if us is not None else \
+                [(None, nearest_cell(rm, uc, grid.inputs, plant.inputs.box) if rm.rel.matching.kind == "nearest"
+                  else [(uc[0], uc[0], False)])]
+            for u, cell in cells:
+                dmax = rm.d(u, uc) if u is not None else max_d(rm, None, grid.inputs)
+                r_next = rm.radius(rm.rel.kappa + rm.rel.beta * self.eps_star + rm.rel.lam * dmax)
+                self.queries += 1
+                res = consistent_inf(plant, plant.maps[edge.map], u, [(w, xc, r_now)], [(w, xc2, r_next)], m2, y, cell)
+                if res is None:
+                    break
+                if res:
+                    ok = True
+                    break
+            else:
+                self._cache[key] = ok
+                return ok
         options = [(list(u), None) for u in us] if us is not None else [None]
         for opt in options:
             tag = f"f{self.queries}"
