@@ -112,8 +112,45 @@ def _pairs_leaving(g: Game, Z: np.ndarray) -> np.ndarray:
     """Bool per pair: ∃x' ∈ r(x, u): x' ∉ Z (one sweep over the transitions)."""
     out = np.zeros(g.npairs, dtype=bool)
     if len(g.dst):
-        out[g.enabled] = np.logical_or.reduceat(~Z[g.dst], g.starts)
+        leave = ~Z[g.dst]
+        t = np.flatnonzero(leave)
+        if t.size * 8 < leave.size:    # few: locate their pairs by binary search
+            out[np.searchsorted(g.offsets, t, side="right") - 1] = True
+        else:
+            out[g.enabled] = np.logical_or.reduceat(leave, g.starts)
     return out
+
+
+# Row reductions of (n × |U|) matrices: column loops are much faster than axis=1
+# reductions when |U| is small (the inner dimension defeats numpy's vectorisation).
+def _row_any(M: np.ndarray) -> np.ndarray:
+    if M.shape[1] > 16 or M.shape[1] == 0:
+        return M.any(axis=1)
+    acc = M[:, 0].copy()
+    for j in range(1, M.shape[1]):
+        acc |= M[:, j]
+    return acc
+
+
+def _row_count(M: np.ndarray) -> np.ndarray:
+    if M.shape[1] > 16:
+        return M.sum(axis=1)
+    acc = np.zeros(M.shape[0], dtype=np.int64)
+    for j in range(M.shape[1]):
+        acc += M[:, j]
+    return acc
+
+
+def _row_argmin(V: np.ndarray) -> np.ndarray:
+    """First index of the row minimum (ties: lowest index)."""
+    if V.shape[1] > 16 or V.shape[1] == 0:
+        return np.argmin(V, axis=1)
+    best, idx = V[:, 0].copy(), np.zeros(V.shape[0], dtype=np.int64)
+    for j in range(1, V.shape[1]):
+        better = V[:, j] < best
+        best[better] = V[better, j]
+        idx[better] = j
+    return idx
 
 
 def _gather(ptr: np.ndarray, data: np.ndarray, rows: np.ndarray) -> np.ndarray:
@@ -138,7 +175,7 @@ def cpre_inputs(system: "FiniteSystem | Game", Z: np.ndarray) -> np.ndarray:
 
 def cpre(system: "FiniteSystem | Game", Z: np.ndarray) -> np.ndarray:
     """cpre(Z) = {x : ∃u ∈ U(x) ∀x' ∈ r(x, u): x' ∈ Z}."""
-    return cpre_inputs(system, Z).any(axis=1)
+    return _row_any(cpre_inputs(system, Z))
 
 
 # A layer with at most this many predecessor entries is processed with scalar Python on
@@ -229,7 +266,7 @@ def _nu_core(g: Game, cand: np.ndarray, anchor: np.ndarray) -> tuple[np.ndarray,
     inZ = np.ascontiguousarray(cand | anchor)
     anchor = np.ascontiguousarray(anchor, dtype=bool)
     bad = _pairs_leaving(g, inZ)                   # ∃x' ∈ r(x,u): x' ∉ Z
-    good = (g.enabled & ~bad).reshape(g.n, g.U).sum(axis=1)
+    good = _row_count((g.enabled & ~bad).reshape(g.n, g.U))
     ptr = g.pred_ptr
     layer = np.flatnonzero(inZ & ~anchor & (good == 0))
     inZ[layer] = False
@@ -323,8 +360,7 @@ def _finish(g: Game, kind: str, W: np.ndarray, rank: np.ndarray, role: np.ndarra
     thresh = np.where(W, thresh, -1)
     rho = rho.reshape(g.n, g.U)
     permissive = rho <= thresh[:, None]
-    strategy = np.where(permissive.any(axis=1),
-                        np.argmin(np.where(permissive, rho, big + 1), axis=1), -1)
+    strategy = np.where(_row_any(permissive), _row_argmin(np.where(permissive, rho, big + 1)), -1)
     initial = np.asarray(g.system.initial, dtype=np.int64)
     losing = initial[~W[initial]]
     return SynthesisResult(kind, W, permissive, strategy.astype(np.int64), losing,
