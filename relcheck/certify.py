@@ -47,26 +47,31 @@ def _thm1(ctx, cert) -> Result:
     """Thm. 1: R_C(ε) (eq. R_C(epsilon)) is a (κ,β,λ)-acASR from S_C = Ŝ_C ×_{R̂_C} Ŝ to S.
     By Thm. 1 when spec.asr and c.acasr.* hold; otherwise the c-relation step is
     re-checked on S_C's reachable (state, input) pairs only."""
-    from .obligations.result import Timer
+    t0 = time.perf_counter()
+    res = _thm1_verdict(cert)
+    res.seconds = time.perf_counter() - t0
+    return res
+
+
+def _thm1_verdict(cert) -> Result:
+    from fractions import Fraction
+    ref = "Thm. 1 (eq. R_C(epsilon))"
     hyp = [cert.result(i) for i in ("spec.asr", "c.acasr.init", "c.acasr.step", "c.acasr.monotone")]
-    with Timer() as tm:
-        if all(h is not None and h.verdict == HOLDS for h in hyp):
-            return Result("thm1.state-feedback", "Thm. 1 (eq. R_C(epsilon))", "", HOLDS, tm.seconds, 0, "theorem",
-                          "by Thm. 1: spec.asr and c.acasr.{monotone,init,step} hold")
-        step = cert.result("c.acasr.step")
-        if step is not None and step.verdict == VIOLATED and cert.sc is not None:
-            ce = step.counterexample
-            sid = cert.ctx.grids["c"].state_id(ce.data["mode"], tuple(ce.data["cell"]["index"]))
-            uh = tuple(__import__("fractions").Fraction(x) for x in ce.data["abstract_input"])
-            j = list(map(tuple, cert.ctx.grids["c"].inputs)).index(uh)
-            in_sc = any(s == sid for s in cert.sc.states) and \
-                j in cert.sc.system().enabled(cert.sc.states.index(sid))
-            if in_sc:
-                return Result("thm1.state-feedback", "Thm. 1 (eq. R_C(epsilon))", "", VIOLATED, tm.seconds, 0,
-                              "symbolic", "the c-relation counterexample lies on a reachable (state, input) pair of S_C",
-                              Counterexample({**ce.data, "in_S_C": True}, "on S_C: " + ce.summary, replayed=ce.replayed))
-        return Result("thm1.state-feedback", "Thm. 1 (eq. R_C(epsilon))", "", UNKNOWN, tm.seconds, 0, "theorem",
-                      reason="a hypothesis of Thm. 1 fails or is unknown and no counterexample on S_C was found")
+    if all(h is not None and h.verdict == HOLDS for h in hyp):
+        return Result("thm1.state-feedback", ref, "", HOLDS, 0, 0, "theorem",
+                      "by Thm. 1: spec.asr and c.acasr.{monotone,init,step} hold")
+    step = cert.result("c.acasr.step")
+    if step is not None and step.verdict == VIOLATED and cert.sc is not None:
+        ce = step.counterexample
+        g = cert.ctx.relation("c").grid
+        sid = g.state_id(ce.data["mode"], tuple(ce.data["cell"]["index"]))
+        j = list(map(tuple, g.inputs)).index(tuple(Fraction(x) for x in ce.data["abstract_input"]))
+        if sid in cert.sc.states and j in cert.sc.system().enabled(cert.sc.states.index(sid)):
+            return Result("thm1.state-feedback", ref, "", VIOLATED, 0, 0, "symbolic",
+                          "the c-relation counterexample lies on a reachable (state, input) pair of S_C",
+                          Counterexample({**ce.data, "in_S_C": True}, "on S_C: " + ce.summary, replayed=ce.replayed))
+    return Result("thm1.state-feedback", ref, "", UNKNOWN, 0, 0, "theorem",
+                  reason="a hypothesis of Thm. 1 fails or is unknown and no counterexample on S_C was found")
 
 
 def certify(design, options: Options | None = None, progress=None, tightest: bool = True) -> Certification:

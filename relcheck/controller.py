@@ -82,24 +82,25 @@ class OFController:
             return None
         return j, u, self.o.grid.inputs.index(tuple(os_[0]))
 
-    def choose(self, cands) -> int | None:
-        """û_C ∈ ∩_{x̂_C ∈ bold-x̂_C} Û_C(x̂_C) (first by index), or None when blocking."""
+    def enabled_common(self, cands) -> list[int]:
+        """∩_{x̂_C ∈ bold-x̂_C} Û_C(x̂_C), keeping the inputs with a matched plant and o-input."""
         ok = None
         for i in cands:
             en = set(map(int, self._enabled[i].nonzero()[0]))
             ok = en if ok is None else ok & en
-        for v in sorted(ok or ()):
-            if self.matched_inputs(v, cands) is not None:
-                return v
-        return None
+        return [v for v in sorted(ok or ()) if self.matched_inputs(v, cands) is not None]
 
     def build(self):
-        """Explore the reachable controller (BFS)."""
+        """Explore the belief graph under every commonly enabled input, solve the safety
+        game "never reach a blocking belief" on it (νW. {q : ∃û_C ∀y': δ(q, û_C, y') ∈ W}),
+        choose in each winning state the first input that stays in W, and keep the part
+        reachable under these choices."""
         t0 = time.perf_counter()
         plant = self.c.plant
         obs_init = self.observer.initial_beliefs()
+        from .obligations.replay import plant_output
+        init = []
         for s in plant.initial:
-            from .obligations.replay import plant_output
             y0 = plant_output(plant, s.mode, s.point)
             b0 = obs_init[y0]
             cands = set()
@@ -108,30 +109,94 @@ class OFController:
                 if mode == s.mode and self.c.within(self.cgrid.lattice.point(k), s.point, self.c.radius(self.c.rel.kappa)):
                     cands.add(i)
             qid = self.intern((frozenset(cands), b0))
-            if qid not in self.initial:
-                self.initial.append(qid)
-        todo = list(self.initial)
-        seen = set(todo)
-        while todo:
-            qid = todo.pop(0)
+            if qid not in init:
+                init.append(qid)
+        # on-the-fly safety game "never reach a blocking belief": explore only what the
+        # current choices reach; a (state, input) pair is losing when a successor is; a
+        # state when all its inputs are (or it has none); repeat until the choices reach
+        # no losing state (greatest fixed point, νW. {q : ∃û_C ∀y': δ(q, û_C, y') ∈ W}).
+        graph = {}                                    # qid -> {v: {y: qid'}} (expanded pairs)
+        options = {}                                  # qid -> commonly enabled inputs
+        losing_pair, losing = set(), set()
+
+        def expand(qid, v):
             cands, b = self.states[qid]
-            v = self.choose(cands) if cands else None
-            self.choice[qid] = v
-            if v is None:
-                self.trans[qid] = {}
-                continue
             j, u, jo = self.matched_inputs(v, cands)
             succ = {}
             for y, b2 in self.observer.successors(b, jo).items():
                 c2 = self._update(cands, b, v, j, u, y, b2)
+                if not c2:
+                    continue   # no plant state consistent with both components measures y'
                 b2 = self._refine(cands, b, u, y, b2, c2)
-                q2 = self.intern((frozenset(c2), b2))
-                succ[y] = q2
-                if q2 not in seen:
-                    seen.add(q2)
-                    self.parent[q2] = (qid, v, y)
-                    todo.append(q2)
-            self.trans[qid] = succ
+                succ[y] = self.intern((frozenset(c2), b2))
+            graph.setdefault(qid, {})[v] = succ
+            return succ
+
+        def pick(qid):
+            if qid not in options:
+                cands = self.states[qid][0]
+                options[qid] = self.enabled_common(cands) if cands else []
+            return next((v for v in options[qid] if (qid, v) not in losing_pair), None)
+
+        while True:
+            todo, seen, changed = list(init), set(init), False
+            while todo:
+                qid = todo.pop(0)
+                v = pick(qid)
+                if v is None:
+                    if qid not in losing:
+                        losing.add(qid)
+                        changed = True
+                    continue
+                succ = graph.get(qid, {}).get(v)
+                if succ is None:
+                    succ = expand(qid, v)
+                for t in succ.values():
+                    if t not in seen:
+                        seen.add(t)
+                        todo.append(t)
+            grew = True
+            while grew:
+                grew = False
+                for qid, per in graph.items():
+                    for v, succ in per.items():
+                        if (qid, v) not in losing_pair and any(t in losing for t in succ.values()):
+                            losing_pair.add((qid, v))
+                            grew = changed = True
+                    if qid not in losing and pick(qid) is None:
+                        losing.add(qid)
+                        grew = changed = True
+            if not changed or all(q in losing for q in init):
+                break
+        W = set(graph) - losing
+        choice = {q: pick(q) for q in set(graph) | set(options)}
+        self.losing_explored = sorted(losing)
+        # the reachable part under the choices, renumbered in BFS order
+        order, parent = [], {}
+        todo = [q for q in init]
+        mark = set(todo)
+        while todo:
+            qid = todo.pop(0)
+            order.append(qid)
+            v = choice.get(qid)
+            if v is None:
+                continue
+            for y, t in sorted(graph[qid][v].items()):
+                if t not in mark:
+                    mark.add(t)
+                    parent[t] = (qid, v, y)
+                    todo.append(t)
+        new = {q: i for i, q in enumerate(order)}
+        old_states = self.states
+        self.states = [old_states[q] for q in order]
+        self.index = {st: i for i, st in enumerate(self.states)}
+        self.initial = [new[q] for q in init]
+        self.choice = {new[q]: choice.get(q) for q in order}
+        self.trans = {new[q]: ({y: new[t] for y, t in graph[q][choice[q]].items()} if choice.get(q) is not None else {})
+                      for q in order}
+        self.parent = {new[t]: (new[p], v, y) for t, (p, v, y) in parent.items()}
+        self.graph_sizes = {"explored_states": len(set(graph) | set(options)), "expanded_pairs": sum(map(len, graph.values())),
+                            "losing_states": len(losing)}
         self.seconds = time.perf_counter() - t0
         return self
 

@@ -242,5 +242,22 @@ class Observer:
                         todo.append(b2)
         return seen
 
+    def close(self, inputs=None):
+        """Close the set of observer states under every o-input (from every state known,
+        including the refinements made by the controller)."""
+        js = list(range(len(self.grid.inputs))) if inputs is None else inputs
+        todo = list(range(len(self.beliefs)))
+        done = set()
+        while todo:
+            b = todo.pop()
+            if b in done:
+                continue
+            done.add(b)
+            for j in js:
+                for b2 in self.successors(b, j).values():
+                    if b2 not in done:
+                        todo.append(b2)
+        return len(self.beliefs)
+
     def describe(self, bid: int) -> list:
         return [self.grid.describe_state(s) for s in sorted(self.beliefs[bid])]

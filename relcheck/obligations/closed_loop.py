@@ -61,8 +61,8 @@ def thm2_observer(ctx, obs, *, band=True) -> Result:
     rel = rm.rel
     queries, unknown, cex = 0, [], None
     with Timer() as tm:
-        states = sorted({b for b in range(len(obs.beliefs))})
-        for b in states:
+        obs.close()
+        for b in range(len(obs.beliefs)):
             for j in range(len(grid.inputs)):
                 us = obs.plant_inputs_for(j)
                 if us is None:
@@ -73,22 +73,24 @@ def thm2_observer(ctx, obs, *, band=True) -> Result:
                         xs = [s for s in sorted(obs.beliefs[b]) if grid.state_of(s)[0] == mode]
                         if not xs:
                             continue
+                        q = smt.Query(f"thm2.observer:b{b}:j{j}:{mode}", timeout_ms=ctx.options.timeout_ms)
+                        xi = [q.real(f"xi{i}") for i in range(plant.n)]
+                        eps = q.real("eps")
+                        q.add(eps >= q.const(rel.kappa))
+                        if band:
+                            q.add(eps <= q.const(obs.eps_star))
+                        rho = q.const(rel.scale) * eps + q.const(rel.offset)
+                        q.add(q.Or(*[rm.smt_within(q, xi, [q.const(c) for c in grid.lattice.point(grid.state_of(s)[1])], rho)
+                                     for s in xs]))
+                        if u is None:
+                            u_terms, ucons = obs._u_terms(q, j, "in")
+                            q.add(ucons)
+                        else:
+                            u_terms = list(u)
                         for ei, e in enumerate(plant.edges_from(mode)):
                             queries += 1
-                            q = smt.Query(f"thm2.observer:b{b}:j{j}:{mode}:e{ei}", timeout_ms=ctx.options.timeout_ms)
-                            xi = [q.real(f"xi{i}") for i in range(plant.n)]
-                            eps = q.real("eps")
-                            q.add(eps >= q.const(rel.kappa))
-                            if band:
-                                q.add(eps <= q.const(obs.eps_star))
-                            rho = q.const(rel.scale) * eps + q.const(rel.offset)
-                            q.add(q.Or(*[rm.smt_within(q, xi, [q.const(c) for c in grid.lattice.point(grid.state_of(s)[1])], rho)
-                                         for s in xs]))
-                            if u is None:
-                                u_terms, ucons = obs._u_terms(q, j, "in")
-                                q.add(ucons)
-                            else:
-                                u_terms = list(u)
+                            q.name = f"thm2.observer:b{b}:j{j}:{mode}:e{ei}"
+                            q.push()
                             xp, ws = sym_plant_succ(q, plant, plant.maps[e.map], xi, u_terms, "p")
                             bound = q.const(rel.kappa) + q.const(rel.beta) * eps + q.const(rel.lam) * rm.smt_d(q, u_terms, grid.inputs[j])
                             rb = q.const(rel.scale) * bound + q.const(rel.offset)
@@ -112,6 +114,8 @@ def thm2_observer(ctx, obs, *, band=True) -> Result:
                                 cex = _replay_thm2(obs, b, j, mode, e, xs, xiv, epsv, uv, wv, band)
                                 if cex is None:
                                     raise InternalError(f"thm2.observer: model of {q.name} does not replay")
+                            q.pop()
+                            if cex:
                                 break
                         if cex:
                             break
@@ -278,17 +282,19 @@ def thm4_closed_loop(ctx, K, *, band=True) -> Result:
                 xc = [s for s in obs_c if o.grid.state_of(s)[0] == mode]
                 if not xh or not xc:
                     continue
+                q = smt.Query(f"thm4.closed-loop:q{qid}:{mode}", timeout_ms=ctx.options.timeout_ms)
+                xi = [q.real(f"xi{i}") for i in range(plant.n)]
+                e1, e2 = q.real("eps1"), q.real("eps2")
+                q.add(e1 >= q.const(cr.kappa), e2 >= q.const(orl.kappa))
+                if band:
+                    q.add(e1 <= q.const(K.eps1), e2 <= q.const(K.eps2))
+                pt = lambda g, s: [q.const(x) for x in g.lattice.point(g.state_of(s)[1])]
+                q.add(q.Or(*[c.smt_within(q, pt(c.grid, s), xi, q.const(cr.scale) * e1 + q.const(cr.offset)) for s in xh]))
+                q.add(q.Or(*[o.smt_within(q, xi, pt(o.grid, s), q.const(orl.scale) * e2 + q.const(orl.offset)) for s in xc]))
                 for ei, e in enumerate(plant.edges_from(mode)):
                     queries += 1
-                    q = smt.Query(f"thm4.closed-loop:q{qid}:{mode}:e{ei}", timeout_ms=ctx.options.timeout_ms)
-                    xi = [q.real(f"xi{i}") for i in range(plant.n)]
-                    e1, e2 = q.real("eps1"), q.real("eps2")
-                    q.add(e1 >= q.const(cr.kappa), e2 >= q.const(orl.kappa))
-                    if band:
-                        q.add(e1 <= q.const(K.eps1), e2 <= q.const(K.eps2))
-                    pt = lambda g, s: [q.const(x) for x in g.lattice.point(g.state_of(s)[1])]
-                    q.add(q.Or(*[c.smt_within(q, pt(c.grid, s), xi, q.const(cr.scale) * e1 + q.const(cr.offset)) for s in xh]))
-                    q.add(q.Or(*[o.smt_within(q, xi, pt(o.grid, s), q.const(orl.scale) * e2 + q.const(orl.offset)) for s in xc]))
+                    q.name = f"thm4.closed-loop:q{qid}:{mode}:e{ei}"
+                    q.push()
                     xp, ws = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), "p")
                     B = q.const(cr.kappa + orl.kappa + dterm) + q.const(bmax) * (e1 + e2)
                     ks, const = sym_output(q, plant, e.target, xp, "y")
@@ -321,6 +327,8 @@ def thm4_closed_loop(ctx, K, *, band=True) -> Result:
                         cex = _replay_thm4(K, qid, mode, e, xh, xc, u, dterm, band, **vals)
                         if cex is None:
                             raise InternalError(f"thm4.closed-loop: model of {q.name} does not replay")
+                    q.pop()
+                    if cex:
                         break
                 if cex:
                     break

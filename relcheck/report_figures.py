@@ -1,0 +1,82 @@
+"""Figures of the certification report (matplotlib, Agg; display only, never a verdict)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def certification_figures(cert, outdir) -> list[str]:
+    plt = _plt()
+    outdir = Path(outdir)
+    paths = []
+    g = cert.ctx.relation("c").grid
+    if g.lattice.n == 2 and cert.synthesis is not None:
+        modes = g.plant.modes
+        fig, axes = plt.subplots(1, len(modes), figsize=(3.2 * len(modes), 3.4), squeeze=False)
+        shape = g.lattice.shape
+        win = np.asarray(cert.synthesis.winning).reshape(len(modes), *shape)
+        sc_cells = np.zeros((len(modes),) + shape, dtype=bool)
+        for s in cert.sc.states:
+            m, k = g.state_of(s)
+            sc_cells[modes.index(m), k[0] - g.lattice.k_lo[0], k[1] - g.lattice.k_lo[1]] = True
+        ext = [float(g.spec.domain.lo[0]), float(g.spec.domain.hi[0]), float(g.spec.domain.lo[1]), float(g.spec.domain.hi[1])]
+        for mi, m in enumerate(modes):
+            ax = axes[0, mi]
+            img = win[mi].astype(int) + sc_cells[mi].astype(int)
+            ax.imshow(img.T, origin="lower", extent=ext, vmin=0, vmax=2, cmap="Blues")
+            ax.set_title(f"mode {m}")
+            ax.set_xlabel("ξ1")
+            if mi == 0:
+                ax.set_ylabel("ξ2")
+        fig.suptitle("c-abstraction: winning domain (light) and reachable Ŝ_C states (dark)")
+        fig.tight_layout()
+        p = outdir / "winning-domain.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(str(p))
+    K = cert.controller
+    if K is not None and K.states:
+        obs = [len(K.observer.beliefs[b]) for _, b in K.states]
+        ctl = [len(c) for c, _ in K.states]
+        fig, ax = plt.subplots(figsize=(6, 3.4))
+        bins = np.arange(0, max(obs + ctl) + 2) - 0.5
+        ax.hist([obs, ctl], bins=bins, label=["observer candidates |x̃|", "controller candidates |bold x̂_C|"])
+        ax.set_xlabel("number of candidates")
+        ax.set_ylabel("reachable controller states")
+        ax.set_title("Belief sizes over the reachable output-feedback controller")
+        ax.legend()
+        fig.tight_layout()
+        p = outdir / "belief-sizes.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(str(p))
+    oc = cert.result("o.output-consistency")
+    og = cert.ctx.relation("o").grid
+    if oc is not None and oc.counterexample is not None and og.lattice.n == 2:
+        ce = oc.counterexample.data
+        fig, ax = plt.subplots(figsize=(4.2, 4))
+        pts = np.array([[float(x) for x in og.lattice.point(og.lattice.k_of(i))] for i in range(og.ncells)])
+        ax.scatter(pts[:, 0], pts[:, 1], s=12, c="grey", label="o-cells")
+        c = [float(x) for x in ce["cell"]["point"]]
+        r = float(cert.design.relations["o"].kappa)
+        ax.add_patch(plt.Rectangle((c[0] - r, c[1] - r), 2 * r, 2 * r, fill=False, color="red"))
+        ax.scatter([float(ce["x1"][0]), float(ce["x2"][0])], [float(ce["x1"][1]), float(ce["x2"][1])], c=["tab:blue", "tab:orange"],
+                   label=f"H = {ce['H_x1'][0]} and H = {ce['H_x2'][0]}")
+        ax.set_title(f"o.output-consistency fails at cell ({c[0]:g}, {c[1]:g}), mode {ce['mode']}")
+        ax.set_xlabel("ξ1")
+        ax.set_ylabel("ξ2")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        p = outdir / "output-condition.png"
+        fig.savefig(p, dpi=110)
+        plt.close(fig)
+        paths.append(str(p))
+    return paths
