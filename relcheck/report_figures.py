@@ -1,6 +1,7 @@
 """Figures of the certification report (matplotlib, Agg; display only, never a verdict)."""
 from __future__ import annotations
 
+from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
@@ -65,10 +66,10 @@ def certification_figures(cert, outdir) -> list[str]:
         fig, ax = plt.subplots(figsize=(4.2, 4))
         pts = np.array([[float(x) for x in og.lattice.point(og.lattice.k_of(i))] for i in range(og.ncells)])
         ax.scatter(pts[:, 0], pts[:, 1], s=12, c="grey", label="o-cells")
-        c = [float(x) for x in ce["cell"]["point"]]
+        c = [float(Fraction(x)) for x in ce["cell"]["point"]]
         r = float(cert.design.relations["o"].kappa)
         ax.add_patch(plt.Rectangle((c[0] - r, c[1] - r), 2 * r, 2 * r, fill=False, color="red"))
-        ax.scatter([float(ce["x1"][0]), float(ce["x2"][0])], [float(ce["x1"][1]), float(ce["x2"][1])], c=["tab:blue", "tab:orange"],
+        ax.scatter([float(Fraction(ce["x1"][0])), float(Fraction(ce["x2"][0]))], [float(Fraction(ce["x1"][1])), float(Fraction(ce["x2"][1]))], c=["tab:blue", "tab:orange"],
                    label=f"H = {ce['H_x1'][0]} and H = {ce['H_x2'][0]}")
         ax.set_title(f"o.output-consistency fails at cell ({c[0]:g}, {c[1]:g}), mode {ce['mode']}")
         ax.set_xlabel("ξ1")
