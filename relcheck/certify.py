@@ -74,11 +74,13 @@ def _thm1_verdict(cert) -> Result:
                   reason="a hypothesis of Thm. 1 fails or is unknown and no counterexample on S_C was found")
 
 
-def certify(design, options: Options | None = None, progress=None, tightest: bool = True) -> Certification:
+def certify(design, options: Options | None = None, progress=None, tightest: bool = True, jobs: int = 1) -> Certification:
     from .controller import build_controller
     from .obligations import closed_loop as cl
     from .obligations.finite import check_restrictive_rc, check_spec_asr
     from .synthesis import build_sc, load_controller, synthesize_spec
+    from .executor import make_executor
+    ex = make_executor(jobs)
     t0 = time.perf_counter()
     say = progress or (lambda *a, **k: None)
     ctx = CheckContext(design, options or Options())
@@ -119,19 +121,19 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
     say("ctrl.nonblocking", stage="closed loop")
     cert.results.append(cl.ctrl_nonblocking(ctx, K))
     say("thm2.observer", stage="closed loop")
-    cert.results.append(cl.thm2_observer(ctx, K.observer))
+    cert.results.append(cl.thm2_observer(ctx, K.observer, executor=ex))
     say("thm3.bold-rc", stage="closed loop")
     cert.results.append(cl.thm3_bold_rc(ctx, K))
     say("thm4.closed-loop", stage="closed loop")
-    t4 = cl.thm4_closed_loop(ctx, K)
+    t4 = cl.thm4_closed_loop(ctx, K, executor=ex)
     cert.results.append(t4)
     if t4.verdict == HOLDS:
         say("thm4 for every ε", stage="closed loop")
-        t4all = cl.thm4_closed_loop(ctx, K, band=False)
+        t4all = cl.thm4_closed_loop(ctx, K, band=False, executor=ex)
         cert.extra["thm4_every_epsilon"] = {"verdict": t4all.verdict,
                                             "counterexample": t4all.counterexample.to_json() if t4all.counterexample else None,
                                             "reason": t4all.reason}
-        t2all = cl.thm2_observer(ctx, K.observer, band=False)
+        t2all = cl.thm2_observer(ctx, K.observer, band=False, executor=ex)
         cert.extra["thm2_every_epsilon"] = {"verdict": t2all.verdict,
                                             "counterexample": t2all.counterexample.to_json() if t2all.counterexample else None}
     nb = cert.result("ctrl.nonblocking")

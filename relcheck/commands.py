@@ -74,7 +74,9 @@ def cmd_certify(args) -> int:
     d = load_design(args.design)
     out = _prepare_out(args.out, args.force) if args.out else None
     prog = Progress(not args.quiet)
-    cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=out is not None), progress=prog)
+    if args.jobs < 1:
+        raise UsageError(f"--jobs must be ≥ 1 (got {args.jobs})")
+    cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=out is not None), progress=prog, jobs=args.jobs)
     if args.cross_check:
         from .crosscheck import cross_check
         prog("cvc5", stage="cross-check")

@@ -16,6 +16,7 @@ from ..numbers import fmt
 from ..relations import smt_round
 from .encoding import sym_plant_succ
 from .replay import plant_output
+from ..executor import shared
 from .result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result, Timer
 
 
@@ -50,19 +51,35 @@ def _pt(v):
 
 
 # ===================================================================== Thm. 2
-def thm2_observer(ctx, obs, *, band=True) -> Result:
+def thm2_observer(ctx, obs, *, band=True, executor=None) -> Result:
     """Thm. 2: R'(ε) = {(x, x̃, u, ǔ) : ∃x̌ ∈ x̃: (x, x̌, u, ǔ) ∈ Ř(ε)} is a (κ',β',λ')-acSR from
     (S, Y, H) to the reachable observer S̃:  ∀ε ∈ [κ', ε2*] ∀(x, x̃) ∈ R'_X(ε) ∀u ∃ǔ:
     ∀x' ∈ r(x, u): (x', r̃(x̃, ǔ, H(x'))) ∈ R'_X(κ' + β'ε + λ'ď(u, ǔ)).  Negated per
     (observer state, mode, u, edge): a related plant state whose successor is far from
     every candidate of the observer's successor for its own measurement (or whose
     measurement the observer has no successor for)."""
+    from ..executor import SerialExecutor, chunks
+    ex = executor or SerialExecutor()
+    with Timer() as tm:
+        obs.close()      # every successor computed here, before any fork
+        parts = ex.run(_thm2_states, chunks(len(obs.beliefs), 4 * ex.jobs), {"thm2": (ctx, obs, band)})
+    queries = sum(p[0] for p in parts)
+    unknown = [u for p in parts for u in p[1]]
+    cex = next((p[2] for p in parts if p[2] is not None), None)
+    verdict = VIOLATED if cex else (UNKNOWN if unknown else HOLDS)
+    return Result("thm2.observer", "Thm. 2 (eq. def_R'(epsilon))", "", verdict, tm.seconds, queries, "symbolic",
+                  "SMT per (observer state, o-input, mode, edge)" + (", ε in the band" if band else ", every ε ≥ κ'"),
+                  cex, "; ".join(unknown[:3]))
+
+
+def _thm2_states(bids):
+    ctx, obs, band = shared("thm2")
     rm, plant, grid = obs.rm, obs.rm.plant, obs.grid
     rel = rm.rel
     queries, unknown, cex = 0, [], None
-    with Timer() as tm:
-        obs.close()
-        for b in range(len(obs.beliefs)):
+    q = None
+    if True:
+        for b in bids:
             for j in range(len(grid.inputs)):
                 us = obs.plant_inputs_for(j)
                 if us is None:
@@ -73,7 +90,9 @@ def thm2_observer(ctx, obs, *, band=True) -> Result:
                         xs = [s for s in sorted(obs.beliefs[b]) if grid.state_of(s)[0] == mode]
                         if not xs:
                             continue
-                        q = smt.Query(f"thm2.observer:b{b}:j{j}:{mode}", timeout_ms=ctx.options.timeout_ms)
+                        if q is None:
+                            q = smt.Query("thm2.observer", timeout_ms=ctx.options.timeout_ms)
+                        q.push()
                         xi = [q.real(f"xi{i}") for i in range(plant.n)]
                         eps = q.real("eps")
                         q.add(eps >= q.const(rel.kappa))
@@ -117,6 +136,7 @@ def thm2_observer(ctx, obs, *, band=True) -> Result:
                             q.pop()
                             if cex:
                                 break
+                        q.pop()
                         if cex:
                             break
                     if cex:
@@ -125,10 +145,7 @@ def thm2_observer(ctx, obs, *, band=True) -> Result:
                     break
             if cex:
                 break
-    verdict = VIOLATED if cex else (UNKNOWN if unknown else HOLDS)
-    return Result("thm2.observer", "Thm. 2 (eq. def_R'(epsilon))", "", verdict, tm.seconds, queries, "symbolic",
-                  "SMT per (observer state, o-input, mode, edge)" + (", ε in the band" if band else ", every ε ≥ κ'"),
-                  cex, "; ".join(unknown[:3]))
+    return queries, unknown, cex
 
 
 def _replay_thm2(obs, b, j, mode, e, xs, xi, eps, u, w, band):
@@ -252,7 +269,7 @@ def ctrl_nonblocking(ctx, K) -> Result:
 
 
 # ===================================================================== Thm. 4
-def thm4_closed_loop(ctx, K, *, band=True) -> Result:
+def thm4_closed_loop(ctx, K, *, band=True, executor=None) -> Result:
     """Thm. 4: bar-R_C(ε) (eq. def_bf_RCbar(epsilon)) is a (κ+κ', max{β,β'}, max{λ,λ'})-acASR
     from bar-S_C to (S, Y, H), on the reachable controller:
 
@@ -262,14 +279,30 @@ def thm4_closed_loop(ctx, K, *, band=True) -> Result:
     ε1' + ε2' ≤ κ+κ' + max β (ε1+ε2) + max λ d̄, x̂' ∈ bold-x̂', x̌' ∈ x̃': (x̂', x') ∈ R_X(ε1'),
     (x', x̌') ∈ Ř_X(ε2').  (Without ``band``: ε1 ≥ κ, ε2 ≥ κ' unbounded and no upper limits
     on ε1', ε2'.)  The successors staying in the band makes the certificate inductive."""
+    from ..executor import SerialExecutor, chunks
+    ex = executor or SerialExecutor()
+    with Timer() as tm:
+        parts = ex.run(_thm4_states, chunks(len(K.states), 4 * ex.jobs), {"thm4": (ctx, K, band)})
+    queries = sum(p[0] for p in parts)
+    unknown = [u for p in parts for u in p[1]]
+    cex = next((p[2] for p in parts if p[2] is not None), None)
+    verdict = VIOLATED if cex else (UNKNOWN if unknown else HOLDS)
+    return Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", verdict, tm.seconds, queries, "symbolic",
+                  "SMT per (controller state, mode, edge)" + (", ε1, ε2 in the band" if band else ", every ε ≥ κ+κ'"),
+                  cex, "; ".join(unknown[:3]))
+
+
+def _thm4_states(qids):
+    ctx, K, band = shared("thm4")
     c, o = K.c, K.o
     plant = c.plant
     cr, orl = c.rel, o.rel
     bmax, lmax = max(cr.beta, orl.beta), max(cr.lam, orl.lam)
     dbar = ctx.design.controller.dbar
     queries, unknown, cex = 0, [], None
-    with Timer() as tm:
-        for qid in range(len(K.states)):
+    q = None
+    if True:
+        for qid in qids:
             cands, b = K.states[qid]
             v = K.choice.get(qid)
             if v is None or not cands:
@@ -282,7 +315,9 @@ def thm4_closed_loop(ctx, K, *, band=True) -> Result:
                 xc = [s for s in obs_c if o.grid.state_of(s)[0] == mode]
                 if not xh or not xc:
                     continue
-                q = smt.Query(f"thm4.closed-loop:q{qid}:{mode}", timeout_ms=ctx.options.timeout_ms)
+                if q is None:
+                    q = smt.Query("thm4.closed-loop", timeout_ms=ctx.options.timeout_ms)
+                q.push()
                 xi = [q.real(f"xi{i}") for i in range(plant.n)]
                 e1, e2 = q.real("eps1"), q.real("eps2")
                 q.add(e1 >= q.const(cr.kappa), e2 >= q.const(orl.kappa))
@@ -306,12 +341,13 @@ def thm4_closed_loop(ctx, K, *, band=True) -> Result:
                         h2 = [K.sc.states[i] for i in sorted(c2) if c.grid.state_of(K.sc.states[i])[0] == e.target]
                         o2 = [s for s in sorted(K.observer.beliefs[b2]) if o.grid.state_of(s)[0] == e.target]
                         bad = []
-                        for sh in h2:
-                            d1 = _dist_term(q, c, pt(c.grid, sh), xp, cr)
-                            for so in o2:
-                                d2 = _dist_term(q, o, xp, pt(o.grid, so), orl)
-                                m1 = q.If(d1 > q.const(cr.kappa), d1, q.const(cr.kappa))
-                                m2 = q.If(d2 > q.const(orl.kappa), d2, q.const(orl.kappa))
+                        kc, ko = q.const(cr.kappa), q.const(orl.kappa)
+                        D1 = [_dist_term(q, c, pt(c.grid, sh), xp, cr) for sh in h2]
+                        D2 = [_dist_term(q, o, xp, pt(o.grid, so), orl) for so in o2]
+                        M1 = [q.If(d1 > kc, d1, kc) for d1 in D1]
+                        M2 = [q.If(d2 > ko, d2, ko) for d2 in D2]
+                        for d1, m1 in zip(D1, M1):
+                            for d2, m2 in zip(D2, M2):
                                 conds = [m1 + m2 > B]
                                 if band:
                                     conds += [d1 > q.const(K.eps1), d2 > q.const(K.eps2)]
@@ -330,14 +366,12 @@ def thm4_closed_loop(ctx, K, *, band=True) -> Result:
                     q.pop()
                     if cex:
                         break
+                q.pop()
                 if cex:
                     break
             if cex:
                 break
-    verdict = VIOLATED if cex else (UNKNOWN if unknown else HOLDS)
-    return Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", verdict, tm.seconds, queries, "symbolic",
-                  "SMT per (controller state, mode, edge)" + (", ε1, ε2 in the band" if band else ", every ε ≥ κ+κ'"),
-                  cex, "; ".join(unknown[:3]))
+    return queries, unknown, cex
 
 
 def _dist_term(q, rm, a, b, rel):
