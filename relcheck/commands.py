@@ -87,8 +87,10 @@ def cmd_certify(args) -> int:
     print(results_table(cert.results))
     s = cert.sizes
     if s:
+        paper = d.source == "mizoguchi-ushio-2016"
         print(f"\nsizes: Ŝ {s['c_abstraction_states']} states, Š {s['o_abstraction_states']}, Ŝ_C {s['spec_states']}, "
-              f"observer {s['observer_states']} (paper: 10), controller {s['controller_states']} (paper: 27)")
+              f"observer {s['observer_states']}{' (paper: 10)' if paper else ''}, "
+              f"controller {s['controller_states']}{' (paper: 27)' if paper else ''}")
     print(f"verdict: {cert.verdict} — {cert.basis}")
     code = EXIT[cert.verdict]
     if args.strict and code == 0 and any(r.verdict == "violated" for r in cert.results):

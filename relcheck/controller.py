@@ -366,6 +366,78 @@ class OFController:
         return out
 
 
+@dataclass
+class ControllerTable:
+    """The exported output-feedback controller, loaded back from its JSON: for each state
+    the candidates, the observer's candidates, the chosen input and the transitions on
+    measurements.  Exact: every number a Fraction."""
+
+    inputs: list
+    initial: list
+    states: list          # dicts: candidates, observer_candidates, input, transitions {y tuple: id}
+    eps_band: dict
+
+    @staticmethod
+    def from_json(data, path: str = "controller") -> "ControllerTable":
+        from .errors import DesignError
+        from .numbers import parse_number
+
+        def need(d, key, typ, p):
+            if not isinstance(d, dict) or key not in d or not isinstance(d[key], typ):
+                raise DesignError(f"{p}.{key}", "missing or of the wrong type", value=None if not isinstance(d, dict) else d.get(key),
+                                  expected=typ.__name__)
+            return d[key]
+        if need(data, "kind", str, path) != "relcheck.output-feedback-controller":
+            raise DesignError(f"{path}.kind", "not an output-feedback controller", value=data.get("kind"))
+        num = lambda v, p: _num(v, p, parse_number, DesignError)
+        inputs = [tuple(num(x, f"{path}.inputs[{i}]") for x in u) for i, u in enumerate(need(data, "inputs", list, path))]
+        states = []
+        raw = need(data, "states", list, path)
+        for i, st in enumerate(raw):
+            p = f"{path}.states[{i}]"
+            if need(st, "id", int, p) != i:
+                raise DesignError(f"{p}.id", "states must be listed in id order", value=st.get("id"), expected=str(i))
+            v = st.get("input")
+            if v is not None and not (isinstance(v, int) and 0 <= v < len(inputs)):
+                raise DesignError(f"{p}.input", "not an input index", value=v)
+            trans = {}
+            for k, t in enumerate(need(st, "transitions", list, p)):
+                y = tuple(num(x, f"{p}.transitions[{k}].measurement") for x in need(t, "measurement", list, f"{p}.transitions[{k}]"))
+                to = need(t, "to", int, f"{p}.transitions[{k}]")
+                if not 0 <= to < len(raw):
+                    raise DesignError(f"{p}.transitions[{k}].to", "not a state id", value=to)
+                trans[y] = to
+            cand = lambda lst, q: [(need(c, "mode", str, q), tuple(num(x, q) for x in need(c, "point", list, q))) for c in lst]
+            states.append({"candidates": cand(need(st, "candidates", list, p), f"{p}.candidates"),
+                           "observer_candidates": cand(need(st, "observer_candidates", list, p), f"{p}.observer_candidates"),
+                           "observer": st.get("observer"), "input": v, "transitions": trans})
+        initial = need(data, "initial", list, path)
+        if not all(isinstance(i, int) and 0 <= i < len(states) for i in initial):
+            raise DesignError(f"{path}.initial", "not state ids", value=initial)
+        band = {k: num(v, f"{path}.eps_band.{k}") for k, v in need(data, "eps_band", dict, path).items()}
+        return ControllerTable(inputs, list(initial), states, band)
+
+    def to_json(self) -> dict:
+        from .numbers import to_json_number as j
+        return {"format": 1, "kind": "relcheck.output-feedback-controller",
+                "eps_band": {k: j(v) for k, v in self.eps_band.items()},
+                "inputs": [[j(x) for x in u] for u in self.inputs], "initial": list(self.initial),
+                "states": [{"id": i,
+                            "candidates": [{"mode": m, "point": [j(x) for x in p]} for m, p in st["candidates"]],
+                            "observer": st["observer"],
+                            "observer_candidates": [{"mode": m, "point": [j(x) for x in p]} for m, p in st["observer_candidates"]],
+                            "input": st["input"],
+                            "transitions": [{"measurement": [j(x) for x in y], "to": t} for y, t in sorted(st["transitions"].items())]}
+                           for i, st in enumerate(self.states)]}
+
+
+def _num(v, p, parse, err):
+    try:
+        return parse(v)
+    except ValueError as e:
+        raise err(p, f"not an exact number: {e}", value=v) from None
+
+
 def build_controller(ctx, sc, cap=None) -> OFController:
     c, o = ctx.relation("c"), ctx.relation("o")
     plant = ctx.design.plant

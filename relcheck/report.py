@@ -76,6 +76,10 @@ DECISIONS = [
 ]
 
 
+def _is_paper(d) -> bool:
+    return d.source == "mizoguchi-ushio-2016"
+
+
 def certification_json(cert) -> dict:
     from . import smt
     d = cert.design
@@ -96,8 +100,9 @@ def certification_json(cert) -> dict:
                                    for role, r in d.relations.items()},
                        "tightest": cert.parameters},
         "sizes": cert.sizes,
-        "paper": {"observer_states": 10, "controller_states": 27,
-                  "claims": {"c": "(0.005, 0.5, 0)-acASR", "o": "(0.05, 0.5, 0)-acSR", "closed_loop": "(0.055, 0.5, 0)-acASR"}},
+        "paper": ({"observer_states": 10, "controller_states": 27, "c_abstraction_states": 6724, "o_abstraction_states": 100,
+                   "claims": {"c": "(0.005, 0.5, 0)-acASR", "o": "(0.05, 0.5, 0)-acSR", "closed_loop": "(0.055, 0.5, 0)-acASR"}}
+                  if _is_paper(d) else {}),
         "decisions": [{"topic": t, "choice": c} for t, c in DECISIONS],
         "extra": cert.extra,
     }
@@ -121,15 +126,19 @@ def certification_markdown(cert, figures=()) -> str:
         L.append(f"| `{r.id}` | {r.reference} | **{r.verdict}** | {r.queries} | {r.seconds * 1000:.0f} ms |")
     s = cert.sizes
     if s:
-        L += ["", "## Sizes", "", "| object | relcheck | paper |", "|---|---|---|",
-              f"| c-abstraction Ŝ | {s['c_abstraction_states']} states, {s['c_abstraction_transitions']} transitions | 41·41·4 = 6724 |",
-              f"| o-abstraction Š | {s['o_abstraction_states']} states | 5·5·4 = 100 |",
-              f"| Ŝ_C (reachable) = S_C | {s['spec_states']} states, {s['spec_transitions']} transitions | Fig. 2 (not in the source) |",
-              f"| observer S̃ (reachable in the closed loop) | {s['observer_states']} states, at most {s['max_observer_candidates']} candidates | 10 |",
-              f"| output-feedback controller bar-S_C | {s['controller_states']} states, at most {s['max_controller_candidates']} candidates | 27 |", "",
-              "The sizes differ from the paper's because Fig. 2 (the paper's Ŝ_C) is not available: relcheck synthesises a maximally "
-              "permissive Ŝ_C from the documented specification, and the observer and controller are the implementable, "
-              "measurement-filtered systems of READING.md decisions 6–7 (reachable part only)."]
+        paper = _is_paper(d)
+        pc = (lambda v: f" | {v} |") if paper else (lambda v: " |")
+        L += ["", "## Sizes", "", "| object | relcheck" + (" | paper |" if paper else " |"), "|---|---|" + ("---|" if paper else ""),
+              f"| c-abstraction Ŝ | {s['c_abstraction_states']} states, {s['c_abstraction_transitions']} transitions" + pc("41·41·4 = 6724"),
+              f"| o-abstraction Š | {s['o_abstraction_states']} states" + pc("5·5·4 = 100"),
+              f"| Ŝ_C (reachable) = S_C | {s['spec_states']} states, {s['spec_transitions']} transitions" + pc("Fig. 2 (not in the source)"),
+              f"| observer S̃ (reachable in the closed loop) | {s['observer_states']} states, at most {s['max_observer_candidates']} candidates" + pc("10"),
+              f"| output-feedback controller bar-S_C | {s['controller_states']} states, at most {s['max_controller_candidates']} candidates" + pc("27"), ""]
+        if paper:
+            L.append("The sizes differ from the paper's because Fig. 2 (the paper's Ŝ_C) is not available: relcheck synthesises a "
+                     "maximally permissive Ŝ_C from the documented specification (recurrence of |y_c − 1| ≤ δ, docs/specifications.md), "
+                     "and the observer and controller are the implementable, measurement-filtered systems of READING.md decisions 6–7 "
+                     "(reachable part only, with the input chosen by the non-blocking belief game).")
     if cert.parameters:
         L += ["", "## Parameters", "", "| relation | claimed κ | tightest κ (claimed β) | smallest β that can hold | route |", "|---|---|---|---|---|"]
         for role, p in cert.parameters.items():

@@ -1,0 +1,54 @@
+"""Regenerate the committed certificates under proofs/ (``python -m relcheck.proofs``).
+
+For each shipped design it runs the certify pipeline and writes report.md, report.json,
+smt2/, controller.json, sc.json and figures/ into ``proofs/<design>/``.  The test
+tests/test_proofs.py regenerates the paper's certificate and checks that its verdicts and
+sizes match what is committed, so proofs/ cannot go stale.
+"""
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+from pathlib import Path
+
+DESIGNS = ("mizoguchi-ushio-2016", "quantized-inputs")
+
+
+def regenerate(name: str, root: Path, jobs: int = 1, progress=None):
+    from .certify import certify
+    from .loader import load_design
+    from .obligations.context import Options
+    from .report import write_certification
+    out = root / name
+    if out.exists():
+        shutil.rmtree(out)
+    out.mkdir(parents=True)
+    cert = certify(load_design(name), Options(keep_smt2=True), progress=progress, jobs=jobs)
+    write_certification(cert, out)
+    return cert
+
+
+def summary(report: dict) -> dict:
+    """What must not go stale: the overall verdict, each obligation's verdict, the sizes."""
+    return {"verdict": report["verdict"],
+            "obligations": {o["id"]: o["verdict"] for o in report["obligations"]},
+            "sizes": report["sizes"]}
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m relcheck.proofs", description=__doc__.splitlines()[0])
+    p.add_argument("--root", default="proofs", help="the proofs/ directory (default: ./proofs)")
+    p.add_argument("--only", nargs="+", choices=DESIGNS)
+    p.add_argument("--jobs", type=int, default=1)
+    args = p.parse_args(argv)
+    from .progress import Progress
+    root = Path(args.root)
+    for name in args.only or DESIGNS:
+        cert = regenerate(name, root, args.jobs, Progress(stage=name) if False else Progress())
+        print(f"{name}: {cert.verdict} ({cert.basis}) -> {root / name}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
