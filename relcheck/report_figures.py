@@ -63,7 +63,7 @@ def certification_figures(cert, outdir) -> list[str]:
     og = cert.ctx.relation("o").grid
     if oc is not None and oc.counterexample is not None and og.lattice.n == 2:
         ce = oc.counterexample.data
-        fig, ax = plt.subplots(figsize=(4.2, 4))
+        fig, ax = plt.subplots(figsize=(5.2, 4.4))
         pts = np.array([[float(x) for x in og.lattice.point(og.lattice.k_of(i))] for i in range(og.ncells)])
         ax.scatter(pts[:, 0], pts[:, 1], s=12, c="grey", label="o-cells")
         c = [float(Fraction(x)) for x in ce["cell"]["point"]]
@@ -71,10 +71,23 @@ def certification_figures(cert, outdir) -> list[str]:
         ax.add_patch(plt.Rectangle((c[0] - r, c[1] - r), 2 * r, 2 * r, fill=False, color="red"))
         ax.scatter([float(Fraction(ce["x1"][0])), float(Fraction(ce["x2"][0]))], [float(Fraction(ce["x1"][1])), float(Fraction(ce["x2"][1]))], c=["tab:blue", "tab:orange"],
                    label=f"H = {ce['H_x1'][0]} and H = {ce['H_x2'][0]}")
-        ax.set_title(f"o.output-consistency fails at cell ({c[0]:g}, {c[1]:g}), mode {ce['mode']}")
+        out = cert.design.plant.outputs[ce["mode"]]
+        if out.kind == "quantized" and len(out.C) == 1 and out.C[0][1] != 0:
+            a1, a2 = (float(x) for x in out.C[0])
+            step = float(out.step)
+            xs = np.linspace(pts[:, 0].min() - 0.05, pts[:, 0].max() + 0.05, 50)
+            for k in range(-50, 50):
+                lvl = (k + 0.5) * step
+                ys = (lvl - a1 * xs) / a2
+                if np.any((ys >= pts[:, 1].min() - 0.05) & (ys <= pts[:, 1].max() + 0.05)):
+                    ax.plot(xs, ys, color="tab:green", lw=0.6, alpha=0.6)
+            ax.set_ylim(pts[:, 1].min() - 0.05, pts[:, 1].max() + 0.05)
+            ax.set_xlim(pts[:, 0].min() - 0.05, pts[:, 0].max() + 0.05)
+        ax.set_title(f"o.output-consistency fails at cell ({c[0]:g}, {c[1]:g}), mode {ce['mode']}\n"
+                     "(red: the κ'-ball; green: where the quantized output changes)", fontsize=9)
         ax.set_xlabel("ξ1")
         ax.set_ylabel("ξ2")
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, loc="lower right")
         fig.tight_layout()
         p = outdir / "output-condition.png"
         fig.savefig(p, dpi=110)

@@ -1,0 +1,56 @@
+; relcheck query c.acasr.step:11:u1:e0:coord0:+
+; expected status: unsat
+; mode 11, abstract input ['8/125'], piece e0:coord0:+
+(set-info :status unsat)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun c_k0 () Int)
+(declare-fun c_k1 () Int)
+(declare-fun eps () Real)
+(declare-fun xi1 () Real)
+(declare-fun xi0 () Real)
+(declare-fun s_e0_k0 () Int)
+(declare-fun s_e0_k1 () Int)
+(assert
+ (>= c_k0 0))
+(assert
+ (<= c_k0 40))
+(assert
+ (>= c_k1 0))
+(assert
+ (<= c_k1 40))
+(assert
+ (<= (/ 1.0 200.0) eps))
+(assert
+ (let ((?x44 (+ (* 1.0 eps) 0.0)))
+ (let (($x56 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1)) ?x44) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x44))))
+ (let (($x52 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0)) ?x44) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x44))))
+ (and $x52 $x56)))))
+(assert
+ (let ((?x91 (to_real s_e0_k0)))
+ (let ((?x92 (- ?x91 (/ 1.0 2.0))))
+ (let ((?x31 (to_real c_k0)))
+ (let ((?x89 (* (/ 1.0 2.0) ?x31)))
+ (let ((?x90 (+ (/ 72112.0 3125.0) ?x89)))
+ (or (and (< ?x92 ?x90) (< ?x90 (+ ?x91 (/ 1.0 2.0)))) (= ?x90 ?x92))))))))
+(assert
+ (let ((?x126 (to_real s_e0_k1)))
+ (let ((?x127 (- ?x126 (/ 1.0 2.0))))
+ (let ((?x33 (to_real c_k1)))
+ (let ((?x124 (* (/ 1.0 4.0) ?x33)))
+ (let ((?x125 (+ (/ 78102.0 3125.0) ?x124)))
+ (or (and (< ?x127 ?x125) (< ?x125 (+ ?x126 (/ 1.0 2.0)))) (= ?x125 ?x127))))))))
+(assert
+ (let (($x157 (and (and (>= s_e0_k0 0) (<= s_e0_k0 40)) (and (>= s_e0_k1 0) (<= s_e0_k1 40)))))
+ (and $x157)))
+(assert
+ (let ((?x111 (* (/ 1.0 2.0) eps)))
+(let ((?x70 (+ (+ (/ 1.0 200.0) 0.0) ?x111)))
+(let ((?x163 (+ (+ 0.0 (* (/ 1.0 2.0) xi0)) (/ 18028.0 78125.0))))
+(let ((?x91 (to_real s_e0_k0)))
+(let ((?x155 (* (/ 1.0 100.0) ?x91)))
+(let ((?x66 (* 1.0 (- ?x155 ?x163))))
+(let (($x67 (> ?x66 ?x70)))
+(let (($x98 (or $x67)))
+(and $x98))))))))))
+(check-sat)

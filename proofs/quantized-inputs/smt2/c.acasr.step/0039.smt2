@@ -1,0 +1,56 @@
+; relcheck query c.acasr.step:run:u9:e0:coord1:-
+; expected status: unsat
+; mode run, abstract input ['9/100'], piece e0:coord1:-
+(set-info :status unsat)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun c_k0 () Int)
+(declare-fun c_k1 () Int)
+(declare-fun eps () Real)
+(declare-fun xi1 () Real)
+(declare-fun xi0 () Real)
+(declare-fun s_e0_k0 () Int)
+(declare-fun s_e0_k1 () Int)
+(assert
+ (>= c_k0 0))
+(assert
+ (<= c_k0 30))
+(assert
+ (>= c_k1 0))
+(assert
+ (<= c_k1 30))
+(assert
+ (<= (/ 1.0 200.0) eps))
+(assert
+ (let ((?x44 (+ (* 1.0 eps) 0.0)))
+ (let (($x56 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1)) ?x44) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x44))))
+ (let (($x52 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0)) ?x44) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x44))))
+ (and $x52 $x56)))))
+(assert
+ (let ((?x94 (to_real s_e0_k0)))
+ (let ((?x95 (- ?x94 (/ 1.0 2.0))))
+ (let ((?x33 (to_real c_k1)))
+ (let ((?x92 (* (/ 1.0 10.0) ?x33)))
+ (let ((?x93 (+ (+ 9.0 (* (/ 1.0 2.0) (to_real c_k0))) ?x92)))
+ (or (and (< ?x95 ?x93) (< ?x93 (+ ?x94 (/ 1.0 2.0)))) (= ?x93 ?x95))))))))
+(assert
+ (let ((?x130 (to_real s_e0_k1)))
+ (let ((?x131 (- ?x130 (/ 1.0 2.0))))
+ (let ((?x33 (to_real c_k1)))
+ (let ((?x128 (* (/ 2.0 5.0) ?x33)))
+ (let ((?x129 (+ (/ 9.0 2.0) ?x128)))
+ (or (and (< ?x131 ?x129) (< ?x129 (+ ?x130 (/ 1.0 2.0)))) (= ?x129 ?x131))))))))
+(assert
+ (let (($x162 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
+ (and $x162)))
+(assert
+ (let ((?x67 (* (/ 3.0 5.0) eps)))
+(let ((?x81 (+ (+ (/ 1.0 200.0) 0.0) ?x67)))
+(let ((?x174 (+ (+ 0.0 (* (/ 2.0 5.0) xi1)) (/ 9.0 200.0))))
+(let ((?x130 (to_real s_e0_k1)))
+(let ((?x161 (* (/ 1.0 100.0) ?x130)))
+(let ((?x101 (* 1.0 (- ?x161 ?x174))))
+(let (($x79 (> (- ?x101) ?x81)))
+(let (($x178 (or $x79)))
+(and $x178))))))))))
+(check-sat)

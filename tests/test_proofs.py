@@ -1,0 +1,49 @@
+"""proofs/ cannot go stale: regenerate the certificates and compare verdicts and sizes
+with what is committed (regenerate with `python -m relcheck.proofs`)."""
+import json
+from pathlib import Path
+
+import pytest
+
+from relcheck.proofs import summary
+from relcheck.report import certification_json, write_certification
+
+PROOFS = Path(__file__).resolve().parents[1] / "proofs"
+
+
+def _committed(name):
+    p = PROOFS / name / "report.json"
+    if not p.exists():
+        pytest.fail(f"{p} is missing: run `python -m relcheck.proofs`")
+    return json.loads(p.read_text(encoding="utf-8"))
+
+
+def test_paper_certificate_is_current(paper_cert, tmp_path):
+    write_certification(paper_cert, tmp_path)
+    fresh = json.loads((tmp_path / "report.json").read_text(encoding="utf-8"))
+    assert summary(fresh) == summary(_committed("mizoguchi-ushio-2016"))
+    assert fresh["parameters"]["tightest"] == _committed("mizoguchi-ushio-2016")["parameters"]["tightest"]
+    for f in ("report.md", "controller.json", "sc.json"):
+        assert (tmp_path / f).stat().st_size > 0
+
+
+def test_paper_certificate_content():
+    rep = _committed("mizoguchi-ushio-2016")
+    v = {o["id"]: o["verdict"] for o in rep["obligations"]}
+    assert rep["verdict"] == "certified"
+    assert v["o.output-consistency"] == "violated"     # READING.md decision 6
+    assert all(v[i] == "holds" for i in v if i != "o.output-consistency")
+    assert rep["sizes"]["c_abstraction_states"] == 6724 and rep["sizes"]["o_abstraction_states"] == 100
+    assert rep["paper"]["observer_states"] == 10 and rep["paper"]["controller_states"] == 27
+    md = (PROOFS / "mizoguchi-ushio-2016" / "report.md").read_text(encoding="utf-8")
+    for oid in v:
+        assert f"`{oid}`" in md
+    smt2 = list((PROOFS / "mizoguchi-ushio-2016" / "smt2").rglob("*.smt2"))
+    assert smt2 and all("; expected status:" in p.read_text(encoding="utf-8") for p in smt2[:20])
+
+
+def test_quantized_certificate_is_current(tmp_path):
+    from relcheck.certify import certify
+    from relcheck.loader import load_design
+    cert = certify(load_design("quantized-inputs"))
+    assert summary(certification_json(cert)) == summary(_committed("quantized-inputs"))
