@@ -400,11 +400,7 @@ def test_rederivation_rejects_a_tampered_step_counterexample():
         rederive_c_step(design("kappa-small"), bad)
 
 
-# ============================================================ known bugs (strict xfail)
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG relation_checks.acasr_step/acsr_step (and replay): the step conclusion compares the "
-    "successor distance with κ + βε + λd instead of the relation's radius ρ(κ + βε + λd) = "
-    "scale·(κ + βε + λd) + offset; with scale ≠ 1 or offset ≠ 0 a violated step is reported as holds"))
+# ============================================ regression: the step conclusion uses ρ(·)
 @pytest.mark.parametrize("role,oid", [("c", "c.acasr.step"), ("o", "o.acsr.step")])
 def test_step_conclusion_uses_the_relation_radius(role, oid):
     # output-aligned: integer lattice (η = 0.5), ξ' = 0.5ξ + 1, a fixed radius ρ ≡ 0.4.

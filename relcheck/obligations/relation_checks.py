@@ -107,7 +107,8 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                     for ui, u in enumerate(cands):
                         if piece["u"] is not None and ui != piece["u"]:
                             continue
-                        bound = kap + q.const(rel.lam * rm.d(uhat, u)) + q.const(rel.beta) * eps
+                        # R_X(κ + βε + λd): the radius ρ(·) = scale·(·) + offset of that level
+                        bound = q.const(rel.scale) * (kap + q.const(rel.lam * rm.d(uhat, u)) + q.const(rel.beta) * eps) + q.const(rel.offset)
                         per_e = []
                         for ei, e in enumerate(edges):
                             if piece["e"] is not None and ei != piece["e"]:
@@ -227,7 +228,7 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                             continue
                         succs = cand_succ[ci]
                         en = sym_enabled(q, grid, succs)
-                        bound = kap + q.const(rel.beta) * eps + q.const(rel.lam) * rm.smt_d(q, u_terms, uc)
+                        bound = q.const(rel.scale) * (kap + q.const(rel.beta) * eps + q.const(rel.lam) * rm.smt_d(q, u_terms, uc)) + q.const(rel.offset)
                         if piece["kind"] == "blocked":
                             clauses.append(q.Not(en))
                             continue

@@ -60,12 +60,12 @@ def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
                 continue
             xp = amap.apply(xi, u, w)
             succ = _succ_in_mode(grid, sid, j, e.target)
-            if all(not rm.within(lat.point(kk), xp, bound) for kk in succ):
+            if all(not rm.within(lat.point(kk), xp, rm.radius(bound)) for kk in succ):
                 found = {"plant_input": _s(u), "edge": f"{e.source}→{e.target} ({e.map})",
                          "plant_successor": _s(xp), "w": _s(w) if w else None,
                          "abstract_successors": [{"index": list(kk), "point": _s(lat.point(kk)),
                                                   "distance": rm.distance_text(lat.point(kk), xp)} for kk in succ],
-                         "bound": str(bound)}
+                         "bound": str(bound), "radius": str(rm.radius(bound))}
                 break
         if found is None:
             return None
@@ -74,7 +74,7 @@ def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
     summary = (f"cell {_pt(xhat)} (index {list(k)}) in mode {mode}, input û = {_pt(uhat)}, plant state ξ = {_pt(xi)}"
                f" at ε = {fmt(eps)}: " + (
                    f"along {b['edge']} the plant reaches {_pt(b['plant_successor'])}, but no abstract successor lies "
-                   f"within κ + βε + λd = {fmt(Fraction(b['bound']))} (distances: "
+                   f"within ρ(κ + βε + λd) = {fmt(Fraction(b['radius']))} (distances: "
                    + ", ".join(s["distance"] for s in b["abstract_successors"]) + ")" if b else
                    "no plant input is matched to û"))
     return Counterexample({"mode": mode, "cell": {"index": list(k), "point": _s(xhat)}, "abstract_input": _s(uhat),
@@ -112,9 +112,9 @@ def replay_acsr_step(rm: RelationModel, mode, u, k, xi, eps, ws, kappa):
                     continue
                 xp = amap.apply(xi, u, w)
                 succ = _succ_in_mode(grid, sid, j, e.target)
-                if all(not rm.within(xp, lat.point(kk), bound) for kk in succ):
+                if all(not rm.within(xp, lat.point(kk), rm.radius(bound)) for kk in succ):
                     found = {"abstract_input": _s(uc), "edge": f"{e.source}→{e.target} ({e.map})",
-                             "plant_successor": _s(xp), "w": _s(w) if w else None, "bound": str(bound),
+                             "plant_successor": _s(xp), "w": _s(w) if w else None, "bound": str(bound), "radius": str(rm.radius(bound)),
                              "abstract_successors": [{"index": list(kk), "point": _s(lat.point(kk)),
                                                       "distance": rm.distance_text(xp, lat.point(kk))} for kk in succ]}
                     break
@@ -130,7 +130,7 @@ def replay_acsr_step(rm: RelationModel, mode, u, k, xi, eps, ws, kappa):
         what = f"the matched abstract input {b['abstract_input']} is disabled at the cell"
     else:
         what = (f"along {b['edge']} the plant reaches {_pt(b['plant_successor'])}, but no abstract successor lies within "
-                f"κ' + β'ε + λ'ď = {fmt(Fraction(b['bound']))} (distances: "
+                f"ρ(κ' + β'ε + λ'ď) = {fmt(Fraction(b['radius']))} (distances: "
                 + ", ".join(s["distance"] for s in b["abstract_successors"]) + ")")
     summary = f"plant state ξ = {_pt(xi)} in mode {mode} with input u = {_pt(u)}, related at ε = {fmt(eps)} to cell {_pt(xc)}: {what}"
     return Counterexample({"mode": mode, "cell": {"index": list(k), "point": _s(xc)}, "plant_input": _s(u),
