@@ -18,6 +18,34 @@ from .context import CheckContext
 from .result import Result
 
 
+def _step(kind: str):
+    """Engine dispatch for the step conditions.  ``symbolic``: the SMT lattice encoding.
+    ``explicit``: the exact per-cell engine.  ``auto``: symbolic for the ∞ and 1 norms;
+    for the 2-norm (quadratic) the explicit engine's exact route first; and the other
+    engine whenever one answers *unknown* (a verdict is never upgraded to holds without
+    a decision)."""
+    def run(ctx: CheckContext) -> Result:
+        from .explicit import explicit_acasr_step, explicit_acsr_step
+        sym = rc.acasr_step if kind == "acASR" else rc.acsr_step
+        exp = explicit_acasr_step if kind == "acASR" else explicit_acsr_step
+        role = "c" if kind == "acASR" else "o"
+        engine = ctx.options.engine
+        if engine == "symbolic":
+            return sym(ctx)
+        if engine == "explicit":
+            return exp(ctx)
+        first, second = (exp, sym) if ctx.relation(role).rel.norm == "2" else (sym, exp)
+        res = first(ctx)
+        if res.verdict == "unknown":
+            other = second(ctx)
+            if other.verdict != "unknown":
+                other.reason = (f"{res.engine} engine: unknown ({res.reason}); decided by the {other.engine} engine. "
+                                + other.reason).strip()
+                return other
+        return res
+    return run
+
+
 @dataclass(frozen=True)
 class Obligation:
     id: str
@@ -50,7 +78,7 @@ CATALOGUE: tuple[Obligation, ...] = (
     Obligation("c.acasr.step", "Def. 3, cond. 2",
                "∀ε ≥ {c_kappa} ∀(x̂, x) ∈ R_X(ε) ∀û ∈ Û(x̂) ∃u ∈ U(x): (x̂, x, û, u) ∈ R(ε) ∧ "
                "∀x' ∈ r(x, u) ∃x̂' ∈ r̂(x̂, û): ‖x̂' − x'‖_{c_norm} ≤ {c_kappa} + {c_beta}·ε + {c_lambda}·d(û, u)",
-               rc.acasr_step, "c"),
+               _step("acASR"), "c"),
     Obligation("o.acsr.monotone", "Def. 2", "Ř(ε) ⊆ Ř(ε') for all {o_kappa} ≤ ε ≤ ε'",
                lambda ctx: rc.monotone(ctx, "o", "o.acsr.monotone"), "o"),
     Obligation("o.acsr.init", "Def. 2, cond. 1", "∀x0 ∈ X0 ∃x̌0 ∈ X̌0: (x0, x̌0) ∈ Ř_X({o_kappa})",
@@ -58,7 +86,7 @@ CATALOGUE: tuple[Obligation, ...] = (
     Obligation("o.acsr.step", "Def. 2, cond. 2",
                "∀ε ≥ {o_kappa} ∀(x, x̌) ∈ Ř_X(ε) ∀u ∈ U(x) ∃ǔ ∈ Ǔ(x̌): (x, x̌, u, ǔ) ∈ Ř(ε) ∧ "
                "∀x' ∈ r(x, u) ∃x̌' ∈ ř(x̌, ǔ): ‖x' − x̌'‖_{o_norm} ≤ {o_kappa} + {o_beta}·ε + {o_lambda}·ď(u, ǔ)",
-               rc.acsr_step, "o"),
+               _step("acSR"), "o"),
     Obligation("o.output-consistency", "Sec. 3, output condition",
                "∀ε ≥ {o_kappa} ∀x1, x2 ∈ X ∀x̌ ∈ X̌: (x1, x̌) ∈ Ř_X(ε) ∧ (x2, x̌) ∈ Ř_X(ε) ⇒ H(x1) = H(x2)",
                rc.output_consistency, "o"),

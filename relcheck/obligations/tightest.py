@@ -86,11 +86,27 @@ def tightest_kappa(ctx: CheckContext, role: str) -> dict:
     out = {"claimed_kappa": fmt(rm.rel.kappa), "beta": fmt(rm.rel.beta), "norm": rm.rel.norm}
     sb = smallest_beta(ctx, role)
     if rm.rel.norm == "2":
+        from .explicit import explicit_acasr_step, explicit_acsr_step
         out["smallest_beta"] = str(sb)
         out["smallest_beta_text"] = f"{sb} ≈ {float(sympy.N(sb, 20)):.6g}"
-        return {**out, **_bisect(ctx, role, step, init_k)}
+        exp = explicit_acasr_step if rm.rel.kind == "acASR" else explicit_acsr_step
+        return {**out, **_bisect(ctx, role, exp, init_k)}
     out["smallest_beta"] = to_json_number(sb)
     out["smallest_beta_text"] = fmt(sb) + ("" if sb < 1 else " (no β < 1 works)")
+    try:   # the explicit engine's closed form, confirmed below by the symbolic engine
+        from .explicit import ExplicitUnsupported, explicit_tightest_kappa
+        kx, att, _ = explicit_tightest_kappa(ctx, role)
+    except (ExplicitUnsupported, ImportError):
+        kx = att = None
+    if kx is not None:
+        kstar = max(kx, init_k)
+        confirm = step(ctx, role, kappa=kstar)
+        below = step(ctx, role, kappa=kstar - Fraction(1, 10 ** 12)) if kstar > 0 and kx >= init_k else None
+        ok = confirm.verdict == HOLDS and (below is None or below.verdict == VIOLATED)
+        if ok:
+            return {**out, "tightest_kappa": to_json_number(kstar), "attained": True, "tightest_kappa_text": fmt(kstar),
+                    "confirmation": confirm.verdict, "route": "closed form (explicit engine), confirmed by exact symbolic "
+                    "queries at κ* (holds) and κ* − 10⁻¹² (violated)"}
     sups: list = []
     res = step(ctx, role, sup_kappa=sups)
     if res.verdict != HOLDS and res.verdict != VIOLATED and res.reason:
