@@ -59,6 +59,7 @@ class Query:
         self.seconds = 0.0
         self._objective = None
         self.comments: list[str] = []
+        self._named: dict = {}
 
     # -- terms ---------------------------------------------------------------------
     def real(self, name: str):
@@ -123,6 +124,29 @@ class Query:
             if f is False:
                 f = self.false()
             self.solver.add(f)
+
+    def add_smtlib(self, decls: dict, assertions: list[str]):
+        """Assert SMT-LIB2 assertions (text, see relcheck.smtlib) over the constants
+        ``decls`` (name → "Real" | "Int"), parsed by the solver in native code."""
+        env = {}
+        for name, sort in decls.items():
+            v = self._named.get(name)
+            if v is None:
+                v = z3.Real(name, self.ctx) if sort == "Real" else z3.Int(name, self.ctx)
+                self._named[name] = v
+            env[name] = v
+        if not assertions:
+            return
+        text = "\n".join(f"(assert {a})" for a in assertions)
+        self.solver.add(z3.parse_smt2_string(text, decls=env, ctx=self.ctx))
+
+    def real_named(self, name: str):
+        v = self._named.get(name)
+        return v if v is not None else z3.Real(name, self.ctx)
+
+    def int_named(self, name: str):
+        v = self._named.get(name)
+        return v if v is not None else z3.Int(name, self.ctx)
 
     def push(self):
         self.solver.push()

@@ -294,6 +294,8 @@ def thm4_closed_loop(ctx, K, *, band=True, executor=None) -> Result:
 
 def _thm4_states(qids):
     ctx, K, band = shared("thm4")
+    if K.c.rel.norm == "inf" and K.o.rel.norm == "inf":
+        return _thm4_states_text(ctx, K, band, qids)
     c, o = K.c, K.o
     plant = c.plant
     cr, orl = c.rel, o.rel
@@ -340,18 +342,16 @@ def _thm4_states(qids):
                         c2, b2 = K.states[q2]
                         h2 = [K.sc.states[i] for i in sorted(c2) if c.grid.state_of(K.sc.states[i])[0] == e.target]
                         o2 = [s for s in sorted(K.observer.beliefs[b2]) if o.grid.state_of(s)[0] == e.target]
-                        bad = []
-                        kc, ko = q.const(cr.kappa), q.const(orl.kappa)
-                        D1 = [_dist_term(q, c, pt(c.grid, sh), xp, cr) for sh in h2]
-                        D2 = [_dist_term(q, o, xp, pt(o.grid, so), orl) for so in o2]
-                        M1 = [q.If(d1 > kc, d1, kc) for d1 in D1]
-                        M2 = [q.If(d2 > ko, d2, ko) for d2 in D2]
-                        for d1, m1 in zip(D1, M1):
-                            for d2, m2 in zip(D2, M2):
-                                conds = [m1 + m2 > B]
-                                if band:
-                                    conds += [d1 > q.const(K.eps1), d2 > q.const(K.eps2)]
-                                bad.append(q.Or(*conds))
+                        # bad ⟺ min_{x̂'} f(x̂') + min_{x̌'} g(x̌') > B with f = max(κ, d1) (∞ beyond
+                        # the band), g likewise: the pair minimum separates, so with fresh reals
+                        # M1 ≤ f(x̂') ∀x̂' and M2 ≤ g(x̌') ∀x̌', bad ⟺ ∃M1, M2: M1 + M2 > B
+                        # (linear size instead of one disjunction per pair).
+                        M1, M2 = q.real(f"M1_{len(cases)}"), q.real(f"M2_{len(cases)}")
+                        bad = [M1 + M2 > B]
+                        for sh in h2:
+                            bad.append(_lower_bound(q, c, cr, M1, pt(c.grid, sh), xp, K.eps1 if band else None))
+                        for so in o2:
+                            bad.append(_lower_bound(q, o, orl, M2, xp, pt(o.grid, so), K.eps2 if band else None))
                         cases.append(q.And(eq, *bad))
                     cases.append(q.And(*[q.Not(k) for k in known]))
                     q.add(q.Or(*cases))
@@ -372,6 +372,176 @@ def _thm4_states(qids):
             if cex:
                 break
     return queries, unknown, cex
+
+
+def _inf_within(T, w, a, b, r):
+    """``‖W(a − b)‖∞ ≤ r`` as text (a, b: lists of Lin or numbers; r: Lin)."""
+    from ..smtlib import and_
+    out = []
+    for wi, x, y in zip(w, a, b):
+        dv = (x - y) * wi if hasattr(x, "c") else (Lin_const(x) - y) * wi
+        out += [T.cmp(dv, "<=", r), T.cmp(dv * -1, "<=", r)]
+    return and_(*out)
+
+
+def Lin_const(x):
+    from ..smtlib import Lin
+    return Lin.const(x)
+
+
+def _inf_beyond(T, w, a, b, r):
+    from ..smtlib import or_
+    out = []
+    for wi, x, y in zip(w, a, b):
+        dv = (x - y) * wi if hasattr(x, "c") else (Lin_const(x) - y) * wi
+        out += [T.cmp(dv, ">", r), T.cmp(dv * -1, ">", r)]
+    return or_(*out)
+
+
+def _thm4_states_text(ctx, K, band, qids):
+    """thm4 per (state, mode, edge) with the formulas built as SMT-LIB2 text (∞-norm)."""
+    from ..smtlib import Lin, Text, and_, not_, or_, round_to
+    c, o = K.c, K.o
+    plant = c.plant
+    cr, orl = c.rel, o.rel
+    bmax, lmax = max(cr.beta, orl.beta), max(cr.lam, orl.lam)
+    dbar = ctx.design.controller.dbar
+    wc, wo = c.weights, o.weights
+    queries, unknown, cex = 0, [], None
+    q = smt.Query("thm4.closed-loop", timeout_ms=ctx.options.timeout_ms)
+    n = plant.n
+
+    def point(g, sid):
+        return list(g.lattice.point(g.state_of(sid)[1]))
+
+    def lower_bound(T, rm, rel, wts, M, a, b, eps_max):
+        rho_m = M * rel.scale + rel.offset
+        reach = []
+        for wi, x, y in zip(wts, a, b):
+            dv = (x - y) * wi if hasattr(x, "c") else (Lin.const(x) - y) * wi
+            reach += [T.cmp(rho_m, "<=", dv), T.cmp(rho_m, "<=", dv * -1)]
+        parts = [T.cmp(M, "<=", rel.kappa), *reach]
+        if eps_max is not None:
+            parts.append(_inf_beyond(T, wts, a, b, Lin.const(rm.radius(eps_max))))
+        return or_(*parts)
+
+    for qid in qids:
+        cands, b = K.states[qid]
+        v = K.choice.get(qid)
+        if v is None or not cands:
+            continue
+        j, u, jo = K.matched_inputs(v, cands)
+        dterm = lmax * dbar(c.grid.inputs[j], o.grid.inputs[jo])
+        obs_c = sorted(K.observer.beliefs[b])
+        for mode in plant.modes:
+            xh = [K.sc.states[i] for i in sorted(cands) if c.grid.state_of(K.sc.states[i])[0] == mode]
+            xc = [s_ for s_ in obs_c if o.grid.state_of(s_)[0] == mode]
+            if not xh or not xc:
+                continue
+            T0 = Text()
+            xi = [T0.real(f"xi{i}") for i in range(n)]
+            e1, e2 = T0.real("eps1"), T0.real("eps2")
+            T0.add(T0.cmp(e1, ">=", cr.kappa), T0.cmp(e2, ">=", orl.kappa))
+            if band:
+                T0.add(T0.cmp(e1, "<=", K.eps1), T0.cmp(e2, "<=", K.eps2))
+            T0.add(or_(*[_inf_within(T0, wc, point(c.grid, sh), xi, e1 * cr.scale + cr.offset) for sh in xh]))
+            T0.add(or_(*[_inf_within(T0, wo, xi, point(o.grid, so), e2 * orl.scale + orl.offset) for so in xc]))
+            q.push()
+            q.add_smtlib(T0.decls, T0.asserts)
+            for ei, e in enumerate(plant.edges_from(mode)):
+                queries += 1
+                q.name = f"thm4.closed-loop:q{qid}:{mode}:e{ei}"
+                amap = plant.maps[e.map]
+                T = Text()
+                T.decls.update(T0.decls)
+                ws = []
+                if amap.E is not None:
+                    ws = [T.real(f"w{p}") for p in range(len(amap.E[0]))]
+                    for p, wv in enumerate(ws):
+                        T.add(T.cmp(wv, ">=", amap.W.lo[p]), T.cmp(wv, "<=", amap.W.hi[p]))
+                xp = []
+                for i in range(n):
+                    t = Lin.const(amap.c[i] + sum((amap.B[i][p] * u[p] for p in range(len(u))), Fraction(0)))
+                    for jj in range(n):
+                        if amap.A[i][jj]:
+                            t = t + xi[jj] * amap.A[i][jj]
+                    for p, wv in enumerate(ws):
+                        if amap.E[i][p]:
+                            t = t + wv * amap.E[i][p]
+                    xp.append(t)
+                B = (e1 + e2) * bmax + (cr.kappa + orl.kappa + dterm)
+                out = plant.outputs[e.target]
+                ks = []
+                if out.kind == "quantized":
+                    for r_, row in enumerate(out.C):
+                        kname = f"y{r_}"
+                        T.int(kname)
+                        term = Lin.const(0)
+                        for cc, xx in zip(row, xp):
+                            term = term + xx * (cc / out.step)
+                        T.add(round_to(T, kname, term, out.ties))
+                        ks.append(kname)
+                cases, known = [], []
+                for ci, (y, q2) in enumerate(K.trans[qid].items()):
+                    if out.kind == "constant":
+                        eq = "true" if tuple(out.value) == tuple(y) else "false"
+                    else:
+                        eqs = []
+                        for kname, yv in zip(ks, y):
+                            tt = Fraction(yv) / out.step
+                            eqs.append(T.cmp(Lin.var(kname), "=", int(tt)) if tt.denominator == 1 else "false")
+                        eq = and_(*eqs)
+                    known.append(eq)
+                    c2, b2 = K.states[q2]
+                    h2 = [K.sc.states[i] for i in sorted(c2) if c.grid.state_of(K.sc.states[i])[0] == e.target]
+                    o2 = [s_ for s_ in sorted(K.observer.beliefs[b2]) if o.grid.state_of(s_)[0] == e.target]
+                    M1, M2 = T.real(f"M1_{ci}"), T.real(f"M2_{ci}")
+                    bad = [T.cmp(M1 + M2, ">", B)]
+                    bad += [lower_bound(T, c, cr, wc, M1, point(c.grid, sh), xp, K.eps1 if band else None) for sh in h2]
+                    bad += [lower_bound(T, o, orl, wo, M2, xp, point(o.grid, so), K.eps2 if band else None) for so in o2]
+                    cases.append(and_(eq, *bad))
+                cases.append(and_(*[not_(k_) for k_ in known]))
+                T.add(or_(*cases))
+                q.push()
+                q.add_smtlib(T.decls, T.asserts)
+                r = q.check()
+                if r == smt.UNKNOWN:
+                    unknown.append(f"{q.name}: {q.reason}")
+                elif r == smt.SAT:
+                    vals = dict(xi=[q.value(q.real_named(f"xi{i}")) for i in range(n)],
+                                e1=q.value(q.real_named("eps1")), e2=q.value(q.real_named("eps2")),
+                                w=[q.value(q.real_named(f"w{p}")) for p in range(len(ws))] if ws else None)
+                    cex = _replay_thm4(K, qid, mode, e, xh, xc, u, dterm, band, **vals)
+                    if cex is None:
+                        raise InternalError(f"thm4.closed-loop: model of {q.name} does not replay")
+                q.pop()
+                if cex:
+                    break
+            q.pop()
+            if cex:
+                break
+        if cex:
+            break
+    return queries, unknown, cex
+
+
+def _lower_bound(q, rm, rel, M, a, b, eps_max):
+    """``M ≤ f`` where f = max(κ, e) with e the ε-level of ‖W(a − b)‖, and f = ∞ when
+    e > eps_max (outside the band): ``e > eps_max ∨ M ≤ κ ∨ ρ(M) ≤ ‖W(a − b)‖``."""
+    rho_m = q.const(rel.scale) * M + q.const(rel.offset)
+    w = rm.weights
+    diffs = [q.const(wi) * (q.to_real(x) - q.to_real(y)) for wi, x, y in zip(w, a, b)]
+    if rel.norm == "inf":
+        reach = [q.Or(rho_m <= dv, rho_m <= -dv) for dv in diffs]
+    else:
+        tot = q.abs(diffs[0])
+        for dv in diffs[1:]:
+            tot = tot + q.abs(dv)
+        reach = [rho_m <= tot]
+    out = [M <= q.const(rel.kappa), *reach]
+    if eps_max is not None:
+        out.append(rm.smt_beyond(q, a, b, q.const(rm.radius(eps_max))))
+    return q.Or(*out)
 
 
 def _dist_term(q, rm, a, b, rel):
