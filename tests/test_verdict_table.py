@@ -83,6 +83,8 @@ TABLE = [
     ("pairs-by-mode", "side.uniform-input-rcheck", V, "u = 0.1 ↦ ǔ = 0.1 in a, 0.2 in b"),
     ("pairs-missing", "side.uniform-input-r", V, "û = 0.2 has no plant input in mode b"),
     ("pairs-missing", "side.uniform-input-rcheck", V, "u = 0.2 has no o-input in mode b"),
+    ("certify-small", "c.acasr.step", H, "base-2d with a specification (the CLI's certifying design)"),
+    ("certify-small", "o.output-consistency", V, "as base-2d"),
 ]
 
 
