@@ -43,6 +43,34 @@ class Certification:
         return next((r for r in self.results if r.id == oid), None)
 
 
+STATEMENTS = {
+    "spec.asr": "R̂_C = {{(x̂_C, x̂, û_C, û) : x̂_C = x̂ ∧ û_C = û}} is an ASR from Ŝ_C to Ŝ: ∀(x̂_C, x̂) ∈ R̂_CX "
+                "∀û_C ∈ Û_C(x̂_C) ∃û ∈ Û(x̂): (x̂_C, x̂, û_C, û) ∈ R̂_C ∧ ∀x̂' ∈ r̂(x̂, û) ∃x̂'_C ∈ r̂_C(x̂_C, û_C): (x̂'_C, x̂') ∈ R̂_CX",
+    "side.restrictive-rc": "∀û_C ∈ Û_C ∃û ∈ Û ∀(x̂_C, x̂) ∈ R̂_CX: û_C ∈ Û_C(x̂_C) ⇒ (x̂_C, x̂, û_C, û) ∈ R̂_C",
+    "thm1.state-feedback": "R_C(ε) = {{((x̂_C, x̂), x, (û_C, û), u) : (x̂, x, û, u) ∈ R(ε) ∧ (x̂_C, x̂) ∈ R̂_CX}} is a "
+                           "({c_kappa}, {c_beta}, {c_lambda})-acASR from S_C = Ŝ_C ×_R̂C Ŝ to S",
+    "ctrl.nonblocking": "every reachable controller state (bold-x̂_C, x̃) has û_C with r̂_C(x̂_C, û_C) ≠ ∅ for all x̂_C ∈ bold-x̂_C",
+    "thm2.observer": "R'(ε) = {{(x, x̃, u, ǔ) : ∃x̌ ∈ x̃: (x, x̌, u, ǔ) ∈ Ř(ε)}} is a ({o_kappa}, {o_beta}, {o_lambda})-acSR "
+                     "from (S, Y, H) to the reachable observer S̃, for ε ∈ [{o_kappa}, {eps2}]",
+    "thm3.bold-rc": "bold-R_C(ε) is a ({k_sum}, {b_max}, {l_max})-acASR from bold-S_C to S̃ on the reachable controller",
+    "thm4.closed-loop": "bar-R_C(ε) is a ({k_sum}, {b_max}, {l_max})-acASR from bar-S_C to (S, Y, H) on the reachable "
+                        "controller, for ε1 ∈ [{c_kappa}, {eps1}], ε2 ∈ [{o_kappa}, {eps2}] (successors in the band)",
+}
+
+
+def _fill_statements(cert):
+    from .numbers import fmt
+    c, o = cert.ctx.relation("c").rel, cert.ctx.relation("o").rel
+    K = cert.controller
+    vals = {"c_kappa": fmt(c.kappa), "c_beta": fmt(c.beta), "c_lambda": fmt(c.lam), "o_kappa": fmt(o.kappa),
+            "o_beta": fmt(o.beta), "o_lambda": fmt(o.lam), "k_sum": fmt(c.kappa + o.kappa),
+            "b_max": fmt(max(c.beta, o.beta)), "l_max": fmt(max(c.lam, o.lam)),
+            "eps1": fmt(K.eps1) if K else "?", "eps2": fmt(K.eps2) if K else "?"}
+    for r in cert.results:
+        if not r.statement and r.id in STATEMENTS:
+            r.statement = STATEMENTS[r.id].format(**vals)
+
+
 def _thm1(ctx, cert) -> Result:
     """Thm. 1: R_C(ε) (eq. R_C(epsilon)) is a (κ,β,λ)-acASR from S_C = Ŝ_C ×_{R̂_C} Ŝ to S.
     By Thm. 1 when spec.asr and c.acasr.* hold; otherwise the c-relation step is
@@ -116,6 +144,17 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
         cert.results.append(f(cert.sc, cg))
     cert.results.append(_thm1(ctx, cert))
     say("observer and controller", stage="output feedback")
+    init_o = cert.result("o.acsr.init")
+    if init_o is not None and init_o.verdict == VIOLATED:
+        # no o-abstract initial state is related to a plant initial state: the observer has
+        # no initial state, so bar-R_C's initial condition (Def. 3, cond. 1) fails
+        cert.results.append(Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", VIOLATED, 0, 0, "exact",
+                                   "initial condition", Counterexample(init_o.counterexample.data,
+                                   "no initial controller state: " + init_o.counterexample.summary, replayed=True)))
+        cert.verdict, cert.basis = VIOLATED, "the initial condition of thm4.closed-loop fails (o.acsr.init)"
+        _fill_statements(cert)
+        cert.seconds = time.perf_counter() - t0
+        return cert
     K = build_controller(ctx, cert.sc)
     cert.controller = K
     say("ctrl.nonblocking", stage="closed loop")
@@ -137,12 +176,14 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
         cert.extra["thm2_every_epsilon"] = {"verdict": t2all.verdict,
                                             "counterexample": t2all.counterexample.to_json() if t2all.counterexample else None}
     nb = cert.result("ctrl.nonblocking")
-    hyp_ok = all(cert.result(h) is not None and cert.result(h).verdict == HOLDS for h in HYPOTHESES)
+    _fill_statements(cert)
+    failing = [r.id for r in cert.results if r.id != "thm4.closed-loop" and r.verdict != HOLDS]
     if t4.verdict == HOLDS and nb.verdict == HOLDS:
         cert.verdict = "certified"
-        cert.basis = ("by Thm. 4: every hypothesis holds" if hyp_ok else
-                      "directly: thm4.closed-loop was checked on the reachable controller because a hypothesis fails ("
-                      + ", ".join(h for h in HYPOTHESES if cert.result(h) and cert.result(h).verdict != HOLDS) + ")")
+        cert.basis = ("by Thm. 4: every hypothesis and intermediate theorem instance holds, and the conclusion was also "
+                      "checked directly" if not failing else
+                      "directly: thm4.closed-loop was checked on the reachable controller because these do not hold: "
+                      + ", ".join(f"{i} ({cert.result(i).verdict})" for i in failing))
     elif t4.verdict == VIOLATED or nb.verdict == VIOLATED:
         cert.verdict = VIOLATED
         cert.basis = "thm4.closed-loop is violated" if t4.verdict == VIOLATED else "the controller blocks (ctrl.nonblocking)"

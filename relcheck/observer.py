@@ -159,17 +159,19 @@ class Observer:
             cells = [(tuple(u), None) for u in us] if us is not None else \
                 [(None, nearest_cell(rm, uc, grid.inputs, plant.inputs.box) if rm.rel.matching.kind == "nearest"
                   else [(uc[0], uc[0], False)])]
+            decided = True
             for u, cell in cells:
                 dmax = rm.d(u, uc) if u is not None else max_d(rm, None, grid.inputs)
                 r_next = rm.radius(rm.rel.kappa + rm.rel.beta * self.eps_star + rm.rel.lam * dmax)
                 self.queries += 1
                 res = consistent_inf(plant, plant.maps[edge.map], u, [(w, xc, r_now)], [(w, xc2, r_next)], m2, y, cell)
-                if res is None:
+                if res is None:        # elimination too large: decide by SMT below
+                    decided = False
                     break
                 if res:
                     ok = True
                     break
-            else:
+            if decided:
                 self._cache[key] = ok
                 return ok
         options = [(list(u), None) for u in us] if us is not None else [None]

@@ -70,9 +70,9 @@ DECISIONS = [
     ("all ε", "ε is a real variable with ε ≥ κ in every step query: one query covers every ε"),
     ("output condition", "the output condition is checked and reported; the observer filters candidates by the measurement (proof of Thm. 2), so it does not rely on it"),
     ("implementable systems", "the observer and the controller have exactly one successor per measured output (Def. 5 and Def. 6 read with the measurement)"),
-    ("ε band", "the observer, the controller and thm2/thm4 use the reachable band ε1 ∈ [κ, κ/(1−β)], ε2 ∈ [κ', κ'/(1−β')]; whether thm4 also holds for every ε is reported"),
+    ("ε band", "the observer, the controller and thm2/thm4 use the reachable band ε1 ∈ [κ, (κ + λ·d_max)/(1−β)], ε2 ∈ [κ', (κ' + λ'·ď_max)/(1−β')] (d_max: the largest d over matched inputs; the band is [κ, κ/(1−β)] when λ = 0); whether thm2/thm4 also hold for every ε is reported"),
     ("ď's type", "ď is read as U × Ǔ → ℝ≥0"),
-    ("Ŝ_C", "Ŝ_C is synthesised from the specification (maximally permissive), R̂_C the identity, unless an explicit automaton is given"),
+    ("Ŝ_C", "Ŝ_C is synthesised from the specification (the permissive controller of docs/specifications.md: maximal for safety, rank-respecting for the liveness kinds), R̂_C the identity, unless an explicit automaton is given"),
 ]
 
 

@@ -280,6 +280,9 @@ def thm4_closed_loop(ctx, K, *, band=True, executor=None) -> Result:
     (x', x̌') ∈ Ř_X(ε2').  (Without ``band``: ε1 ≥ κ, ε2 ≥ κ' unbounded and no upper limits
     on ε1', ε2'.)  The successors staying in the band makes the certificate inductive."""
     from ..executor import SerialExecutor, chunks
+    if "2" in (K.c.rel.norm, K.o.rel.norm):
+        return Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", UNKNOWN, 0, 0, "symbolic", "",
+                      reason="thm4 is encoded for the ∞ and 1 norms; a 2-norm relation is not supported here")
     ex = executor or SerialExecutor()
     with Timer() as tm:
         parts = ex.run(_thm4_states, chunks(len(K.states), 4 * ex.jobs), {"thm4": (ctx, K, band)})

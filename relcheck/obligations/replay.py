@@ -74,8 +74,10 @@ def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
     summary = (f"cell {_pt(xhat)} (index {list(k)}) in mode {mode}, input û = {_pt(uhat)}, plant state ξ = {_pt(xi)}"
                f" at ε = {fmt(eps)}: " + (
                    f"along {b['edge']} the plant reaches {_pt(b['plant_successor'])}, but no abstract successor lies "
-                   f"within ρ(κ + βε + λd) = {fmt(Fraction(b['radius']))} (distances: "
-                   + ", ".join(s["distance"] for s in b["abstract_successors"]) + ")" if b else
+                   f"within ρ(κ + βε + λd) = {fmt(Fraction(b['radius']))} (" + (
+                       "distances: " + ", ".join(s["distance"] for s in b["abstract_successors"])
+                       if b["abstract_successors"] else "no abstract successor in that mode: removed by the drop semantics"
+                   ) + ")" if b else
                    "no plant input is matched to û"))
     return Counterexample({"mode": mode, "cell": {"index": list(k), "point": _s(xhat)}, "abstract_input": _s(uhat),
                            "plant_state": _s(xi), "epsilon": str(eps), "branches": branches}, summary, replayed=True)
@@ -130,8 +132,9 @@ def replay_acsr_step(rm: RelationModel, mode, u, k, xi, eps, ws, kappa):
         what = f"the matched abstract input {b['abstract_input']} is disabled at the cell"
     else:
         what = (f"along {b['edge']} the plant reaches {_pt(b['plant_successor'])}, but no abstract successor lies within "
-                f"ρ(κ' + β'ε + λ'ď) = {fmt(Fraction(b['radius']))} (distances: "
-                + ", ".join(s["distance"] for s in b["abstract_successors"]) + ")")
+                f"ρ(κ' + β'ε + λ'ď) = {fmt(Fraction(b['radius']))} (" + (
+                    "distances: " + ", ".join(s["distance"] for s in b["abstract_successors"])
+                    if b["abstract_successors"] else "no abstract successor in that mode") + ")")
     summary = f"plant state ξ = {_pt(xi)} in mode {mode} with input u = {_pt(u)}, related at ε = {fmt(eps)} to cell {_pt(xc)}: {what}"
     return Counterexample({"mode": mode, "cell": {"index": list(k), "point": _s(xc)}, "plant_input": _s(u),
                            "plant_state": _s(xi), "epsilon": str(eps), "branches": branches}, summary, replayed=True)
