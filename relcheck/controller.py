@@ -63,24 +63,30 @@ class OFController:
         return self.index[key]
 
     def matched_inputs(self, v: int, cands):
-        """(Ŝ input index, plant input u, o-input index) for controller input v."""
+        """(Ŝ input index, plant input u, o-input index) for controller input v: the u
+        matched to û in every candidate's mode, and the ǔ matched to u in every mode
+        (eqs. assum_R(epsilon), assum_Rcheck(epsilon) make them exist); None if none."""
         base = {self.sc.base_input(i, v) for i in cands}
         if len(base) != 1:
             return None
         j = base.pop()
         uhat = self.cgrid.inputs[j]
         plant = self.c.plant
-        if plant.inputs.kind == "finite":
-            us = self.c.candidates(plant.modes[0], uhat, plant.inputs.values)
-        else:
-            us = [tuple(uhat)]
-        if not us:
+        modes = sorted({self.cgrid.state_of(self.sc.states[i])[0] for i in cands}) or list(plant.modes)
+        common = None
+        for m in modes:
+            us = set(map(tuple, self.c.candidates(m, uhat, plant.inputs.values if plant.inputs.kind == "finite" else None)))
+            common = us if common is None else common & us
+        if not common:
             return None
-        u = tuple(us[0])
-        os_ = self.o.candidates(plant.modes[0], u, self.o.grid.inputs)
-        if not os_:
+        u = min(common)
+        ocommon = None
+        for m in plant.modes:
+            os_ = set(map(tuple, self.o.candidates(m, u, self.o.grid.inputs)))
+            ocommon = os_ if ocommon is None else ocommon & os_
+        if not ocommon:
             return None
-        return j, u, self.o.grid.inputs.index(tuple(os_[0]))
+        return j, u, self.o.grid.inputs.index(min(ocommon))
 
     def enabled_common(self, cands) -> list[int]:
         """∩_{x̂_C ∈ bold-x̂_C} Û_C(x̂_C), keeping the inputs with a matched plant and o-input."""
