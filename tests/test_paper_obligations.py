@@ -51,3 +51,38 @@ def test_kappa_too_small_is_violated_with_replayed_counterexample(ctx):
 def test_kappa_099_eta_violated(ctx):
     r = rc.acasr_step(ctx, kappa=F(99, 100) * F(5, 1000))
     assert r.verdict == "violated" and r.counterexample.replayed
+
+
+def test_drop_semantics_violates_the_step_at_the_domain_edge():
+    from dataclasses import replace
+    d = load_design()
+    d2 = replace(d, abstractions={**d.abstractions, "c": replace(d.abstractions["c"], out_of_domain="drop")})
+    r = rc.acasr_step(CheckContext(d2))
+    assert r.verdict == "violated" and r.counterexample.replayed
+    ce = r.counterexample.data
+    assert ce["cell"]["point"][0] == "2/5"             # x̂1 = 0.4: the successor 0.43 left the domain
+    assert ce["branches"][0]["abstract_successors"] == []
+
+
+def test_two_norm_claim_is_violated_and_tightest_is_bracketed():
+    from dataclasses import replace
+    from relcheck.obligations.tightest import tightest_kappa
+    d = load_design()
+    d2 = replace(d, relations={**d.relations, "c": replace(d.relations["c"], norm="2")})
+    ctx2 = CheckContext(d2)
+    r = {x.id: x for x in run_obligations(ctx2, only=["c.acasr.step"])}["c.acasr.step"]
+    assert r.verdict == "violated" and r.counterexample.replayed
+    t = tightest_kappa(ctx2, "c")
+    lo, hi = (F(x) for x in t["bracket"])
+    assert F(1, 200) < lo < hi < F(1, 200) * F(1414214, 1000000)   # between η and η√2
+    from relcheck.obligations.explicit import explicit_acasr_step
+    assert explicit_acasr_step(CheckContext(d2), kappa=hi).verdict == "holds"
+    assert explicit_acasr_step(CheckContext(d2), kappa=lo).verdict == "violated"
+
+
+def test_tightest_kappa_is_exact(ctx):
+    from relcheck.obligations.tightest import tightest_parameters
+    p = tightest_parameters(ctx)
+    assert p["c"]["tightest_kappa"] == "1/200" and p["c"]["attained"]
+    assert p["o"]["tightest_kappa"] == "1/20" and p["o"]["attained"]
+    assert p["c"]["smallest_beta"] == "1/2"
