@@ -49,6 +49,8 @@ def cmd_synthesize(args) -> int:
            "realisable": res.realisable, "losing_initial": [g.describe_state(int(x)) for x in res.losing_initial],
            "controller_states": sc.n_states, "controller_transitions": sc.n_transitions,
            "S_C_states": sc.n_states, "obligations": [r.to_json() for r in cert.results[3:]]}
+    if args.tightest_band:
+        out["tightest_band"] = _tightest_band(g, d.controller.specification)
     if args.out:
         atomic_write(args.out, json.dumps(sc.to_json(), indent=1))
     if args.json:
@@ -60,10 +62,34 @@ def cmd_synthesize(args) -> int:
             print("losing initial states: " + ", ".join(f"{s['mode']} {s['point']}" for s in out["losing_initial"]))
         print(f"Ŝ_C (reachable): {sc.n_states} states, {sc.n_transitions} transitions; S_C = Ŝ_C ×_R̂C Ŝ has {sc.n_states} states (R̂_C is the identity)")
         print(results_table(cert.results[3:]))
+        if "tightest_band" in out:
+            tb = out["tightest_band"]
+            print(f"tightest band: {tb['text']}")
     if not res.realisable:
         return 1
     from .obligations.result import combine
     return EXIT[combine(r.verdict for r in cert.results[3:])]
+
+
+def _tightest_band(grid, spec) -> dict:
+    """The smallest δ for which the specification, with its target band |a·ξ − c| ≤ δ
+    (c the centre of the target's single constraint), is realisable (exact search over
+    the distinct values of the cells)."""
+    from .numbers import fmt, to_json_number
+    from .spec import band_candidates, band_region
+    from .synthesis import tightest_band
+    t = spec.target
+    if t is None or len(t.constraints) != 1 or t.constraints[0].lo is None or t.constraints[0].hi is None:
+        raise UsageError("--tightest-band needs a target with one two-sided constraint {a, lo, hi}")
+    con = t.constraints[0]
+    centre = (con.lo + con.hi) / 2
+    band = tightest_band(grid, lambda dl: band_region(con.a, centre, dl, t.modes), band_candidates(grid, con.a, centre),
+                         kind=spec.kind, safe=spec.safe)
+    if band.delta is None:
+        return {"delta": None, "text": f"no band around {fmt(centre)} makes the {spec.kind} specification realisable"}
+    return {"delta": to_json_number(band.delta), "centre": to_json_number(centre),
+            "text": f"δ = {fmt(band.delta)} around {fmt(centre)}: {fmt(centre - band.delta)} ≤ a·ξ ≤ {fmt(centre + band.delta)}"
+                    f" (state feedback; the output-feedback controller may need more)"}
 
 
 def cmd_certify(args) -> int:
@@ -111,6 +137,8 @@ def add_parsers(sub, design_arg, positive):
     design_arg(s)
     s.add_argument("--json", action="store_true")
     s.add_argument("--out", metavar="FILE", help="write the controller automaton Ŝ_C as JSON")
+    s.add_argument("--tightest-band", action="store_true",
+                   help="also find the smallest δ of the target band |a·ξ − c| ≤ δ that is realisable")
     c = sub.add_parser("certify", help="the whole pipeline: obligations, synthesis, observer, controller, reports")
     design_arg(c)
     c.add_argument("--out", metavar="DIR", help="write report.json, report.md, smt2/, controller.json, figures/")
