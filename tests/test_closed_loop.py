@@ -88,6 +88,8 @@ def test_tight_o_claim_gives_replayed_trace(small_loop_design):
     v = _verdicts(cert)
     assert cert.verdict == "violated"
     assert v["o.acsr.step"] == "violated"
+    t2 = next(r for r in cert.results if r.id == "thm2.observer")
+    assert t2.verdict == "violated" and t2.counterexample.replayed
     t4 = next(r for r in cert.results if r.id == "thm4.closed-loop")
     assert t4.verdict == "violated"
     ce = t4.counterexample

@@ -74,6 +74,8 @@ def thm2_observer(ctx, obs, *, band=True, executor=None) -> Result:
 
 def _thm2_states(bids):
     ctx, obs, band = shared("thm2")
+    if obs.rm.rel.norm == "inf" and obs.rm.plant.inputs.kind == "finite":
+        return _thm2_states_text(ctx, obs, band, bids)
     rm, plant, grid = obs.rm, obs.rm.plant, obs.grid
     rel = rm.rel
     queries, unknown, cex = 0, [], None
@@ -145,6 +147,108 @@ def _thm2_states(bids):
                     break
             if cex:
                 break
+    return queries, unknown, cex
+
+
+def _thm2_states_text(ctx, obs, band, bids):
+    """thm2 per (observer state, o-input, plant input, mode, edge), formulas as SMT-LIB2
+    text (∞-norm, finite plant inputs)."""
+    from ..smtlib import Lin, Text, and_, not_, or_, round_to
+    rm, plant, grid = obs.rm, obs.rm.plant, obs.grid
+    rel = rm.rel
+    w = rm.weights
+    n = plant.n
+    queries, unknown, cex = 0, [], None
+    q = smt.Query("thm2.observer", timeout_ms=ctx.options.timeout_ms)
+
+    def point(sid):
+        return list(grid.lattice.point(grid.state_of(sid)[1]))
+
+    for b in bids:
+        for j in range(len(grid.inputs)):
+            succ = obs.successors(b, j)
+            for u in obs.plant_inputs_for(j):
+                dterm = rel.lam * rm.d(u, grid.inputs[j])
+                for mode in plant.modes:
+                    xs = [s_ for s_ in sorted(obs.beliefs[b]) if grid.state_of(s_)[0] == mode]
+                    if not xs:
+                        continue
+                    T0 = Text()
+                    xi = [T0.real(f"xi{i}") for i in range(n)]
+                    eps = T0.real("eps")
+                    T0.add(T0.cmp(eps, ">=", rel.kappa))
+                    if band:
+                        T0.add(T0.cmp(eps, "<=", obs.eps_star))
+                    T0.add(or_(*[_inf_within(T0, w, xi, point(s_), eps * rel.scale + rel.offset) for s_ in xs]))
+                    q.push()
+                    q.add_smtlib(T0.decls, T0.asserts)
+                    for ei, e in enumerate(plant.edges_from(mode)):
+                        queries += 1
+                        q.name = f"thm2.observer:b{b}:j{j}:{mode}:e{ei}"
+                        amap = plant.maps[e.map]
+                        T = Text()
+                        T.decls.update(T0.decls)
+                        ws = []
+                        if amap.E is not None:
+                            ws = [T.real(f"w{p}") for p in range(len(amap.E[0]))]
+                            for p, wv in enumerate(ws):
+                                T.add(T.cmp(wv, ">=", amap.W.lo[p]), T.cmp(wv, "<=", amap.W.hi[p]))
+                        xp = []
+                        for i in range(n):
+                            t = Lin.const(amap.c[i] + sum((amap.B[i][p] * u[p] for p in range(len(u))), Fraction(0)))
+                            for jj in range(n):
+                                if amap.A[i][jj]:
+                                    t = t + xi[jj] * amap.A[i][jj]
+                            for p, wv in enumerate(ws):
+                                if amap.E[i][p]:
+                                    t = t + wv * amap.E[i][p]
+                            xp.append(t)
+                        rb = (eps * rel.beta + (rel.kappa + dterm)) * rel.scale + rel.offset
+                        out = plant.outputs[e.target]
+                        ks = []
+                        if out.kind == "quantized":
+                            for r_, row in enumerate(out.C):
+                                kname = f"y{r_}"
+                                T.int(kname)
+                                term = Lin.const(0)
+                                for cc, xx in zip(row, xp):
+                                    term = term + xx * (cc / out.step)
+                                T.add(round_to(T, kname, term, out.ties))
+                                ks.append(kname)
+                        cases, known = [], []
+                        for y, b2 in succ.items():
+                            if out.kind == "constant":
+                                eq = "true" if tuple(out.value) == tuple(y) else "false"
+                            else:
+                                eqs = []
+                                for kname, yv in zip(ks, y):
+                                    tt = Fraction(yv) / out.step
+                                    eqs.append(T.cmp(Lin.var(kname), "=", int(tt)) if tt.denominator == 1 else "false")
+                                eq = and_(*eqs)
+                            known.append(eq)
+                            far = [_inf_beyond(T, w, xp, point(s_), rb) for s_ in sorted(obs.beliefs[b2])
+                                   if grid.state_of(s_)[0] == e.target]
+                            cases.append(and_(eq, *far))
+                        cases.append(and_(*[not_(k_) for k_ in known]))
+                        T.add(or_(*cases))
+                        q.push()
+                        q.add_smtlib(T.decls, T.asserts)
+                        r = q.check()
+                        if r == smt.UNKNOWN:
+                            unknown.append(f"{q.name}: {q.reason}")
+                        elif r == smt.SAT:
+                            xiv = [q.value(q.real_named(f"xi{i}")) for i in range(n)]
+                            epsv = q.value(q.real_named("eps"))
+                            wv = [q.value(q.real_named(f"w{p}")) for p in range(len(ws))] if ws else None
+                            cex = _replay_thm2(obs, b, j, mode, e, xs, xiv, epsv, tuple(u), wv, band)
+                            if cex is None:
+                                raise InternalError(f"thm2.observer: model of {q.name} does not replay")
+                        q.pop()
+                        if cex:
+                            break
+                    q.pop()
+                    if cex:
+                        return queries, unknown, cex
     return queries, unknown, cex
 
 
