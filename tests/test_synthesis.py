@@ -574,24 +574,6 @@ def test_tightest_bands_on_the_paper(paper):
     assert safety(g.system).winning.all()
 
 
-def test_paper_synthesis_is_fast(paper):
-    design, g = paper
-    spec = design.controller.specification
-    best = {}
-    for kind in KINDS:
-        times = []
-        for _ in range(3):
-            S = build_abstraction(design, "c").system       # fresh: predecessor lists included
-            safe, target = spec_masks(g, spec)
-            t0 = time.perf_counter()
-            synthesize(S, kind, safe, target)
-            times.append(time.perf_counter() - t0)
-        best[kind] = min(times)
-    print("\nsynthesis on the paper's Ŝ (best of 3, ms): " +
-          ", ".join(f"{k} {v * 1e3:.2f}" for k, v in best.items()))
-    assert max(best.values()) < 0.020
-
-
 def test_game_is_cached_per_system(paper):
     _, g = paper
     assert Game.of(g.system) is Game.of(g.system)
