@@ -23,6 +23,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from fractions import Fraction
+from fractions import Fraction as F
 from functools import lru_cache
 from pathlib import Path
 
@@ -83,6 +84,9 @@ TABLE = [
     ("pairs-by-mode", "side.uniform-input-rcheck", V, "u = 0.1 ↦ ǔ = 0.1 in a, 0.2 in b"),
     ("pairs-missing", "side.uniform-input-r", V, "û = 0.2 has no plant input in mode b"),
     ("pairs-missing", "side.uniform-input-rcheck", V, "u = 0.2 has no o-input in mode b"),
+    ("output-aligned", "o.acsr.step", V, "fixed radius ρ ≡ 0.4 < 0.5·0.4 + η' (the conclusion's radius is ρ(·))"),
+    ("output-tie-down", "o.acsr.step", H, "fixed radius ρ ≡ 0.25 = 0.5·0.25 + η'"),
+    ("scale-negative", "c.acasr.step", H, "ρ(ε) = 1 − ε still contracts: 0.5(1 − ε) + η ≤ 1 − κ − 0.5ε"),
     ("certify-small", "c.acasr.step", H, "base-2d with a specification (the CLI's certifying design)"),
     ("certify-small", "o.output-consistency", V, "as base-2d"),
 ]
@@ -402,6 +406,52 @@ def test_rederivation_rejects_a_tampered_step_counterexample():
         rederive_c_step(design("kappa-small"), bad)
 
 
+# ===================================================== variants (dataclasses.replace)
+def _rel(role, **kw):
+    return lambda d: dataclasses.replace(d, relations={**d.relations, role: dataclasses.replace(d.relations[role], **kw)})
+
+
+def _ties(role, rule):
+    def f(d):
+        name = d.relations[role].abstraction
+        return dataclasses.replace(d, abstractions={**d.abstractions, name: dataclasses.replace(d.abstractions[name], ties=rule)})
+    return f
+
+
+# (case, variant, mutate, obligation, expected).  The lower-edge tie of tie-half-up-edge
+# (t = −0.5 at x̌ = 0, ǔ = −0.05) under every rule: into the domain (0) for half-up,
+# half-even and half-toward-zero; out of it (−1, ǔ blocked) for half-down and half-away.
+VARIANTS = [
+    *[("tie-half-up-edge", f"o ties {rule}", _ties("o", rule), "o.acsr.step", v)
+      for rule, v in [("half-up", H), ("half-down", V), ("half-even", H), ("half-away", V), ("half-toward-zero", H)]],
+    # 1-norm in 2-D: both coordinates can round by η at once (0.5·x̂1 + u and 0.25·x̂2 + u tie together)
+    ("base-2d", "c norm 1, κ = η", _rel("c", norm="1"), "c.acasr.step", V),
+    ("base-2d", "c norm 1, κ = 2η", _rel("c", norm="1", kappa=F(1, 20)), "c.acasr.step", H),
+    ("base-2d", "o norm 1, κ' = η'", _rel("o", norm="1"), "o.acsr.step", V),
+    ("base-2d", "o norm 1, κ' = 2η'", _rel("o", norm="1", kappa=F(1, 10)), "o.acsr.step", H),
+    # weights: ‖2(ξ − x̂)‖ — the rounding error η counts twice
+    ("base-1d", "c weights (2), κ = 2η", _rel("c", weights=(F(2),), kappa=F(1, 20)), "c.acasr.step", H),
+    ("base-1d", "c weights (2), κ = 0.04", _rel("c", weights=(F(2),), kappa=F(1, 25)), "c.acasr.step", V),
+    ("base-1d", "o weights (2), κ' = 2η'", _rel("o", weights=(F(2),), kappa=F(1, 10)), "o.acsr.step", H),
+    ("base-1d", "o weights (2), κ' = 0.09", _rel("o", weights=(F(2),), kappa=F(9, 100)), "o.acsr.step", V),
+    # offset: ρ(ε) = ε + 0.01 enlarges premise and conclusion alike
+    ("base-1d", "c offset 0.01", _rel("c", offset=F(1, 100)), "c.acasr.step", H),
+    # κ = 0.02 < η, but the offset helps: 0.5·(ε + o) + η ≤ κ + 0.5ε + o iff κ + 0.5·o ≥ η
+    ("kappa-small", "c offset 0.01 (0.02 + 0.005 = η)", _rel("c", offset=F(1, 100)), "c.acasr.step", H),
+    ("kappa-small", "c offset 0.009 (0.02 + 0.0045 < η)", _rel("c", offset=F(9, 1000)), "c.acasr.step", V),
+]
+
+
+@pytest.mark.parametrize("name,what,mutate,oid,expected", VARIANTS, ids=[f"{n}:{w}:{o}" for n, w, _, o, _ in VARIANTS])
+def test_variant(name, what, mutate, oid, expected):
+    d = mutate(design(name))
+    r = {x.id: x for x in run_obligations(CheckContext(d), only=[oid])}[oid]
+    assert r.verdict == expected, f"{name} {what}: {r.verdict} {r.reason}"
+    if expected == V:
+        assert r.counterexample.replayed
+        REDERIVE[oid](d, r.counterexample.data)
+
+
 # ============================================ regression: the step conclusion uses ρ(·)
 @pytest.mark.parametrize("role,oid", [("c", "c.acasr.step"), ("o", "o.acsr.step")])
 def test_step_conclusion_uses_the_relation_radius(role, oid):
@@ -420,3 +470,5 @@ def test_step_conclusion_uses_the_relation_radius(role, oid):
     assert not within(rel, succ, xp, radius(rel, rel.kappa + rel.beta * rel.kappa))   # the violation is real
     r = {x.id: x for x in run_obligations(CheckContext(d), only=[oid])}[oid]
     assert r.verdict == "violated"
+    assert r.counterexample.replayed
+    REDERIVE[oid](d, r.counterexample.data)
