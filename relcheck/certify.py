@@ -114,7 +114,7 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
     ctx = CheckContext(design, options or Options())
     cert = Certification(design, ctx)
     say("building abstractions", stage="abstractions")
-    grids = ctx.grids
+    ctx.grids   # build the abstractions now (progress reports the stage)
     cg = ctx.relation("c").grid
     say("relation obligations", stage="obligations")
     cert.results += run_obligations(ctx, progress=lambda i: say(i))
@@ -131,7 +131,6 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
         cert.synthesis = synthesize_spec(cg, spec)
         cert.sc = build_sc(cg, cert.synthesis)
         cert.extra["sc_source"] = f"synthesised ({spec.kind})"
-    stat = {r.id: r for r in cert.results}
     if cert.sc is None or cert.sc.n_states == 0:
         why = "no specification or automaton" if cert.sc is None else \
             f"the specification is unrealisable from the initial states (losing: {cert.synthesis.losing_initial.tolist()})"

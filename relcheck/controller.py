@@ -19,7 +19,7 @@ from fractions import Fraction
 
 from . import smt
 from .errors import LimitExceeded
-from .observer import Observer, band_top, max_d, output_range, smt_output_is
+from .observer import Observer, band_top, max_d, smt_output_is
 from .obligations.encoding import sym_plant_succ
 from .relations import RelationModel
 
@@ -174,7 +174,6 @@ class OFController:
                         grew = changed = True
             if not changed or all(q in losing for q in init):
                 break
-        W = set(graph) - losing
         choice = {q: pick(q) for q in set(graph) | set(options)}
         self.losing_explored = sorted(losing)
         # the reachable part under the choices, renumbered in BFS order

@@ -16,7 +16,6 @@ from fractions import Fraction
 
 from . import smt
 from .errors import LimitExceeded
-from .grid import quantize
 from .obligations.encoding import sym_plant_succ
 from .obligations.replay import plant_output
 from .relations import RelationModel, smt_round
@@ -205,7 +204,6 @@ class Observer:
         rm, plant, grid = self.rm, self.rm.plant, self.grid
         lat = grid.lattice
         by_y: dict = {}
-        rad = self.eps_star * rm.rel.scale + rm.rel.offset
         r_next = rm.radius(rm.rel.kappa + rm.rel.beta * self.eps_star + rm.rel.lam * max_d(rm, plant.inputs.values if plant.inputs.kind == "finite" else None, grid.inputs))
         for sid in sorted(self.beliefs[bid]):
             if j not in grid.system.enabled(sid):

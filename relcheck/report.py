@@ -5,7 +5,6 @@ import os
 import re
 from pathlib import Path
 
-from .numbers import fmt
 
 
 def results_table(results) -> str:
@@ -119,7 +118,7 @@ def _md_cex(ce) -> str:
 def certification_markdown(cert, figures=()) -> str:
     from . import smt
     d = cert.design
-    L = [f"# relcheck proof-obligation report", "", f"**Design:** {d.title}  ", f"**Reference:** {d.reference}  ",
+    L = ["# relcheck proof-obligation report", "", f"**Design:** {d.title}  ", f"**Reference:** {d.reference}  ",
          f"**Verdict:** **{cert.verdict}** — {cert.basis}  ", f"**Solver:** {smt.solver_name()}; total time {cert.seconds:.2f} s", "",
          "## Summary", "", "| obligation | paper | verdict | queries | time |", "|---|---|---|---|---|"]
     for r in cert.results:

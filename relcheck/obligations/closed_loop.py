@@ -153,7 +153,7 @@ def _thm2_states(bids):
 def _thm2_states_text(ctx, obs, band, bids):
     """thm2 per (observer state, o-input, plant input, mode, edge), formulas as SMT-LIB2
     text (∞-norm, finite plant inputs)."""
-    from ..smtlib import Lin, Text, and_, not_, or_, round_to
+    from ..smtlib import Text, and_, not_, or_
     rm, plant, grid = obs.rm, obs.rm.plant, obs.grid
     rel = rm.rel
     w = rm.weights
@@ -188,43 +188,13 @@ def _thm2_states_text(ctx, obs, band, bids):
                         amap = plant.maps[e.map]
                         T = Text()
                         T.decls.update(T0.decls)
-                        ws = []
-                        if amap.E is not None:
-                            ws = [T.real(f"w{p}") for p in range(len(amap.E[0]))]
-                            for p, wv in enumerate(ws):
-                                T.add(T.cmp(wv, ">=", amap.W.lo[p]), T.cmp(wv, "<=", amap.W.hi[p]))
-                        xp = []
-                        for i in range(n):
-                            t = Lin.const(amap.c[i] + sum((amap.B[i][p] * u[p] for p in range(len(u))), Fraction(0)))
-                            for jj in range(n):
-                                if amap.A[i][jj]:
-                                    t = t + xi[jj] * amap.A[i][jj]
-                            for p, wv in enumerate(ws):
-                                if amap.E[i][p]:
-                                    t = t + wv * amap.E[i][p]
-                            xp.append(t)
+                        xp, ws = _text_plant_succ(T, amap, xi, u)
                         rb = (eps * rel.beta + (rel.kappa + dterm)) * rel.scale + rel.offset
                         out = plant.outputs[e.target]
-                        ks = []
-                        if out.kind == "quantized":
-                            for r_, row in enumerate(out.C):
-                                kname = f"y{r_}"
-                                T.int(kname)
-                                term = Lin.const(0)
-                                for cc, xx in zip(row, xp):
-                                    term = term + xx * (cc / out.step)
-                                T.add(round_to(T, kname, term, out.ties))
-                                ks.append(kname)
+                        ks = _text_output(T, out, xp)
                         cases, known = [], []
                         for y, b2 in succ.items():
-                            if out.kind == "constant":
-                                eq = "true" if tuple(out.value) == tuple(y) else "false"
-                            else:
-                                eqs = []
-                                for kname, yv in zip(ks, y):
-                                    tt = Fraction(yv) / out.step
-                                    eqs.append(T.cmp(Lin.var(kname), "=", int(tt)) if tt.denominator == 1 else "false")
-                                eq = and_(*eqs)
+                            eq = _text_output_is(T, out, ks, y)
                             known.append(eq)
                             far = [_inf_beyond(T, w, xp, point(s_), rb) for s_ in sorted(obs.beliefs[b2])
                                    if grid.state_of(s_)[0] == e.target]
@@ -481,6 +451,55 @@ def _thm4_states(qids):
     return queries, unknown, cex
 
 
+def _text_plant_succ(T, amap, xi, u):
+    """x' = A ξ + B u + c + E w as text terms, with w ∈ W declared and bounded in T."""
+    from ..smtlib import Lin
+    ws = []
+    if amap.E is not None:
+        ws = [T.real(f"w{p}") for p in range(len(amap.E[0]))]
+        for p, wv in enumerate(ws):
+            T.add(T.cmp(wv, ">=", amap.W.lo[p]), T.cmp(wv, "<=", amap.W.hi[p]))
+    xp = []
+    for i in range(len(amap.A)):
+        t = Lin.const(amap.c[i] + sum((amap.B[i][p] * u[p] for p in range(len(u))), Fraction(0)))
+        for jj, a in enumerate(amap.A[i]):
+            if a:
+                t = t + xi[jj] * a
+        for p, wv in enumerate(ws):
+            if amap.E[i][p]:
+                t = t + wv * amap.E[i][p]
+        xp.append(t)
+    return xp, ws
+
+
+def _text_output(T, out, xp) -> list[str]:
+    """Integer variables y_r with H(x') = step · y (quantized output), declared in T."""
+    from ..smtlib import Lin, round_to
+    ks = []
+    if out.kind == "quantized":
+        for r_, row in enumerate(out.C):
+            kname = f"y{r_}"
+            T.int(kname)
+            term = Lin.const(0)
+            for cc, xx in zip(row, xp):
+                term = term + xx * (cc / out.step)
+            T.add(round_to(T, kname, term, out.ties))
+            ks.append(kname)
+    return ks
+
+
+def _text_output_is(T, out, ks, y) -> str:
+    """Formula H(x') = y over the variables of :func:`_text_output`."""
+    from ..smtlib import Lin, and_
+    if out.kind == "constant":
+        return "true" if tuple(out.value) == tuple(y) else "false"
+    eqs = []
+    for kname, yv in zip(ks, y):
+        tt = Fraction(yv) / out.step
+        eqs.append(T.cmp(Lin.var(kname), "=", int(tt)) if tt.denominator == 1 else "false")
+    return and_(*eqs)
+
+
 def _inf_within(T, w, a, b, r):
     """``‖W(a − b)‖∞ ≤ r`` as text (a, b: lists of Lin or numbers; r: Lin)."""
     from ..smtlib import and_
@@ -507,7 +526,7 @@ def _inf_beyond(T, w, a, b, r):
 
 def _thm4_states_text(ctx, K, band, qids):
     """thm4 per (state, mode, edge) with the formulas built as SMT-LIB2 text (∞-norm)."""
-    from ..smtlib import Lin, Text, and_, not_, or_, round_to
+    from ..smtlib import Lin, Text, and_, not_, or_
     c, o = K.c, K.o
     plant = c.plant
     cr, orl = c.rel, o.rel
@@ -561,43 +580,13 @@ def _thm4_states_text(ctx, K, band, qids):
                 amap = plant.maps[e.map]
                 T = Text()
                 T.decls.update(T0.decls)
-                ws = []
-                if amap.E is not None:
-                    ws = [T.real(f"w{p}") for p in range(len(amap.E[0]))]
-                    for p, wv in enumerate(ws):
-                        T.add(T.cmp(wv, ">=", amap.W.lo[p]), T.cmp(wv, "<=", amap.W.hi[p]))
-                xp = []
-                for i in range(n):
-                    t = Lin.const(amap.c[i] + sum((amap.B[i][p] * u[p] for p in range(len(u))), Fraction(0)))
-                    for jj in range(n):
-                        if amap.A[i][jj]:
-                            t = t + xi[jj] * amap.A[i][jj]
-                    for p, wv in enumerate(ws):
-                        if amap.E[i][p]:
-                            t = t + wv * amap.E[i][p]
-                    xp.append(t)
+                xp, ws = _text_plant_succ(T, amap, xi, u)
                 B = (e1 + e2) * bmax + (cr.kappa + orl.kappa + dterm)
                 out = plant.outputs[e.target]
-                ks = []
-                if out.kind == "quantized":
-                    for r_, row in enumerate(out.C):
-                        kname = f"y{r_}"
-                        T.int(kname)
-                        term = Lin.const(0)
-                        for cc, xx in zip(row, xp):
-                            term = term + xx * (cc / out.step)
-                        T.add(round_to(T, kname, term, out.ties))
-                        ks.append(kname)
+                ks = _text_output(T, out, xp)
                 cases, known = [], []
                 for ci, (y, q2) in enumerate(K.trans[qid].items()):
-                    if out.kind == "constant":
-                        eq = "true" if tuple(out.value) == tuple(y) else "false"
-                    else:
-                        eqs = []
-                        for kname, yv in zip(ks, y):
-                            tt = Fraction(yv) / out.step
-                            eqs.append(T.cmp(Lin.var(kname), "=", int(tt)) if tt.denominator == 1 else "false")
-                        eq = and_(*eqs)
+                    eq = _text_output_is(T, out, ks, y)
                     known.append(eq)
                     c2, b2 = K.states[q2]
                     h2 = [K.sc.states[i] for i in sorted(c2) if c.grid.state_of(K.sc.states[i])[0] == e.target]

@@ -19,12 +19,11 @@ from __future__ import annotations
 from fractions import Fraction
 
 from .. import smt
-from ..numbers import fmt
 from .context import CheckContext
 from .encoding import sym_cell, sym_enabled, sym_plant_succ, sym_successors
 from .replay import (replay_acasr_step, replay_acsr_step, replay_init_acasr, replay_init_acsr,
                      replay_monotone, replay_output_consistency)
-from .result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result, Timer
+from .result import HOLDS, UNKNOWN, VIOLATED, Result, Timer
 from ..errors import InternalError
 
 

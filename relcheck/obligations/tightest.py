@@ -14,7 +14,6 @@ induced norm ‖W A_e W⁻¹‖ over the plant's maps (the growth of the ε-ball
 """
 from __future__ import annotations
 
-from dataclasses import replace
 from fractions import Fraction
 
 import sympy
