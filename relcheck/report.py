@@ -35,13 +35,26 @@ def write_smt2(directory, results) -> list[str]:
     for r in results:
         if not r.smt2:
             continue
-        sub = d / _safe(r.id)
-        sub.mkdir(exist_ok=True)
-        for i, text in enumerate(r.smt2):
-            p = sub / f"{i:04d}.smt2"
-            p.write_text(text, encoding="utf-8")
-            written.append(str(p))
+        for p, text in zip(smt2_paths(r), _smt2_bodies(r)):
+            (d / p).parent.mkdir(parents=True, exist_ok=True)
+            (d / p).write_text(text, encoding="utf-8")
+            written.append(str(d / p))
     return written
+
+
+BUNDLE = 64   # obligations with more queries write one script with (reset) between queries
+
+
+def smt2_paths(r) -> list[str]:
+    if len(r.smt2) > BUNDLE:
+        return [f"{_safe(r.id)}/all.smt2"]
+    return [f"{_safe(r.id)}/{i:04d}.smt2" for i in range(len(r.smt2))]
+
+
+def _smt2_bodies(r) -> list[str]:
+    if len(r.smt2) > BUNDLE:
+        return ["\n(reset)\n".join(r.smt2) + "\n"]
+    return list(r.smt2)
 
 
 def parameters_text(params: dict) -> str:
@@ -85,7 +98,7 @@ def certification_json(cert) -> dict:
     res = []
     for r in cert.results:
         j = r.to_json()
-        j["smt2"] = [f"smt2/{_safe(r.id)}/{i:04d}.smt2" for i in range(len(r.smt2))]
+        j["smt2"] = [f"smt2/{p}" for p in smt2_paths(r)]
         res.append(j)
     return {
         "schema": SCHEMA,

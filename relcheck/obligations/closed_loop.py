@@ -69,7 +69,7 @@ def thm2_observer(ctx, obs, *, band=True, executor=None) -> Result:
     verdict = VIOLATED if cex else (UNKNOWN if unknown else HOLDS)
     return Result("thm2.observer", "Thm. 2 (eq. def_R'(epsilon))", "", verdict, tm.seconds, queries, "symbolic",
                   "SMT per (observer state, o-input, mode, edge)" + (", ε in the band" if band else ", every ε ≥ κ'"),
-                  cex, "; ".join(unknown[:3]))
+                  cex, "; ".join(unknown[:3]), smt2=[t for p in parts for t in p[3]])
 
 
 def _thm2_states(bids):
@@ -147,7 +147,7 @@ def _thm2_states(bids):
                     break
             if cex:
                 break
-    return queries, unknown, cex
+    return queries, unknown, cex, []
 
 
 def _thm2_states_text(ctx, obs, band, bids):
@@ -159,6 +159,7 @@ def _thm2_states_text(ctx, obs, band, bids):
     w = rm.weights
     n = plant.n
     queries, unknown, cex = 0, [], None
+    scripts = []
     q = smt.Query("thm2.observer", timeout_ms=ctx.options.timeout_ms)
 
     def point(sid):
@@ -203,6 +204,8 @@ def _thm2_states_text(ctx, obs, band, bids):
                         T.add(or_(*cases))
                         q.push()
                         q.add_smtlib(T.decls, T.asserts)
+                        if ctx.options.keep_smt2:
+                            scripts.append(_script(q.name, T0, T))
                         r = q.check()
                         if r == smt.UNKNOWN:
                             unknown.append(f"{q.name}: {q.reason}")
@@ -218,8 +221,8 @@ def _thm2_states_text(ctx, obs, band, bids):
                             break
                     q.pop()
                     if cex:
-                        return queries, unknown, cex
-    return queries, unknown, cex
+                        return queries, unknown, cex, scripts
+    return queries, unknown, cex, scripts
 
 
 def _replay_thm2(obs, b, j, mode, e, xs, xi, eps, u, w, band):
@@ -366,7 +369,7 @@ def thm4_closed_loop(ctx, K, *, band=True, executor=None) -> Result:
     verdict = VIOLATED if cex else (UNKNOWN if unknown else HOLDS)
     return Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", verdict, tm.seconds, queries, "symbolic",
                   "SMT per (controller state, mode, edge)" + (", ε1, ε2 in the band" if band else ", every ε ≥ κ+κ'"),
-                  cex, "; ".join(unknown[:3]))
+                  cex, "; ".join(unknown[:3]), smt2=[t for p in parts for t in p[3]])
 
 
 def _thm4_states(qids):
@@ -448,7 +451,17 @@ def _thm4_states(qids):
                     break
             if cex:
                 break
-    return queries, unknown, cex
+    return queries, unknown, cex, []
+
+
+def _script(name, T0, T) -> str:
+    """One query of a text path as a stand-alone SMT-LIB2 script."""
+    decls = {**T0.decls, **T.decls}
+    lines = [f"; relcheck query {name}", "; expected status: unsat", "(set-info :status unsat)"]
+    lines += [f"(declare-const {v} {srt})" for v, srt in decls.items()]
+    lines += [f"(assert {a})" for a in T0.asserts + T.asserts]
+    lines.append("(check-sat)")
+    return "\n".join(lines)
 
 
 def _text_plant_succ(T, amap, xi, u):
@@ -534,6 +547,7 @@ def _thm4_states_text(ctx, K, band, qids):
     dbar = ctx.design.controller.dbar
     wc, wo = c.weights, o.weights
     queries, unknown, cex = 0, [], None
+    scripts = []
     q = smt.Query("thm4.closed-loop", timeout_ms=ctx.options.timeout_ms)
     n = plant.n
 
@@ -600,6 +614,8 @@ def _thm4_states_text(ctx, K, band, qids):
                 T.add(or_(*cases))
                 q.push()
                 q.add_smtlib(T.decls, T.asserts)
+                if ctx.options.keep_smt2:
+                    scripts.append(_script(q.name, T0, T))
                 r = q.check()
                 if r == smt.UNKNOWN:
                     unknown.append(f"{q.name}: {q.reason}")
@@ -618,7 +634,7 @@ def _thm4_states_text(ctx, K, band, qids):
                 break
         if cex:
             break
-    return queries, unknown, cex
+    return queries, unknown, cex, scripts
 
 
 def _lower_bound(q, rm, rel, M, a, b, eps_max):
