@@ -65,12 +65,17 @@ def test_check_json_has_the_documented_keys():
 
 
 def test_check_tiny_timeout_is_unknown_exit_3():
-    rc, out, err = run("check", SMALL, "--only", "o.output-consistency", "--timeout", "1e-6", "--json")
+    """output-aligned's output condition holds, but proving it (unsat, integer rounding)
+    takes tens of milliseconds: with a 1 ms budget it is unknown, never holds."""
+    design = CASES / "output-aligned.toml"
+    rc, out, err = run("check", design, "--only", "o.output-consistency", "--timeout", "1e-6", "--json")
     assert rc == 3, (out, err)
     doc = json.loads(out)
     [o] = doc["obligations"]
     assert o["verdict"] == "unknown" and "timeout" in o["reason"]
     assert doc["verdict"] == "unknown"
+    rc, out, err = run("check", design, "--only", "o.output-consistency", "--json")
+    assert rc == 0 and json.loads(out)["obligations"][0]["verdict"] == "holds"
 
 
 def test_show_paper_sizes():
@@ -250,7 +255,12 @@ def test_certify_tiny_timeout_is_unknown_never_holds(tmp_path):
     timed_out = [o for o in doc["obligations"] if "timeout" in (o.get("reason") or "")]
     assert timed_out, "the tiny timeout did not bite"
     for o in timed_out:
-        assert o["verdict"] == "unknown", o["id"]
+        if "decided by the explicit engine" in o["reason"]:
+            # auto: the symbolic engine timed out and the exact per-cell engine decided;
+            # the steps of certify-small hold (tests/test_verdict_table.py)
+            assert o["engine"] == "explicit" and o["verdict"] == "holds", o["id"]
+        else:
+            assert o["verdict"] == "unknown", o["id"]
     t4 = next(o for o in doc["obligations"] if o["id"] == "thm4.closed-loop")
     assert t4["verdict"] != "holds"
 
@@ -333,3 +343,16 @@ def test_crash_mid_write_leaves_no_temp_file(cert, tmp_path, monkeypatch):
         write_certification(cert, tmp_path)
     assert not (tmp_path / "report.json").exists()
     assert not _no_temp(tmp_path), _no_temp(tmp_path)
+
+
+@pytest.mark.slow
+def test_certify_the_paper(tmp_path):
+    """The paper's example end to end (about a minute; run with -m slow)."""
+    out = tmp_path / "paper"
+    rc, stdout, err = run("certify", "--out", out, "--quiet", timeout=1200)
+    assert rc == 0, err
+    doc = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    assert doc["verdict"] == "certified"
+    assert doc["sizes"]["c_abstraction_states"] == 6724 and doc["sizes"]["o_abstraction_states"] == 100
+    md = (out / "report.md").read_text(encoding="utf-8")
+    assert all(f"`{o['id']}`" in md for o in doc["obligations"])

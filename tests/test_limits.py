@@ -46,17 +46,20 @@ def test_query_timeout_is_unknown():
     assert time.perf_counter() - t0 < 10
 
 
-@pytest.mark.parametrize("name", SHIPPED)
+@pytest.mark.parametrize("name", [*SHIPPED, str(CASES / "output-aligned.toml")])
 def test_tiny_real_timeout_never_changes_a_verdict(name):
     """Options(timeout_s=1e-6) (1 ms per query): every obligation is either unknown (with
-    the timeout as its reason) or has its normal verdict; never a holds it does not have."""
+    the timeout as its reason) or has its normal verdict; never a holds it does not have.
+    output-aligned's output condition (unsat, tens of ms) is always cut short."""
     res = run_obligations(CheckContext(load_design(name), Options(timeout_s=1e-6)))
-    unknown = [r for r in res if r.verdict == "unknown"]
     for r in res:
         assert r.verdict in ("unknown", normal(name)[r.id]), (r.id, r.verdict)
         if r.verdict == "unknown":
             assert "timeout" in r.reason or "canceled" in r.reason, r.reason
-    assert unknown, "the 1 ms budget decided everything: use a harder query"
+            assert r.counterexample is None
+    if name.endswith("output-aligned.toml"):
+        by = {r.id: r.verdict for r in res}
+        assert normal(name)["o.output-consistency"] == "holds" and by["o.output-consistency"] == "unknown"
 
 
 @pytest.fixture
