@@ -120,6 +120,15 @@ def cmd_certify(args) -> int:
     code = EXIT[cert.verdict]
     if args.strict and code == 0 and any(r.verdict == "violated" for r in cert.results):
         code = 1
+    cc = cert.extra.get("cross_check")
+    if cc and cc.get("disagreements"):
+        print(f"relcheck: INTERNAL ERROR: cvc5 disagrees with z3 on {len(cc['disagreements'])} quer(ies); "
+              "see extra.cross_check in report.json", file=__import__("sys").stderr)
+        return 4
+    if cc and cc.get("agree"):
+        print(f"cross-check: cvc5 agrees on every query ({cc.get('queries', '?')} re-solved)")
+    elif cc:
+        print("cross-check: cvc5 could not decide every query (see extra.cross_check); the verdict is z3's")
     return code
 
 

@@ -69,8 +69,12 @@ def atomic_write(path, text: str):
     """Write ``text`` to ``path`` atomically (temp file + rename)."""
     path = Path(path)
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
+    try:
+        tmp.write_text(text, encoding="utf-8")
+        os.replace(tmp, path)
+    except BaseException:          # disk full, Ctrl-C: no half-written file stays behind
+        tmp.unlink(missing_ok=True)
+        raise
 
 
 SCHEMA = "relcheck.report/1"

@@ -333,9 +333,6 @@ def test_crash_mid_write_never_exposes_a_partial_report(cert, tmp_path, monkeypa
     assert (tmp_path / "report.json").read_bytes() == before    # old report, whole
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "BUG relcheck.report.atomic_write: when writing the temp file fails (disk full, Ctrl-C) the "
-    "half-written .report.json.tmp<pid> is left in --out; it should be removed"))
 def test_crash_mid_write_leaves_no_temp_file(cert, tmp_path, monkeypatch):
     from relcheck.report import write_certification
     _half_write(monkeypatch, KeyboardInterrupt())
