@@ -360,6 +360,10 @@ def thm4_closed_loop(ctx, K, *, band=True, executor=None) -> Result:
     if "2" in (K.c.rel.norm, K.o.rel.norm):
         return Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", UNKNOWN, 0, 0, "symbolic", "",
                       reason="thm4 is encoded for the ∞ and 1 norms; a 2-norm relation is not supported here")
+    init_cex = _thm4_init(K)
+    if init_cex is not None:
+        return Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", VIOLATED, 0, 0, "exact",
+                      "initial condition (Def. 3, cond. 1)", init_cex)
     ex = executor or SerialExecutor()
     with Timer() as tm:
         parts = ex.run(_thm4_states, chunks(len(K.states), 4 * ex.jobs), {"thm4": (ctx, K, band)})
@@ -462,6 +466,30 @@ def _script(name, T0, T) -> str:
     lines += [f"(assert {a})" for a in T0.asserts + T.asserts]
     lines.append("(check-sat)")
     return "\n".join(lines)
+
+
+def _thm4_init(K):
+    """Def. 3, cond. 1 for bar-R_C: every plant initial point is related at level κ+κ'
+    (ε1 = κ, ε2 = κ') to an initial controller state — exact, finite."""
+    c, o, plant = K.c, K.o, K.c.plant
+    for s0 in plant.initial:
+        ok = False
+        for qid in K.initial:
+            cands, b = K.states[qid]
+            near_c = any(c.grid.state_of(K.sc.states[i])[0] == s0.mode and
+                         c.within(c.grid.lattice.point(c.grid.state_of(K.sc.states[i])[1]), s0.point, c.radius(c.rel.kappa))
+                         for i in cands)
+            near_o = any(o.grid.state_of(x)[0] == s0.mode and
+                         o.within(s0.point, o.grid.lattice.point(o.grid.state_of(x)[1]), o.radius(o.rel.kappa))
+                         for x in K.observer.beliefs[b])
+            if near_c and near_o:
+                ok = True
+                break
+        if not ok:
+            return Counterexample({"plant_initial": [str(x) for x in s0.point], "mode": s0.mode},
+                                  f"the plant initial state {_pt(s0.point)} (mode {s0.mode}) is related to no initial "
+                                  "controller state at level κ+κ'", replayed=True)
+    return None
 
 
 def _text_plant_succ(T, amap, xi, u):
