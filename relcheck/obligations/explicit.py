@@ -3,48 +3,58 @@ Defs. 2 and 3 for affine plants and grid abstractions.
 
 It shares no encoding with the symbolic engine (:mod:`.relation_checks`): the abstract
 successors are read from the *built* finite system (``grid.system``: the transition table
-produced by the numpy rounding of :mod:`relcheck.abstraction`), and the plant side is
-computed in closed form.  The quantifier order is the one of the definitions::
+produced by the numpy rounding of :mod:`relcheck.abstraction`, so block/drop are whatever
+the builder did), and the plant side is computed in closed form.  The quantifier order is
+the one of the definitions, with ρ(x) = scale·x + offset the radius of R_X(x)::
 
     Def. 3 (acASR, from Ŝ to S), per mode m and abstract input û:
       ∀ε ∈ [κ, ε_max] ∀x̂ with û ∈ Û(x̂) ∀ξ: ‖W(ξ − x̂)‖ ≤ ρ(ε) ⇒ ∃u matched to û:
         ∀ plant edge e (target t) ∀w ∈ W ∃x̂' ∈ r̂(x̂, û) in mode t:
-          ‖W(x̂' − (A_e ξ + B_e u + c_e + E_e w))‖ ≤ κ + βε + λ d(û, u)
+          ‖W(x̂' − (A_e ξ + B_e u + c_e + E_e w))‖ ≤ ρ(κ + βε + λ d(û, u))
     Def. 2 (acSR, from S to Š), per mode m and plant input u:
       ∀ε ∀x̌ ∀ξ: ‖W(ξ − x̌)‖ ≤ ρ(ε) ⇒ ∃ǔ matched to u with ǔ ∈ Ǔ(x̌):
-        ∀e ∀w ∃x̌' ∈ ř(x̌, ǔ) in mode t: ‖W(A_e ξ + B_e u + c_e + E_e w − x̌')‖ ≤ κ' + β'ε + λ' ď(u, ǔ)
+        ∀e ∀w ∃x̌' ∈ ř(x̌, ǔ) in mode t: ‖W(A_e ξ + B_e u + c_e + E_e w − x̌')‖ ≤ ρ(κ' + β'ε + λ' ď(u, ǔ))
 
-with ρ(ε) = scale·ε + offset.  Write ξ = x̂ + δ and, for an abstract successor s reached
-along edge e, the exact residual ``r = s − (A_e x̂ + B_e u + c_e)``; then the distance is
-``‖W(r − A_e δ − E_e w)‖`` and the problem of one cell depends on the cell only through
-its residuals.
+Write ξ = x̂ + δ and, for an abstract successor s reached along edge e, the exact residual
+``r = s − (A_e x̂ + B_e u + c_e)``; the distance is ``‖W(r − A_e δ − E_e w)‖``, so the problem
+of one cell depends on the cell only through its residuals (cells with equal residuals
+are decided once: np.unique on the integer numerators).
 
-**Closed form (∞-norm, one matched input, at most one abstract successor per target
-mode).**  With ``(E w)_i ∈ [m_i − h_i, m_i + h_i]`` and ``a_i = Σ_j |A_ij| / W_j``::
+**Failures that do not depend on ξ** are read off the tables: a matched abstract input
+disabled at the cell (Def. 2), no matched input, no abstract successor in a target mode
+(drop semantics).  **Expanding maps**: when ε is unbounded and ‖W A_e W⁻¹‖ > β for an edge
+of the mode (the growth rate of the ε-ball exceeds the contraction), every cell fails for
+a large ε along an exact expanding direction (found by doubling ε and replaying).
+
+**One successor per target mode, one matched input: closed forms.**  ∞-norm: with
+``(E w)_i ∈ [m_i − h_i, m_i + h_i]`` and ``a_i = Σ_j |A_ij| / W_j``::
 
     sup_{‖Wδ‖∞ ≤ ρ, w ∈ W} W_i |r_i − (Aδ)_i − (Ew)_i| = W_i (|r_i − m_i| + h_i + ρ a_i),
 
 attained (δ_j = −s·sgn(A_ij)·ρ/W_j, w at a vertex, s = sgn(r_i − m_i)).  The excess over
-the bound, ``W_i(|r_i − m_i| + h_i + a_i ρ(ε)) − (κ + βε + λd)``, is affine in ε, so
-``∀ε ∈ [κ, ε_max]`` is decided at the end point selected by the sign of its slope
-``γ_i = W_i a_i scale − β`` (for ε_max = ∞ and γ_i > 0 every such cell is violated for a
-large ε).  The check per (edge, coordinate) is one comparison of an exact integer array
+the radius, ``W_i(|r_i − m_i| + h_i + a_i ρ(ε)) − ρ(κ + βε + λd)``, is affine in ε with slope
+``scale·(W_i a_i − β)``, so ``∀ε ∈ [κ, ε_max]`` is decided at the end point that the sign of
+the slope selects.  Per (edge, coordinate) this is one comparison of an exact integer array
 ``|D_i (r_i − m_i)|`` with an integer threshold: int64 when the bounds allow it, Python
-integers (object arrays) otherwise.
+integers (object arrays) otherwise.  1- and 2-norms: the sup over (δ, w) is convex in ε (a
+sup of norms of affine functions of ρ(ε)), so the end points of the ε range decide (the
+unbounded case with a positive asymptotic slope is the expanding case above).  1-norm: the
+sup of a convex function over the cross-polytope × box is attained at a vertex (2n·2^p
+exact evaluations).  2-norm: per distinct residual a real-only query in δ (exact NRA,
+squares compared, w at the vertices of W), after exact shortcuts (test points that already
+fail; a rational upper bound by the triangle inequality that already passes).
 
-**Other shapes.**  Several abstract successors in one target mode (a point of the plant's
-reachable zonotope has to avoid a union of balls), several matched inputs (ξ is shared by
-all of them: ∃ξ ∀u fail_u(ξ) is not a min over u of sups), and the 1- and 2-norms are
-decided exactly per *distinct residual signature* by a small real-only query through
-:class:`relcheck.smt.Query` (variables δ, ε, w; no lattice, no rounding): linear real
-arithmetic for the ∞- and 1-norms, nonlinear real arithmetic for the 2-norm (squares
-compared, bound ≥ 0).  Cells with equal signatures share one query (the problem is
-translation invariant).  A model that is an algebraic number is moved to nearby rationals
-(δ scaled slightly inward, ε and w clamped) and only reported once it replays exactly.
+**Several successors in one target mode** (a point of the plant's reachable set must
+avoid a union of balls) and **several matched inputs** (ξ is shared by all of them:
+∃ξ ∀u fail_u(ξ), not a min over u of sups): a cell is cleared exactly when one successor
+(one input) covers alone; the rest is decided per distinct residual signature by a
+real-only query through :class:`relcheck.smt.Query` (variables δ, ε and w; no lattice, no
+rounding): linear real arithmetic for the ∞- and 1-norms, nonlinear for the 2-norm.
 
-Every violation is replayed by :func:`.replay.replay_acasr_step` /
-:func:`.replay.replay_acsr_step`; a closed-form or rational witness that does not replay
-is an :class:`~relcheck.errors.InternalError`.
+A model with algebraic numbers is moved to nearby rationals (δ scaled slightly inward, ε
+and w clamped) and only reported once it replays exactly.  Every violation is replayed by
+:func:`.replay.replay_acasr_step` / :func:`.replay.replay_acsr_step`; a closed-form or
+rational witness that does not replay is an :class:`~relcheck.errors.InternalError`.
 
 Not supported (verdict unknown with the reason): plant input boxes for Def. 2, nearest
 matching against a plant input box for Def. 3.
@@ -66,6 +76,7 @@ from .result import HOLDS, UNKNOWN, VIOLATED, Result, Timer
 
 _INT64_SAFE = 2 ** 62
 ROUTE_INF = "explicit per-cell, exact integer arithmetic"
+ROUTE_ONE = ROUTE_INF + " (1-norm: exact vertex enumeration per distinct residual)"
 ROUTE_LRA = ROUTE_INF + " + real-only SMT (LRA) per distinct residual signature"
 ROUTE_NRA = "explicit lattice enumeration + exact nonlinear real arithmetic per distinct residual"
 
@@ -809,7 +820,7 @@ def _route(eng: _Engine) -> str:
         return ROUTE_NRA
     if eng.queries:
         return ROUTE_LRA
-    return ROUTE_INF
+    return ROUTE_ONE if eng.norm == "1" else ROUTE_INF
 
 
 def _result(eng: _Engine, oid, ref, cex, seconds, groups) -> Result:

@@ -49,17 +49,17 @@ def _matrix_A(rng: random.Random, n: int, bound: F) -> tuple:
 
 
 def random_design(seed: int, *, max_cells: int = 400, norms=None, simple: bool = False,
-                  disturbance: bool = True) -> Design:
+                  disturbance: bool = True, dims=(1, 1, 2, 2, 2, 3)) -> Design:
     """A random design, reproducible from ``seed``.
 
     ``norms``: the norms to draw from (default mostly ∞, sometimes 1 and 2);
     ``simple``: only shapes with one matched input and distinct target modes per mode
     (the explicit engine's closed form, so that tightest κ exists in closed form);
-    ``disturbance``: allow ``E w`` terms."""
+    ``disturbance``: allow ``E w`` terms; ``dims``: the state dimensions to draw from."""
     rng = random.Random(seed)
     if norms is None:
         norms = ("inf",) * 8 + ("1", "2")
-    n = rng.choice((1, 1, 2, 2, 2, 3))
+    n = rng.choice(tuple(dims))
     m = rng.choice((1, 1, 1, 2))
     nmodes = rng.randint(1, 3)
     modes = tuple(f"m{i}" for i in range(nmodes))

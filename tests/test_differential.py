@@ -1,0 +1,143 @@
+"""Differential tests: the symbolic engine (relation_checks: SMT over the lattice) and the
+explicit engine (explicit: exact per cell) agree on random small affine designs
+(tests/designs/gen.py), every violation replays, and the explicit closed-form tightest κ is
+confirmed by the symbolic engine (holds at κ*, violated just below it).
+
+A verdict *unknown* of either engine (a solver timeout) is not compared.  The default run
+draws ~150 designs (∞- and 1-norms, a few small 2-norm ones); ``-m slow`` runs thousands.
+"""
+from __future__ import annotations
+
+import sys
+from fractions import Fraction as F
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, example, given, settings
+from hypothesis import strategies as st
+
+sys.path.insert(0, str(Path(__file__).parent))
+from designs.gen import random_design  # noqa: E402
+
+from relcheck.obligations import explicit as ex  # noqa: E402
+from relcheck.obligations import relation_checks as rc  # noqa: E402
+from relcheck.obligations.context import CheckContext, Options  # noqa: E402
+
+ENGINES = {"c": (rc.acasr_step, ex.explicit_acasr_step), "o": (rc.acsr_step, ex.explicit_acsr_step)}
+TINY = F(1, 10 ** 9)
+
+
+def _replayed(res):
+    if res.verdict == "violated":
+        assert res.counterexample is not None and res.counterexample.replayed, res.id
+
+
+def compare(seed: int, *, norms=None, max_cells=400, timeout_s=3.0, tightest=True, eps_max=False, **gen):
+    """Run both engines on ``random_design(seed)``; assert agreement; return the verdicts."""
+    design = random_design(seed, norms=norms, max_cells=max_cells, **gen)
+    ctx = CheckContext(design, Options(timeout_s=timeout_s))
+    out = {}
+    for role, (sym, exp) in ENGINES.items():
+        kw = {}
+        if eps_max:
+            rel = design.relations[role]
+            kw["eps_max"] = rel.kappa * 3
+        e = exp(ctx, role, **kw)
+        s = sym(ctx, role, **kw)
+        _replayed(e)
+        _replayed(s)
+        out[role] = (s.verdict, e.verdict)
+        if "unknown" not in (e.verdict, s.verdict):
+            assert e.verdict == s.verdict, (
+                f"seed {seed}, role {role}: symbolic {s.verdict}, explicit {e.verdict}\n"
+                f"symbolic: {s.counterexample and s.counterexample.summary}\n"
+                f"explicit: {e.counterexample and e.counterexample.summary}")
+        if not tightest or design.relations[role].norm != "inf":
+            continue
+        try:
+            kstar, attained, _ = ex.explicit_tightest_kappa(ctx, role)
+        except ex.ExplicitUnsupported:
+            continue
+        if kstar is None:
+            # no κ works for the claimed β: in particular the claim is violated
+            assert e.verdict == "violated", (seed, role)
+            continue
+        assert attained
+        at = sym(ctx, role, kappa=kstar)
+        assert at.verdict in ("holds", "unknown"), (seed, role, kstar, at.counterexample and at.counterexample.summary)
+        assert exp(ctx, role, kappa=kstar).verdict == "holds", (seed, role, kstar)
+        if kstar > 0:
+            below = sym(ctx, role, kappa=kstar - TINY)
+            _replayed(below)
+            assert below.verdict in ("violated", "unknown"), (seed, role, kstar)
+            assert exp(ctx, role, kappa=kstar - TINY).verdict == "violated", (seed, role, kstar)
+        if e.verdict != "unknown":
+            assert (e.verdict == "holds") == (design.relations[role].kappa >= kstar), (seed, role, kstar)
+    return out
+
+
+DEFAULT_NORMS = ("inf",) * 8 + ("1",) * 2
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2 ** 32 - 1))
+@example(seed=15)          # pairs matching with several candidates, drop semantics
+@example(seed=24)          # 3-D, disturbance, pairs matching
+def test_engines_agree(seed):
+    compare(seed, norms=DEFAULT_NORMS)
+
+
+# the symbolic 2-norm queries (nonlinear, with integer lattice variables) often time out, so
+# the default run compares a fixed table of small 2-norm designs on which both engines
+# decide quickly (holds and violated for both relations); -m slow draws random ones
+TWO_NORM_SEEDS = (1, 2, 3, 4, 5, 6, 8, 10, 14, 15, 18, 19)
+
+
+@pytest.mark.parametrize("seed", TWO_NORM_SEEDS)
+def test_engines_agree_two_norm_small(seed):
+    out = compare(seed, norms=("2",), max_cells=30, timeout_s=5.0, tightest=False, dims=(1, 2))
+    assert all("unknown" not in v for v in out.values()), out
+
+
+@pytest.mark.slow
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2 ** 32 - 1))
+def test_engines_agree_two_norm_many(seed):
+    compare(seed, norms=("2",), max_cells=100, timeout_s=5.0, tightest=False)
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2 ** 32 - 1))
+def test_engines_agree_bounded_epsilon(seed):
+    compare(seed, norms=DEFAULT_NORMS, tightest=False, eps_max=True)
+
+
+@pytest.mark.slow
+@settings(max_examples=3000, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2 ** 32 - 1))
+def test_engines_agree_many(seed):
+    compare(seed, timeout_s=10.0)
+
+
+@pytest.mark.slow
+@settings(max_examples=500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2 ** 32 - 1))
+def test_engines_agree_many_bounded_epsilon(seed):
+    compare(seed, timeout_s=10.0, tightest=False, eps_max=True)
+
+
+def test_generator_is_reproducible_and_varied():
+    a, b = random_design(7), random_design(7)
+    assert a == b
+    shapes = set()
+    for seed in range(60):
+        d = random_design(seed)
+        assert all(d.plant.edges_from(m) for m in d.plant.modes)
+        for name, g in d.abstractions.items():
+            from relcheck.grid import Lattice
+            assert Lattice.of(g).size <= 400
+        shapes.add((d.plant.n, d.relations["c"].norm, d.relations["c"].matching.kind,
+                    d.abstractions["c"].out_of_domain))
+    assert {n for n, *_ in shapes} == {1, 2, 3}
+    assert {"identity", "pairs", "nearest"} <= {k for _, _, k, _ in shapes}
+    assert {"block", "drop"} <= {o for *_, o in shapes}
