@@ -81,8 +81,10 @@ DEFAULT_NORMS = ("inf",) * 8 + ("1",) * 2
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(seed=st.integers(0, 2 ** 32 - 1))
-@example(seed=15)          # pairs matching with several candidates, drop semantics
-@example(seed=24)          # 3-D, disturbance, pairs matching
+@example(seed=2)           # pairs matching (several candidates) for both relations, drop
+@example(seed=6)           # two maps into one target mode, disturbance, pairs, 1-norm
+@example(seed=11)          # two maps into one target mode, disturbance
+@example(seed=26)          # 3-D, nearest matching, drop
 def test_engines_agree(seed):
     compare(seed, norms=DEFAULT_NORMS)
 

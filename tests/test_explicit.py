@@ -253,3 +253,41 @@ def test_plant_input_box_is_unknown_for_def2(paper):
     assert r.verdict == "unknown" and "box" in r.reason
     with pytest.raises(ex.ExplicitUnsupported):
         ex.explicit_tightest_kappa(CheckContext(_with_relation(paper, "c", norm="2")), "c")
+
+
+def test_big_integer_fallback_matches_int64_on_random_designs(monkeypatch):
+    import sys
+    sys.path.insert(0, str(Path(__file__).parent))
+    from designs.gen import random_design
+
+    def answers():
+        out = []
+        for seed in range(25):
+            c = CheckContext(random_design(seed, norms=("inf", "1")))
+            row = [ex.explicit_acasr_step(c).verdict, ex.explicit_acsr_step(c).verdict]
+            for role in ("c", "o"):
+                try:
+                    row.append(ex.explicit_tightest_kappa(c, role))
+                except ex.ExplicitUnsupported:
+                    row.append("unsupported")
+            out.append(row)
+        return out
+    plain = answers()
+    monkeypatch.setattr(ex, "_INT64_SAFE", 1)
+    assert answers() == plain
+
+
+def test_huge_denominators_take_the_exact_big_integer_path():
+    # B = 1/(10^19 + 1): the integer residuals exceed 2^62
+    big = 10 ** 19 + 1
+    maps = {"f": AffineMap(A=((F(1, 2),),), B=((F(1, big),),))}
+    d = _design_1d(maps, [Edge("m", "m", "f")], [(F(1),)], kappa=F(1, 20), beta=F(1, 2))
+    c = CheckContext(d)
+    kstar, attained, _ = ex.explicit_tightest_kappa(c, "c")
+    assert attained and F(1, 40) < kstar <= F(1, 20)
+    assert ex.explicit_acasr_step(c, "c", kappa=kstar).verdict == "holds"
+    assert rc.acasr_step(c, "c", kappa=kstar).verdict == "holds"
+    tiny = F(1, big * 10)
+    r = ex.explicit_acasr_step(c, "c", kappa=kstar - tiny)
+    assert r.verdict == "violated" and r.counterexample.replayed
+    assert rc.acasr_step(c, "c", kappa=kstar - tiny).verdict == "violated"

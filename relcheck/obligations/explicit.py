@@ -449,8 +449,8 @@ class _Engine:
                 es = self.hi if gamma > 0 else self.lo
                 tau = D * (self.succ_radius(bc, es) / W[i] - h_i - a_i * self.rho(es))
                 ft = math.floor(tau)
-                if ft >= _INT64_SAFE:
-                    continue
+                if ft >= _INT64_SAFE and R.dtype != object:
+                    continue            # int64 residuals are below 2^62: none exceeds ft
                 viol = np.abs(R) > max(ft, -1)
             coord[viol & ~fail] = i
             fail |= viol
