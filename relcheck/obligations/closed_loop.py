@@ -582,16 +582,35 @@ def _thm4_states_text(ctx, K, band, qids):
     def point(g, sid):
         return list(g.lattice.point(g.state_of(sid)[1]))
 
-    def lower_bound(T, rm, rel, wts, M, a, b, eps_max):
-        rho_m = M * rel.scale + rel.offset
-        reach = []
-        for wi, x, y in zip(wts, a, b):
-            dv = (x - y) * wi if hasattr(x, "c") else (Lin.const(x) - y) * wi
-            reach += [T.cmp(rho_m, "<=", dv), T.cmp(rho_m, "<=", dv * -1)]
-        parts = [T.cmp(M, "<=", rel.kappa), *reach]
-        if eps_max is not None:
-            parts.append(_inf_beyond(T, wts, a, b, Lin.const(rm.radius(eps_max))))
-        return or_(*parts)
+    def lower_bounds(T, rel, wts, M, pts, xp, eps_max):
+        """``M ≤ max(κ, e(p))`` (or e(p) beyond the band) for each lattice point p, where
+        e(p) is the level of ‖W(p − x')‖ (= ‖W(x' − p)‖ in the ∞-norm) — rendered
+        straight to text from precomputed parts (the ∞-norm is symmetric, so only the
+        atoms' constants depend on p)."""
+        from ..smtlib import num
+        sc, off = rel.scale, rel.offset
+        # x'_i = lin_i + k_i; W_i(p_i − x'_i) = W_i p_i − W_i k_i − W_i lin_i
+        lin = [Lin(dict(x.c)) * wi for x, wi in zip(xp, wts)]
+        kk = [x.k * wi for x, wi in zip(xp, wts)]
+        ms = (M * sc)
+        plus = [(ms + l_).render(T.ints) for l_ in lin]          # sc·M + W_i lin_i
+        minus = [(ms - l_).render(T.ints) for l_ in lin]         # sc·M − W_i lin_i
+        bare = [l_.render(T.ints) for l_ in lin]
+        kappa_atom = T.cmp(M, "<=", rel.kappa)
+        r = rel.scale * eps_max + rel.offset if eps_max is not None else None
+        out = []
+        for p in pts:
+            atoms = [kappa_atom]
+            for i, wi in enumerate(wts):
+                dc = wi * p[i] - kk[i]                     # dv = dc − W_i lin_i
+                # ρ(M) ≤ dv  ⟺ sc·M + W_i lin_i ≤ dc − off ;  ρ(M) ≤ −dv ⟺ sc·M − W_i lin_i ≤ −dc − off
+                atoms.append(f"(<= {plus[i]} {num(dc - off)})")
+                atoms.append(f"(<= {minus[i]} {num(-dc - off)})")
+                if r is not None:   # |dv| > r: W_i lin_i < dc − r  or  W_i lin_i > dc + r
+                    atoms.append(f"(< {bare[i]} {num(dc - r)})")
+                    atoms.append(f"(> {bare[i]} {num(dc + r)})")
+            out.append(or_(*atoms))
+        return out
 
     for qid in qids:
         cands, b = K.states[qid]
@@ -635,8 +654,8 @@ def _thm4_states_text(ctx, K, band, qids):
                     o2 = [s_ for s_ in sorted(K.observer.beliefs[b2]) if o.grid.state_of(s_)[0] == e.target]
                     M1, M2 = T.real(f"M1_{ci}"), T.real(f"M2_{ci}")
                     bad = [T.cmp(M1 + M2, ">", B)]
-                    bad += [lower_bound(T, c, cr, wc, M1, point(c.grid, sh), xp, K.eps1 if band else None) for sh in h2]
-                    bad += [lower_bound(T, o, orl, wo, M2, xp, point(o.grid, so), K.eps2 if band else None) for so in o2]
+                    bad += lower_bounds(T, cr, wc, M1, [point(c.grid, sh) for sh in h2], xp, K.eps1 if band else None)
+                    bad += lower_bounds(T, orl, wo, M2, [point(o.grid, so) for so in o2], xp, K.eps2 if band else None)
                     cases.append(and_(eq, *bad))
                 cases.append(and_(*[not_(k_) for k_ in known]))
                 T.add(or_(*cases))
