@@ -197,8 +197,8 @@ def _thm2_states_text(ctx, obs, band, bids):
                         for y, b2 in succ.items():
                             eq = _text_output_is(T, out, ks, y)
                             known.append(eq)
-                            far = [_inf_beyond(T, w, xp, point(s_), rb) for s_ in sorted(obs.beliefs[b2])
-                                   if grid.state_of(s_)[0] == e.target]
+                            far = _far_from(T, w, xp, rb, [point(s_) for s_ in sorted(obs.beliefs[b2])
+                                                           if grid.state_of(s_)[0] == e.target])
                             cases.append(and_(eq, *far))
                         cases.append(and_(*[not_(k_) for k_ in known]))
                         T.add(or_(*cases))
@@ -554,6 +554,25 @@ def _inf_within(T, w, a, b, r):
 def Lin_const(x):
     from ..smtlib import Lin
     return Lin.const(x)
+
+
+def _far_from(T, w, xp, rb, pts) -> list[str]:
+    """``‖W(x' − p)‖∞ > rb`` for each point p, rendered from precomputed parts: with
+    x'_i = lin_i + k_i and rb = rl + rk, the atoms are W_i lin_i − rl > W_i(p_i − k_i) + rk
+    and −W_i lin_i − rl > −W_i(p_i − k_i) + rk."""
+    from ..smtlib import Lin, num, or_
+    rl, rk = Lin(dict(rb.c)), rb.k
+    pos = [(Lin(dict(x.c)) * wi - rl).render(T.ints) for x, wi in zip(xp, w)]
+    neg = [(Lin(dict(x.c)) * -wi - rl).render(T.ints) for x, wi in zip(xp, w)]
+    out = []
+    for p in pts:
+        atoms = []
+        for i, wi in enumerate(w):
+            dc = wi * (p[i] - xp[i].k)
+            atoms.append(f"(> {pos[i]} {num(dc + rk)})")
+            atoms.append(f"(> {neg[i]} {num(-dc + rk)})")
+        out.append(or_(*atoms))
+    return out
 
 
 def _inf_beyond(T, w, a, b, r):
