@@ -1,0 +1,1 @@
+"""relcheck's benchmark suite: ``python -m bench`` (see bench/run.py)."""

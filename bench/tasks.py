@@ -1,0 +1,247 @@
+"""The benchmark tasks.  Each runs in a fresh worker process (:mod:`bench.worker`) and
+emits its results with ``emit`` (one JSON object per call, flushed at once, so that a task
+killed by its time cap still hands back what it finished)."""
+from __future__ import annotations
+
+import time
+from fractions import Fraction as F
+
+from .measure import peak_rss_mb, rss_mb, runs, summary, traced_peak_mb
+
+FAMILIES = ("P", "D2")
+
+
+def _family(name):
+    from .designs import channel_design, paper_scaled
+    return {"P": paper_scaled, "D2": channel_design}[name]
+
+
+def _built(design, name):
+    """build_abstraction with its transition table materialised (the library may build the
+    table lazily on first use of ``.system``; the timing must include it)."""
+    from relcheck.abstraction import build_abstraction
+    g = build_abstraction(design, name)
+    g.system, g.blocked_pairs          # force the table
+    return g
+
+
+def _kappa(which):
+    from .designs import ETA
+    return {"eta": ETA, "0.99eta": F(99, 100) * ETA}[which]
+
+
+# ------------------------------------------------------------------ lazy grid check
+def lazy_check(emit, families=FAMILIES, side=30):
+    from .lazy import check_against_builder
+    out = {}
+    for fam in families:
+        out[fam] = check_against_builder(_family(fam)(side))
+    emit({"pairs_compared": out, "side": side})
+
+
+# --------------------------------------------------------------- symbolic c.acasr.step
+def sym_step(emit, family, side, kappa, repeat=3, budget=30.0, timeout_s=600.0):
+    """c.acasr.step with the symbolic engine on a side × side c-lattice (lazy grid)."""
+    from relcheck.obligations import relation_checks as rc
+    from .lazy import lazy_context
+    design = _family(family)(side)
+    k = _kappa(kappa)
+
+    def once():
+        ctx = lazy_context(design, timeout_s=timeout_s)
+        return rc.acasr_step(ctx, kappa=k)
+    extra = {}
+    if side * side <= 10 ** 4:     # small lattices: how many (state, input) pairs are enabled at all
+        from relcheck.abstraction import build_abstraction
+        extra["enabled_pairs"] = int(build_abstraction(design, "c").system.enabled_matrix().sum())
+    emit({"started": time.time()})
+    w, c, r = runs(once, repeat, budget)
+    emit({**summary(w, c), **extra, "verdict": r.verdict, "queries": r.queries, "reason": r.reason,
+          "counterexample": r.counterexample.summary if r.counterexample else None,
+          "cells": side * side, "states": side * side * len(design.plant.modes), "peak_rss_mb": peak_rss_mb()})
+
+
+def sym_tightest(emit, family, side, repeat=1, budget=30.0, timeout_s=600.0):
+    """tightest_kappa(ctx, 'c') on a lazy grid: the explicit closed form is unavailable
+    (no table), so the library takes its symbolic route (z3 Optimize per piece)."""
+    from relcheck.obligations.tightest import tightest_kappa
+    from .lazy import lazy_context
+    design = _family(family)(side)
+
+    def once():
+        return tightest_kappa(lazy_context(design, timeout_s=timeout_s), "c")
+    emit({"started": time.time()})
+    w, c, r = runs(once, repeat, budget)
+    emit({**summary(w, c), "kappa": r.get("tightest_kappa_text"), "route": r.get("route"),
+          "confirmation": r.get("confirmation"), "cells": side * side, "peak_rss_mb": peak_rss_mb()})
+
+
+# ------------------------------------------------------------------- explicit engine
+def explicit(emit, family, side, ops=("proof", "cex", "tightest_closed", "tightest_auto"),
+             repeat=3, budget=30.0, timeout_s=600.0):
+    """Build the c-abstraction once (timed), then run the explicit engine's checks on it.
+    ``tightest_auto`` is the library's ``tightest_kappa`` (closed form + symbolic
+    confirmation queries at κ* and κ* − 10⁻¹²)."""
+    from relcheck.abstraction import build_abstraction
+    from relcheck.obligations.context import CheckContext, Options
+    from relcheck.obligations.explicit import explicit_acasr_step, explicit_tightest_kappa
+    from relcheck.obligations.tightest import tightest_kappa
+    design = _family(family)(side)
+    base = rss_mb()
+    ctx = CheckContext(design, Options(timeout_s=timeout_s))
+    t0 = time.perf_counter()
+    grids = {n: _built(design, n) for n in sorted({design.relations[r].abstraction for r in ("c", "o")})}
+    tb = time.perf_counter() - t0
+    ctx.__dict__["grids"] = grids
+    g = grids["c"].system
+    emit({"op": "build", "median_s": tb, "n": 1, "wall_s": [tb], "cells": side * side, "states": g.n_states,
+          "transitions": g.n_transitions, "enabled_pairs": int(g.enabled_matrix().sum()),
+          "rss_growth_mb": peak_rss_mb() - base})
+    for op in ops:
+        emit({"op": op, "started": time.time()})
+        if op == "proof":
+            fn = lambda: explicit_acasr_step(ctx, kappa=_kappa("eta"))
+        elif op == "cex":
+            fn = lambda: explicit_acasr_step(ctx, kappa=_kappa("0.99eta"))
+        elif op == "tightest_closed":
+            fn = lambda: explicit_tightest_kappa(ctx, "c")
+        else:
+            fn = lambda: tightest_kappa(ctx, "c")
+        w, c, r = runs(fn, repeat, budget)
+        info = {}
+        if op in ("proof", "cex"):
+            info = {"verdict": r.verdict, "route": r.route, "queries": r.queries, "reason": r.reason}
+        elif op == "tightest_closed":
+            info = {"kappa": str(r[0]), "attained": r[1]}
+        else:
+            info = {"kappa": r.get("tightest_kappa_text"), "route": r.get("route"), "confirmation": r.get("confirmation")}
+        emit({"op": op, **summary(w, c), **info, "peak_rss_mb": peak_rss_mb()})
+
+
+# --------------------------------------------------------------- abstraction building
+def abstraction(emit, kind, side=None, shape=None, repeat=3, budget=30.0):
+    """build_abstraction(design, 'c'): kind 'P' (the paper's 4-mode plant, side × side
+    c-lattice) or 'dcdc' (one-mode affine plant on a shape[0] × shape[1] lattice, 2 inputs)."""
+    from relcheck.abstraction import build_abstraction
+    from .designs import diag_design, paper_scaled
+    design = paper_scaled(side) if kind == "P" else diag_design(shape=tuple(shape))
+    base = rss_mb()
+    w, c, g = runs(lambda: _built(design, "c"), repeat, budget)
+    rss = peak_rss_mb() - base
+    sysm = g.system
+    info = {"cells": g.ncells, "states": sysm.n_states, "inputs": sysm.n_inputs, "transitions": sysm.n_transitions,
+            "blocked_pairs": g.blocked_pairs}
+    del g, sysm
+    peak, _ = traced_peak_mb(lambda: _built(design, "c"))
+    emit({**summary(w, c), **info, "tracemalloc_peak_mb": peak, "rss_growth_mb": rss})
+
+
+# ------------------------------------------------------------------------ synthesis
+def synthesis(emit, shape_kind, shape, repeat=5, budget=30.0):
+    """Random SCOTS-shaped game: 'dcdc' (safety) or 'vehicle' (reach-avoid).  Times: the
+    predecessor lists (Game) on a fresh system, the fixed point with the Game built
+    (repeated), and the full call on a fresh system (Game + fixed point)."""
+    import numpy as np
+    from relcheck.synthesis import Game, reach_avoid, safety
+    from relcheck.systems import FiniteSystem
+    from .randsys import dcdc_like, vehicle_like
+    t0 = time.perf_counter()
+    if shape_kind == "dcdc":
+        sysm, safe = dcdc_like(tuple(shape))
+        target = None
+        solve = lambda s: safety(s, safe)
+    else:
+        sysm, safe, target = vehicle_like(tuple(shape))
+        solve = lambda s: reach_avoid(s, safe, target)
+    tgen = time.perf_counter() - t0
+
+    def fresh():
+        return FiniteSystem(sysm.n_states, sysm.n_inputs, sysm.initial, sysm.src, sysm.inp, sysm.dst)
+    info = {"states": sysm.n_states, "inputs": sysm.n_inputs, "transitions": sysm.n_transitions,
+            "generate_s": tgen, "safe": int(np.count_nonzero(safe)),
+            "target": None if target is None else int(np.count_nonzero(target))}
+    # full call on a fresh system (Game + fixed point)
+    wf, cf, r = runs(solve, repeat, budget, setup=fresh)
+    # Game alone, and the fixed point with the Game cached
+    wg, cg, _ = runs(Game.of, repeat, budget, setup=fresh)
+    s = fresh()
+    Game.of(s)
+    ws, cs, r = runs(lambda: solve(s), repeat, budget)
+    base = rss_mb()
+    peak, _ = traced_peak_mb(solve, setup=fresh)
+    emit({**info, "full": summary(wf, cf), "game": summary(wg, cg), "solve": summary(ws, cs),
+          "median_s": summary(wf, cf)["median_s"], "winning": r.n_winning, "iterations": r.iterations,
+          "tracemalloc_peak_mb": peak, "rss_growth_mb": peak_rss_mb() - base,
+          "array_mb": (sysm.src.nbytes + sysm.inp.nbytes + sysm.dst.nbytes) / 2 ** 20})
+
+
+def paper_synthesis(emit, repeat=10, budget=10.0):
+    """synthesize_spec on the paper's Ŝ (fresh system each time, so the Game is built),
+    and build_sc."""
+    from relcheck.abstraction import build_abstraction
+    from relcheck.synthesis import build_sc, synthesize_spec
+    from .designs import paper
+    d = paper()
+    spec = d.controller.specification
+    mk = lambda: _built(d, "c")
+    w, c, res = runs(lambda g: synthesize_spec(g, spec), repeat, budget, setup=mk)
+    g = mk()
+    res = synthesize_spec(g, spec)
+    wb, cb, sc = runs(lambda: build_sc(g, res), repeat, budget)
+    emit({**summary(w, c), "kind": spec.kind, "states": g.system.n_states, "transitions": g.system.n_transitions,
+          "winning": res.n_winning, "realisable": res.realisable, "build_sc": summary(wb, cb), "sc_states": sc.n_states})
+
+
+# ------------------------------------------------------------ observer and controller
+def observer(emit, o_eta, repeat=1, budget=60.0):
+    """Observer + output-feedback controller of the paper's design with the o-grid η
+    changed (κ' = η'), and their obligations (ctrl.nonblocking, thm2, thm3, thm4 in the
+    band).  Ŝ_C is synthesised first (untimed here)."""
+    from relcheck.controller import build_controller
+    from relcheck.obligations import closed_loop as cl
+    from relcheck.obligations import relation_checks as rc
+    from relcheck.obligations.context import CheckContext, Options
+    from relcheck.synthesis import build_sc, synthesize_spec
+    from .designs import o_grid_design
+    d = o_grid_design(F(o_eta))
+    rows = []
+    for i in range(max(1, repeat)):
+        ctx = CheckContext(d, Options(timeout_s=600))
+        cg = ctx.relation("c").grid
+        og = ctx.relation("o").grid
+        if i == 0:
+            ostep = rc.acsr_step(ctx)
+            emit({"o_states": og.system.n_states, "o_transitions": og.system.n_transitions,
+                  "o_acsr_step": ostep.verdict, "o_acsr_step_s": ostep.seconds})
+        res = synthesize_spec(cg, d.controller.specification)
+        sc = build_sc(cg, res)
+        row = {}
+        t0 = time.perf_counter()
+        K = build_controller(ctx, sc)
+        row["build_controller"] = time.perf_counter() - t0
+        emit({"partial": "build_controller", "s": row["build_controller"]})
+        verdicts = {}
+        for name, fn in (("ctrl.nonblocking", lambda: cl.ctrl_nonblocking(ctx, K)),
+                         ("thm2.observer", lambda: cl.thm2_observer(ctx, K.observer)),
+                         ("thm3.bold-rc", lambda: cl.thm3_bold_rc(ctx, K)),
+                         ("thm4.closed-loop", lambda: cl.thm4_closed_loop(ctx, K))):
+            t0 = time.perf_counter()
+            r = fn()
+            row[name] = time.perf_counter() - t0
+            verdicts[name] = r.verdict
+            emit({"partial": name, "s": row[name], "verdict": r.verdict})
+        row["total"] = sum(row.values())
+        obs_used = sorted({b for _, b in K.states})
+        rows.append(row)
+        emit({"run": i, **row, "verdicts": verdicts, "observer_states": len(obs_used),
+              "observer_states_built": len(K.observer.beliefs), "controller_states": len(K.states),
+              "sc_states": sc.n_states, "o_states": og.system.n_states})
+        if sum(r["total"] for r in rows) > budget:
+            break
+    import statistics
+    med = {k: statistics.median(r[k] for r in rows) for k in rows[0]}
+    emit({"median": med, "n": len(rows), "median_s": med["total"], "peak_rss_mb": peak_rss_mb()})
+
+
+TASKS = {f.__name__: f for f in (lazy_check, sym_step, sym_tightest, explicit, abstraction, synthesis,
+                                 paper_synthesis, observer)}
