@@ -12,7 +12,6 @@ absorb the disturbance.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
@@ -24,16 +23,61 @@ from .systems import FiniteSystem
 _INT64_SAFE = 2 ** 62
 
 
-@dataclass
 class GridSystem:
-    """A grid abstraction together with its finite system and the design data."""
+    """A grid abstraction together with its finite system and the design data.
 
-    spec: GridAbstraction
-    plant: Plant
-    lattice: Lattice
-    system: FiniteSystem
-    blocked_pairs: int        # (state, input) pairs with some successor outside the domain
-    dead_pairs_drop: int      # pairs with every successor outside (disabled under drop too)
+    The transition table (``system``, ``blocked_pairs``, ``dead_pairs_drop``) is built on
+    first use: the symbolic engine never needs it (its queries encode the rounding), so a
+    lattice of 10⁹ or more cells can be checked without materialising it.  Single cells are
+    available exactly through :meth:`cell_successors` (Fraction arithmetic, independent of
+    the vectorised builder), which the replay of counterexamples uses."""
+
+    def __init__(self, spec: GridAbstraction, plant: Plant, lattice: Lattice, system: FiniteSystem | None = None,
+                 blocked_pairs: int | None = None, dead_pairs_drop: int | None = None, design: Design | None = None):
+        self.spec, self.plant, self.lattice = spec, plant, lattice
+        self._system, self._blocked, self._dead = system, blocked_pairs, dead_pairs_drop
+        self._design = design
+
+    def _build(self):
+        if self._system is None:
+            built = _build_table(self._design, self.spec.name)
+            self._system, self._blocked, self._dead = built
+        return self._system
+
+    @property
+    def system(self) -> FiniteSystem:
+        return self._build()
+
+    @property
+    def blocked_pairs(self) -> int:
+        """(state, input) pairs with some successor outside the domain."""
+        self._build()
+        return self._blocked
+
+    @property
+    def dead_pairs_drop(self) -> int:
+        """Pairs with every successor outside the domain (disabled under drop too)."""
+        self._build()
+        return self._dead
+
+    def cell_successors(self, sid: int, j: int) -> list[int]:
+        """r̂(x̂, û_j) of one state, exactly (empty when û_j is disabled at x̂)."""
+        mode, k = self.state_of(sid)
+        lat = self.lattice
+        out, leaves = set(), False
+        for e in self.plant.edges_from(mode):
+            kp = lat.round_point(self.plant.maps[e.map].apply(lat.point(k), self.spec.inputs[j]))
+            if lat.contains_k(kp):
+                out.add(self.state_id(e.target, kp))
+            else:
+                leaves = True
+        if leaves and self.spec.out_of_domain == "block":
+            return []
+        return sorted(out)
+
+    def cell_enabled(self, sid: int) -> list[int]:
+        """Û(x̂) of one state, exactly."""
+        return [j for j in range(len(self.spec.inputs)) if self.cell_successors(sid, j)]
 
     @property
     def modes(self) -> tuple[str, ...]:
@@ -90,7 +134,13 @@ def successor_indices(Amap: AffineMap, u, lat: Lattice, kgrid, ties: str) -> lis
 
 
 def build_abstraction(design: Design, name: str) -> GridSystem:
-    """Build the finite system of the grid abstraction ``name`` exactly."""
+    """The grid abstraction ``name``; its finite system is built exactly on first use."""
+    spec = design.abstractions[name]
+    return GridSystem(spec, design.plant, Lattice.of(spec), design=design)
+
+
+def _build_table(design: Design, name: str):
+    """Build the finite system of the grid abstraction ``name`` exactly (vectorised)."""
     spec = design.abstractions[name]
     plant = design.plant
     lat = Lattice.of(spec)
@@ -141,4 +191,4 @@ def build_abstraction(design: Design, name: str) -> GridSystem:
 
     system = FiniteSystem(nstates, nU, init, src, inp, dst, state_label=state_label,
                           input_label=lambda j, _u=spec.inputs: _u[j], name=name)
-    return GridSystem(spec, plant, lat, system, blocked, dead)
+    return system, blocked, dead

@@ -148,6 +148,10 @@ class Query:
         v = self._named.get(name)
         return v if v is not None else z3.Int(name, self.ctx)
 
+    def set_timeout(self, ms: int):
+        self.timeout_ms = int(ms)
+        self.solver.set("timeout", self.timeout_ms)
+
     def push(self):
         self.solver.push()
 

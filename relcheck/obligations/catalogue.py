@@ -18,6 +18,15 @@ from .context import CheckContext
 from .result import Result
 
 
+EXPLICIT_MAX_STATES = 2 * 10 ** 7
+
+
+def explicit_fits(ctx: CheckContext, role: str) -> bool:
+    """Whether the explicit engine's transition table is small enough to build here."""
+    g = ctx.relation(role).grid
+    return g.ncells * len(g.plant.modes) <= EXPLICIT_MAX_STATES
+
+
 def _step(kind: str):
     """Engine dispatch for the step conditions.  ``symbolic``: the SMT lattice encoding.
     ``explicit``: the exact per-cell engine.  ``auto``: symbolic for the ∞ and 1 norms;
@@ -35,8 +44,10 @@ def _step(kind: str):
         if engine == "explicit":
             return exp(ctx)
         first, second = (exp, sym) if ctx.relation(role).rel.norm == "2" else (sym, exp)
+        if not explicit_fits(ctx, role):     # never materialise a huge lattice behind the user's back
+            first, second = sym, None
         res = first(ctx)
-        if res.verdict == "unknown":
+        if res.verdict == "unknown" and second is not None:
             other = second(ctx)
             if other.verdict != "unknown":
                 other.reason = (f"{res.engine} engine: unknown ({res.reason}); decided by the {other.engine} engine. "

@@ -27,6 +27,9 @@ from .result import HOLDS, UNKNOWN, VIOLATED, Result, Timer
 from ..errors import InternalError
 
 
+FIRST_PASS_MS = 250
+
+
 class _Run:
     """Bookkeeping of one obligation: queries, SMT-LIB2 texts, unknown reasons."""
 
@@ -71,79 +74,102 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
     plant_inputs = ctx.plant_inputs()
     with Timer() as tm:
         cex = None
-        for mode in plant.modes:
-            for j, uhat in enumerate(grid.inputs):
-                if plant_inputs is None:
-                    cands = [tuple(uhat)] if (rel.matching.kind == "identity" and plant.inputs.box.contains(uhat)) else \
-                        rm.candidates(mode, uhat, None)
-                else:
-                    cands = rm.candidates(mode, uhat, plant_inputs)
-                # the common part of every piece of (mode, û): built once, pieces pushed on top
-                q = run.query(f"{mode}:u{j}", optimize=sup_kappa is not None)
-                run.queries -= 1
-                cell = sym_cell(q, grid, "c")
-                xi = [q.real(f"xi{i}") for i in range(plant.n)]
-                eps = q.real("eps")
-                kap = _kappa_term(q, kappa, sup_kappa)
-                q.add(eps >= kap)
-                if eps_max is not None:
-                    q.add(eps <= q.const(eps_max))
-                q.add(rm.smt_within(q, cell.point, xi, q.const(rel.scale) * eps + q.const(rel.offset)))
-                succs = sym_successors(q, grid, cell, mode, uhat, "s")
-                q.add(sym_enabled(q, grid, succs))
-                edges = plant.edges_from(mode)
-                plant_succ = {}
-                for ui, u in enumerate(cands):
-                    for ei, e in enumerate(edges):
-                        plant_succ[(ui, ei)] = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), f"u{ui}e{ei}")
-                for piece in _acasr_pieces(rm, mode, cands, ctx.options.decompose):
-                    run.queries += 1
-                    q.name = f"{oid}:{mode}:u{j}:{piece['label']}"
-                    q.comments = [f"mode {mode}, abstract input {_ex(uhat)}, piece {piece['label']}"]
-                    q.push()
-                    wvars = {}
-                    fails = []
-                    for ui, u in enumerate(cands):
-                        if piece["u"] is not None and ui != piece["u"]:
-                            continue
-                        # R_X(κ + βε + λd): the radius ρ(·) = scale·(·) + offset of that level
-                        bound = q.const(rel.scale) * (kap + q.const(rel.lam * rm.d(uhat, u)) + q.const(rel.beta) * eps) + q.const(rel.offset)
-                        per_e = []
-                        for ei, e in enumerate(edges):
-                            if piece["e"] is not None and ei != piece["e"]:
-                                continue
-                            xp, ws = plant_succ[(ui, ei)]
-                            wvars[(ui, ei)] = ws
-                            same = [s for s in succs if s.edge.target == e.target]
-                            if piece["atom"] is not None:
-                                s = same[0]
-                                atoms = rm.smt_beyond_atoms(q, s.point, xp, bound)
-                                per_e.append(atoms[piece["atom"]][2])
-                            else:
-                                per_e.append(q.And(*[q.Or(q.Not(s.present), rm.smt_beyond(q, s.point, xp, bound))
-                                                     for s in same]))
-                        fails.append(q.Or(*per_e))
-                    q.add(q.And(*fails))
-                    r = run.solve(q)
-                    if sup_kappa is not None:
-                        _collect_sup(q, r, kap, sup_kappa, run)
-                        q.pop()
+        # Two passes: first every piece with a short budget, so that a counterexample
+        # in a later piece is not held up by a hard (number-theoretic) unsat piece;
+        # then the deferred pieces with the full timeout.  Sound either way: violated
+        # rests on one replayed model, holds on every piece being unsat.
+        deferred = set()
+        short = min(ctx.options.timeout_ms, FIRST_PASS_MS)
+        passes = (1, 2) if sup_kappa is None and short < ctx.options.timeout_ms else (2,)
+        for pass_no in passes:
+            for mode in plant.modes:
+                for j, uhat in enumerate(grid.inputs):
+                    if plant_inputs is None:
+                        cands = [tuple(uhat)] if (rel.matching.kind == "identity" and plant.inputs.box.contains(uhat)) else \
+                            rm.candidates(mode, uhat, None)
+                    else:
+                        cands = rm.candidates(mode, uhat, plant_inputs)
+                    if pass_no == 2 and 1 in passes and not any(k[:2] == (mode, j) for k in deferred):
                         continue
-                    if r == smt.SAT:
-                        k = [int(v) for v in q.values(cell.k)]
-                        xiv = q.values(xi)
-                        epsv = q.value(eps)
-                        ws = {key: q.values(v) for key, v in wvars.items()}
-                        cex = replay_acasr_step(rm, mode, j, k, xiv, epsv, ws, cands, kappa)
-                        if cex is None:
-                            raise InternalError(f"{oid}: solver model for {q.name} does not replay exactly: "
-                                                f"k={k} xi={_ex(xiv)} eps={epsv}")
-                    q.pop()
+                    # the common part of every piece of (mode, û): built once, pieces pushed on top
+                    q = run.query(f"{mode}:u{j}", optimize=sup_kappa is not None)
+                    run.queries -= 1
+                    cell = sym_cell(q, grid, "c")
+                    xi = [q.real(f"xi{i}") for i in range(plant.n)]
+                    eps = q.real("eps")
+                    kap = _kappa_term(q, kappa, sup_kappa)
+                    q.add(eps >= kap)
+                    if eps_max is not None:
+                        q.add(eps <= q.const(eps_max))
+                    q.add(rm.smt_within(q, cell.point, xi, q.const(rel.scale) * eps + q.const(rel.offset)))
+                    succs = sym_successors(q, grid, cell, mode, uhat, "s")
+                    q.add(sym_enabled(q, grid, succs))
+                    edges = plant.edges_from(mode)
+                    plant_succ = {}
+                    for ui, u in enumerate(cands):
+                        for ei, e in enumerate(edges):
+                            plant_succ[(ui, ei)] = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), f"u{ui}e{ei}")
+                    for piece in _acasr_pieces(rm, mode, cands, ctx.options.decompose):
+                        if pass_no == 2 and 1 in passes and (mode, j, piece["label"]) not in deferred:
+                            continue
+                        q.set_timeout(short if pass_no == 1 else ctx.options.timeout_ms)
+                        run.queries += 1
+                        q.name = f"{oid}:{mode}:u{j}:{piece['label']}"
+                        q.comments = [f"mode {mode}, abstract input {_ex(uhat)}, piece {piece['label']}"]
+                        q.push()
+                        wvars = {}
+                        fails = []
+                        for ui, u in enumerate(cands):
+                            if piece["u"] is not None and ui != piece["u"]:
+                                continue
+                            # R_X(κ + βε + λd): the radius ρ(·) = scale·(·) + offset of that level
+                            bound = q.const(rel.scale) * (kap + q.const(rel.lam * rm.d(uhat, u)) + q.const(rel.beta) * eps) + q.const(rel.offset)
+                            per_e = []
+                            for ei, e in enumerate(edges):
+                                if piece["e"] is not None and ei != piece["e"]:
+                                    continue
+                                xp, ws = plant_succ[(ui, ei)]
+                                wvars[(ui, ei)] = ws
+                                same = [s for s in succs if s.edge.target == e.target]
+                                if piece["atom"] is not None:
+                                    s = same[0]
+                                    atoms = rm.smt_beyond_atoms(q, s.point, xp, bound)
+                                    per_e.append(atoms[piece["atom"]][2])
+                                else:
+                                    per_e.append(q.And(*[q.Or(q.Not(s.present), rm.smt_beyond(q, s.point, xp, bound))
+                                                         for s in same]))
+                            fails.append(q.Or(*per_e))
+                        q.add(q.And(*fails))
+                        r = run.solve(q)
+                        if pass_no == 1 and r == smt.UNKNOWN:
+                            run.unknown.pop()            # decided in the second pass
+                            if ctx.options.keep_smt2:
+                                run.smt2.pop()
+                            deferred.add((mode, j, piece["label"]))
+                            q.pop()
+                            continue
+                        if sup_kappa is not None:
+                            _collect_sup(q, r, kap, sup_kappa, run)
+                            q.pop()
+                            continue
+                        if r == smt.SAT:
+                            k = [int(v) for v in q.values(cell.k)]
+                            xiv = q.values(xi)
+                            epsv = q.value(eps)
+                            ws = {key: q.values(v) for key, v in wvars.items()}
+                            cex = replay_acasr_step(rm, mode, j, k, xiv, epsv, ws, cands, kappa)
+                            if cex is None:
+                                raise InternalError(f"{oid}: solver model for {q.name} does not replay exactly: "
+                                                    f"k={k} xi={_ex(xiv)} eps={epsv}")
+                        q.pop()
+                        if cex:
+                            break
                     if cex:
                         break
                 if cex:
                     break
-            if cex:
+
+            if cex or not deferred:
                 break
     verdict = VIOLATED if cex else (UNKNOWN if run.unknown else HOLDS)
     return Result(oid, "Def. 3, cond. 2", "", verdict, tm.seconds, run.queries, "symbolic",

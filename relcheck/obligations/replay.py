@@ -32,7 +32,9 @@ def plant_output(plant, mode, xi):
 
 
 def _succ_in_mode(grid, sid, j, mode):
-    return [grid.state_of(x)[1] for x in grid.system.post(sid, j) if grid.state_of(x)[0] == mode]
+    # exact, one cell (Fraction arithmetic; independent of the vectorised builder and of
+    # the SMT encoding)
+    return [grid.state_of(x)[1] for x in grid.cell_successors(sid, j) if grid.state_of(x)[0] == mode]
 
 
 def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
@@ -44,7 +46,7 @@ def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
     if not rm.within(xhat, xi, rm.radius(eps)):
         return None
     sid = grid.state_id(mode, k)
-    if j not in grid.system.enabled(sid):
+    if j not in grid.cell_enabled(sid):
         return None
     uhat = grid.inputs[j]
     branches = []
@@ -100,7 +102,7 @@ def replay_acsr_step(rm: RelationModel, mode, u, k, xi, eps, ws, kappa):
     branches = []
     for uc in cands:
         j = grid.inputs.index(tuple(uc))
-        if j not in grid.system.enabled(sid):
+        if j not in grid.cell_enabled(sid):
             branches.append({"abstract_input": _s(uc), "reason": "disabled at the cell"})
             continue
         bound = kappa + rel.beta * eps + rel.lam * rm.d(u, uc)

@@ -92,11 +92,14 @@ def tightest_kappa(ctx: CheckContext, role: str) -> dict:
         return {**out, **_bisect(ctx, role, exp, init_k)}
     out["smallest_beta"] = to_json_number(sb)
     out["smallest_beta_text"] = fmt(sb) + ("" if sb < 1 else " (no β < 1 works)")
-    try:   # the explicit engine's closed form, confirmed below by the symbolic engine
-        from .explicit import ExplicitUnsupported, explicit_tightest_kappa
-        kx, att, _ = explicit_tightest_kappa(ctx, role)
-    except (ExplicitUnsupported, ImportError):
-        kx = att = None
+    from .catalogue import explicit_fits
+    kx = None
+    if explicit_fits(ctx, role):
+        try:   # the explicit engine's closed form, confirmed below by the symbolic engine
+            from .explicit import ExplicitUnsupported, explicit_tightest_kappa
+            kx, _, _ = explicit_tightest_kappa(ctx, role)
+        except ExplicitUnsupported:
+            kx = None
     if kx is not None:
         kstar = max(kx, init_k)
         confirm = step(ctx, role, kappa=kstar)
