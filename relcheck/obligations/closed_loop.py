@@ -63,13 +63,18 @@ def thm2_observer(ctx, obs, *, band=True, executor=None) -> Result:
     with Timer() as tm:
         obs.close()      # every successor computed here, before any fork
         parts = ex.run(_thm2_states, chunks(len(obs.beliefs), 4 * ex.jobs), {"thm2": (ctx, obs, band)})
-    queries = sum(p[0] for p in parts)
+    return _merged("thm2.observer", "Thm. 2 (eq. def_R'(epsilon))", parts, tm.seconds,
+                   "SMT per (observer state, o-input, mode, edge)" + (", ε in the band" if band else ", every ε ≥ κ'"))
+
+
+def _merged(oid, ref, parts, seconds, route) -> Result:
+    """One verdict from the chunks' (queries, unknown reasons, counterexample, scripts):
+    the first counterexample in state order, else unknown if any piece was, else holds."""
     unknown = [u for p in parts for u in p[1]]
     cex = next((p[2] for p in parts if p[2] is not None), None)
     verdict = VIOLATED if cex else (UNKNOWN if unknown else HOLDS)
-    return Result("thm2.observer", "Thm. 2 (eq. def_R'(epsilon))", "", verdict, tm.seconds, queries, "symbolic",
-                  "SMT per (observer state, o-input, mode, edge)" + (", ε in the band" if band else ", every ε ≥ κ'"),
-                  cex, "; ".join(unknown[:3]), smt2=[t for p in parts for t in p[3]])
+    return Result(oid, ref, "", verdict, seconds, sum(p[0] for p in parts), "symbolic", route, cex,
+                  "; ".join(unknown[:3]), smt2=[t for p in parts for t in p[3]])
 
 
 def _thm2_states(bids):
@@ -367,13 +372,8 @@ def thm4_closed_loop(ctx, K, *, band=True, executor=None) -> Result:
     ex = executor or SerialExecutor()
     with Timer() as tm:
         parts = ex.run(_thm4_states, chunks(len(K.states), 4 * ex.jobs), {"thm4": (ctx, K, band)})
-    queries = sum(p[0] for p in parts)
-    unknown = [u for p in parts for u in p[1]]
-    cex = next((p[2] for p in parts if p[2] is not None), None)
-    verdict = VIOLATED if cex else (UNKNOWN if unknown else HOLDS)
-    return Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", verdict, tm.seconds, queries, "symbolic",
-                  "SMT per (controller state, mode, edge)" + (", ε1, ε2 in the band" if band else ", every ε ≥ κ+κ'"),
-                  cex, "; ".join(unknown[:3]), smt2=[t for p in parts for t in p[3]])
+    return _merged("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", parts, tm.seconds,
+                   "SMT per (controller state, mode, edge)" + (", ε1, ε2 in the band" if band else ", every ε ≥ κ+κ'"))
 
 
 def _thm4_states(qids):
