@@ -27,7 +27,17 @@ from .result import HOLDS, UNKNOWN, VIOLATED, Result, Timer
 from ..errors import InternalError
 
 
-FIRST_PASS_MS = 250
+FIRST_PASS_MS = 50
+WINDOW_MS = 250
+WINDOW_CELLS = 10 ** 6      # lattices larger than this get the windowed pass 0
+WINDOW = 64                 # cells per axis of a window
+
+
+def _windows(lat):
+    """One window of WINDOW cells per axis at the lattice's lower corner (the rest of the
+    lattice, its upper boundary included, is covered by the full passes)."""
+    lo = [(a, min(b, a + WINDOW - 1)) for a, b in zip(lat.k_lo, lat.k_hi)]
+    return [tuple(zip(*lo))]
 
 
 class _Run:
@@ -74,13 +84,19 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
     plant_inputs = ctx.plant_inputs()
     with Timer() as tm:
         cex = None
-        # Two passes: first every piece with a short budget, so that a counterexample
-        # in a later piece is not held up by a hard (number-theoretic) unsat piece;
-        # then the deferred pieces with the full timeout.  Sound either way: violated
-        # rests on one replayed model, holds on every piece being unsat.
+        # Passes: first every piece with a short budget, so that a counterexample in a
+        # later piece is not held up by a hard (number-theoretic) piece; then the deferred
+        # pieces with the full timeout.  Sound either way: violated rests on one replayed
+        # model, holds on every piece being unsat.
         deferred = set()
         short = min(ctx.options.timeout_ms, FIRST_PASS_MS)
         passes = (1, 2) if sup_kappa is None and short < ctx.options.timeout_ms else (2,)
+        # On a large lattice a pass 0 first looks for a counterexample in a small window of
+        # cells at the lattice's corner (a model there is a genuine counterexample; an
+        # unsat window proves nothing and is forgotten).
+        windows = _windows(grid.lattice) if sup_kappa is None and grid.lattice.size > WINDOW_CELLS else []
+        if windows and 1 in passes:
+            passes = (1, 0, 2)         # the window pass runs on the pieces pass 1 deferred
         for pass_no in passes:
             for mode in plant.modes:
                 for j, uhat in enumerate(grid.inputs):
@@ -89,7 +105,7 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                             rm.candidates(mode, uhat, None)
                     else:
                         cands = rm.candidates(mode, uhat, plant_inputs)
-                    if pass_no == 2 and 1 in passes and not any(k[:2] == (mode, j) for k in deferred):
+                    if pass_no in (0, 2) and 1 in passes and not any(k[:2] == (mode, j) for k in deferred):
                         continue
                     # the common part of every piece of (mode, û): built once, pieces pushed on top
                     q = run.query(f"{mode}:u{j}", optimize=sup_kappa is not None)
@@ -110,9 +126,10 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                         for ei, e in enumerate(edges):
                             plant_succ[(ui, ei)] = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), f"u{ui}e{ei}")
                     for piece in _acasr_pieces(rm, mode, cands, ctx.options.decompose):
-                        if pass_no == 2 and 1 in passes and (mode, j, piece["label"]) not in deferred:
+                        if pass_no in (0, 2) and 1 in passes and (mode, j, piece["label"]) not in deferred:
                             continue
-                        q.set_timeout(short if pass_no == 1 else ctx.options.timeout_ms)
+                        q.set_timeout(short if pass_no == 1 else min(ctx.options.timeout_ms, WINDOW_MS) if pass_no == 0
+                                      else ctx.options.timeout_ms)
                         run.queries += 1
                         q.name = f"{oid}:{mode}:u{j}:{piece['label']}"
                         q.comments = [f"mode {mode}, abstract input {_ex(uhat)}, piece {piece['label']}"]
@@ -140,7 +157,20 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                                                          for s in same]))
                             fails.append(q.Or(*per_e))
                         q.add(q.And(*fails))
-                        r = run.solve(q)
+                        if pass_no == 0:
+                            r = smt.UNSAT
+                            for lo, hi in windows:
+                                q.push()
+                                q.add(*[q.And(kv >= a, kv <= b) for kv, a, b in zip(cell.k, lo, hi)])
+                                r = q.check()
+                                if r == smt.SAT:
+                                    break
+                                q.pop()
+                            if r != smt.SAT:
+                                q.pop()
+                                continue
+                        else:
+                            r = run.solve(q)
                         if pass_no == 1 and r == smt.UNKNOWN:
                             run.unknown.pop()            # decided in the second pass
                             if ctx.options.keep_smt2:
@@ -162,6 +192,8 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                                 raise InternalError(f"{oid}: solver model for {q.name} does not replay exactly: "
                                                     f"k={k} xi={_ex(xiv)} eps={epsv}")
                         q.pop()
+                        if pass_no == 0:
+                            q.pop()          # the window's scope
                         if cex:
                             break
                     if cex:
@@ -169,7 +201,7 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                 if cex:
                     break
 
-            if cex or not deferred:
+            if cex or (pass_no == 1 and not deferred):
                 break
     verdict = VIOLATED if cex else (UNKNOWN if run.unknown else HOLDS)
     return Result(oid, "Def. 3, cond. 2", "", verdict, tm.seconds, run.queries, "symbolic",
