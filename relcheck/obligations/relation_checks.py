@@ -29,7 +29,7 @@ from ..errors import InternalError
 
 FIRST_PASS_MS = 50
 WINDOW_MS = 250
-WINDOW_CELLS = 10 ** 6      # lattices larger than this get the windowed pass 0
+WINDOW_CELLS = 10 ** 4      # lattices larger than this get the window pass
 WINDOW = 64                 # cells per axis of a window
 
 
