@@ -87,3 +87,20 @@ def test_nonblocking_violated_for_a_tight_band_on_the_paper():
     assert nb.verdict == "violated" and nb.counterexample.replayed
     assert cert.verdict == "violated"
     assert _v(cert)["thm1.state-feedback"].verdict == "holds"    # state feedback is fine at δ = 0.2
+
+
+def test_thm1_is_never_holds_when_the_c_claim_is_too_tight(small_loop_design):
+    """With c.acasr.step violated, thm1 is violated when the counterexample lies on a
+    reachable (state, input) pair of S_C and unknown otherwise — never holds.  (A check of
+    the step restricted to S_C's pairs is not implemented yet: see the closing note.)"""
+    d = small_loop_design
+    d2 = replace(d, relations={**d.relations, "c": replace(d.relations["c"], kappa=F(4, 1000))})
+    cert = certify(d2, tightest=False)
+    v = _v(cert)
+    assert v["c.acasr.step"].verdict == "violated"
+    t1 = v["thm1.state-feedback"]
+    assert t1.verdict in ("violated", "unknown")
+    if t1.verdict == "violated":
+        assert t1.counterexample.replayed and t1.counterexample.data["in_S_C"]
+    else:
+        assert "hypothesis" in t1.reason
