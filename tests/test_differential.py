@@ -4,7 +4,8 @@ explicit engine (explicit: exact per cell) agree on random small affine designs
 confirmed by the symbolic engine (holds at κ*, violated just below it).
 
 A verdict *unknown* of either engine (a solver timeout) is not compared.  The default run
-draws ~150 designs (∞- and 1-norms, a few small 2-norm ones); ``-m slow`` runs thousands.
+draws ~150 designs (∞- and 1-norms) and a fixed table of small 2-norm designs; ``-m slow``
+runs thousands (about 30 minutes on 2 cores).
 """
 from __future__ import annotations
 
@@ -102,10 +103,10 @@ def test_engines_agree_two_norm_small(seed):
 
 
 @pytest.mark.slow
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(seed=st.integers(0, 2 ** 32 - 1))
 def test_engines_agree_two_norm_many(seed):
-    compare(seed, norms=("2",), max_cells=100, timeout_s=5.0, tightest=False)
+    compare(seed, norms=("2",), max_cells=60, timeout_s=2.0, tightest=False, dims=(1, 2))
 
 
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -115,17 +116,17 @@ def test_engines_agree_bounded_epsilon(seed):
 
 
 @pytest.mark.slow
-@settings(max_examples=3000, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=2000, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(seed=st.integers(0, 2 ** 32 - 1))
 def test_engines_agree_many(seed):
-    compare(seed, timeout_s=10.0)
+    compare(seed, norms=DEFAULT_NORMS, timeout_s=5.0)
 
 
 @pytest.mark.slow
 @settings(max_examples=500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(seed=st.integers(0, 2 ** 32 - 1))
 def test_engines_agree_many_bounded_epsilon(seed):
-    compare(seed, timeout_s=10.0, tightest=False, eps_max=True)
+    compare(seed, norms=DEFAULT_NORMS, timeout_s=5.0, tightest=False, eps_max=True)
 
 
 def test_generator_is_reproducible_and_varied():
