@@ -37,6 +37,7 @@ class GridSystem:
         self.spec, self.plant, self.lattice = spec, plant, lattice
         self._system, self._blocked, self._dead = system, blocked_pairs, dead_pairs_drop
         self._design = design
+        self._state_cache: dict = {}
 
     def _build(self):
         if self._system is None:
@@ -91,8 +92,11 @@ class GridSystem:
         return self.plant.modes.index(mode) * self.ncells + self.lattice.index_of(k)
 
     def state_of(self, sid: int) -> tuple[str, tuple[int, ...]]:
-        m, c = divmod(int(sid), self.ncells)
-        return self.plant.modes[m], self.lattice.k_of(c)
+        got = self._state_cache.get(sid)
+        if got is None:
+            m, c = divmod(int(sid), self.ncells)
+            got = self._state_cache[sid] = (self.plant.modes[m], self.lattice.k_of(c))
+        return got
 
     def describe_state(self, sid: int) -> dict:
         mode, k = self.state_of(sid)

@@ -71,41 +71,11 @@ def _fill_statements(cert):
             r.statement = STATEMENTS[r.id].format(**vals)
 
 
-def _thm1(ctx, cert) -> Result:
-    """Thm. 1: R_C(ε) (eq. R_C(epsilon)) is a (κ,β,λ)-acASR from S_C = Ŝ_C ×_{R̂_C} Ŝ to S.
-    By Thm. 1 when spec.asr and c.acasr.* hold; otherwise the c-relation step is
-    re-checked on S_C's reachable (state, input) pairs only."""
-    t0 = time.perf_counter()
-    res = _thm1_verdict(cert)
-    res.seconds = time.perf_counter() - t0
-    return res
-
-
-def _thm1_verdict(cert) -> Result:
-    from fractions import Fraction
-    ref = "Thm. 1 (eq. R_C(epsilon))"
-    hyp = [cert.result(i) for i in ("spec.asr", "c.acasr.init", "c.acasr.step", "c.acasr.monotone")]
-    if all(h is not None and h.verdict == HOLDS for h in hyp):
-        return Result("thm1.state-feedback", ref, "", HOLDS, 0, 0, "theorem",
-                      "by Thm. 1: spec.asr and c.acasr.{monotone,init,step} hold")
-    step = cert.result("c.acasr.step")
-    if step is not None and step.verdict == VIOLATED and cert.sc is not None:
-        ce = step.counterexample
-        g = cert.ctx.relation("c").grid
-        sid = g.state_id(ce.data["mode"], tuple(ce.data["cell"]["index"]))
-        j = list(map(tuple, g.inputs)).index(tuple(Fraction(x) for x in ce.data["abstract_input"]))
-        if sid in cert.sc.states and j in cert.sc.system().enabled(cert.sc.states.index(sid)):
-            return Result("thm1.state-feedback", ref, "", VIOLATED, 0, 0, "symbolic",
-                          "the c-relation counterexample lies on a reachable (state, input) pair of S_C",
-                          Counterexample({**ce.data, "in_S_C": True}, "on S_C: " + ce.summary, replayed=ce.replayed))
-    return Result("thm1.state-feedback", ref, "", UNKNOWN, 0, 0, "theorem",
-                  reason="a hypothesis of Thm. 1 fails or is unknown and no counterexample on S_C was found")
-
-
 def certify(design, options: Options | None = None, progress=None, tightest: bool = True, jobs: int = 1) -> Certification:
     from .controller import build_controller
     from .obligations import closed_loop as cl
     from .obligations.finite import check_restrictive_rc, check_spec_asr
+    from .obligations.state_feedback import composed_reachable, thm1_state_feedback
     from .synthesis import build_sc, load_controller, synthesize_spec
     from .executor import make_executor
     ex = make_executor(jobs)
@@ -141,7 +111,7 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
     for f in (check_spec_asr, check_restrictive_rc):
         say(f.__name__, stage="synthesis")
         cert.results.append(f(cert.sc, cg))
-    cert.results.append(_thm1(ctx, cert))
+    cert.results.append(thm1_state_feedback(ctx, cert))
     say("observer and controller", stage="output feedback")
     init_o = cert.result("o.acsr.init")
     if init_o is not None and init_o.verdict == VIOLATED:
@@ -151,6 +121,18 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
                                    "initial condition", Counterexample(init_o.counterexample.data,
                                    "no initial controller state: " + init_o.counterexample.summary, replayed=True)))
         cert.verdict, cert.basis = VIOLATED, "the initial condition of thm4.closed-loop fails (o.acsr.init)"
+        _fill_statements(cert)
+        cert.seconds = time.perf_counter() - t0
+        return cert
+    boxes = [i for i, s0 in enumerate(design.plant.initial) if s0.point is None]
+    if boxes:
+        # the observer's initial state is built from the measurement y0 of each plant initial
+        # point (Def. 5); initial boxes are not supported there yet
+        why = (f"plant.initial[{boxes[0]}] is a box: the observer and the output-feedback controller need point "
+               "initial states (give one plant.initial entry per point)")
+        cert.results.append(Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", UNKNOWN, 0, 0, "",
+                                   reason=why))
+        cert.verdict, cert.basis = UNKNOWN, why
         _fill_statements(cert)
         cert.seconds = time.perf_counter() - t0
         return cert
@@ -193,6 +175,7 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
         "c_abstraction_states": cg.system.n_states, "c_abstraction_transitions": cg.system.n_transitions,
         "o_abstraction_states": ctx.relation("o").grid.system.n_states,
         "spec_states": cert.sc.n_states, "spec_transitions": cert.sc.n_transitions,
+        "composed_states": composed_reachable(cert.sc, cg)[2],
         "winning_states": cert.synthesis.n_winning if cert.synthesis is not None else None,
         "observer_states": len(obs_used), "observer_states_all_inputs": None,
         "controller_states": len(K.states),

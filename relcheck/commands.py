@@ -30,7 +30,8 @@ def cmd_synthesize(args) -> int:
     from .obligations.catalogue import BY_ID
     from .report import atomic_write, results_table
     from .synthesis import build_sc, synthesize_spec
-    from .certify import Certification, _thm1
+    from .certify import Certification
+    from .obligations.state_feedback import composed_reachable, thm1_state_feedback
     d = load_design(args.design)
     if d.controller.specification is None:
         raise UsageError("the design has no [controller.specification]")
@@ -43,11 +44,11 @@ def cmd_synthesize(args) -> int:
     cert.results = results
     if sc.n_states:
         cert.results += [check_spec_asr(sc, g), check_restrictive_rc(sc, g)]
-        cert.results.append(_thm1(ctx, cert))
+        cert.results.append(thm1_state_feedback(ctx, cert))
     out = {"specification": d.controller.specification.kind, "winning_states": res.n_winning,
            "realisable": res.realisable, "losing_initial": [g.describe_state(int(x)) for x in res.losing_initial],
            "controller_states": sc.n_states, "controller_transitions": sc.n_transitions,
-           "S_C_states": sc.n_states, "obligations": [r.to_json() for r in cert.results[3:]]}
+           "S_C_states": composed_reachable(sc, g)[2] if sc.n_states else 0, "obligations": [r.to_json() for r in cert.results[3:]]}
     if args.tightest_band:
         out["tightest_band"] = _tightest_band(g, d.controller.specification)
     if args.out:
@@ -59,7 +60,7 @@ def cmd_synthesize(args) -> int:
               f"realisable: {res.realisable}")
         if not res.realisable:
             print("losing initial states: " + ", ".join(f"{s['mode']} {s['point']}" for s in out["losing_initial"]))
-        print(f"Ŝ_C (reachable): {sc.n_states} states, {sc.n_transitions} transitions; S_C = Ŝ_C ×_R̂C Ŝ has {sc.n_states} states (R̂_C is the identity)")
+        print(f"Ŝ_C (reachable): {sc.n_states} states, {sc.n_transitions} transitions; S_C = Ŝ_C ×_R̂C Ŝ has {out['S_C_states']} reachable states (R̂_C is the identity)")
         print(results_table(cert.results[3:]))
         if "tightest_band" in out:
             tb = out["tightest_band"]

@@ -36,6 +36,7 @@ class OFController:
     states: list = field(default_factory=list)      # id -> (frozenset of Ŝ_C indices, observer id)
     index: dict = field(default_factory=dict)
     initial: list = field(default_factory=list)
+    initial_by_y: dict = field(default_factory=dict)  # y0 -> initial id (the controller only sees y0)
     choice: dict = field(default_factory=dict)      # id -> Ŝ_C input index or None (blocking)
     trans: dict = field(default_factory=dict)       # id -> {y: id}
     parent: dict = field(default_factory=dict)      # id -> (id, input, y) of its first discovery
@@ -48,6 +49,9 @@ class OFController:
         self._enabled = sysc.enabled_matrix()
         self._sysc = sysc
         self._by_sid = {s: i for i, s in enumerate(self.sc.states)}
+        self._lp_cache: dict = {}
+        self._balls: dict = {}
+        self._nominal: dict = {}
 
     @property
     def cgrid(self):
@@ -105,16 +109,20 @@ class OFController:
         plant = self.c.plant
         obs_init = self.observer.initial_beliefs()
         from .obligations.replay import plant_output
-        init = []
+        # the controller only sees y0: its initial candidates are the x̂_C0 related (at κ)
+        # to some plant initial point with that measurement (output-determined, decision 7)
+        by_y: dict = {}
         for s in plant.initial:
             y0 = plant_output(plant, s.mode, s.point)
-            b0 = obs_init[y0]
-            cands = set()
+            cands = by_y.setdefault(y0, set())
             for i in self.sc.initial:
                 mode, k = self.cgrid.state_of(self.sc.states[i])
                 if mode == s.mode and self.c.within(self.cgrid.lattice.point(k), s.point, self.c.radius(self.c.rel.kappa)):
                     cands.add(i)
-            qid = self.intern((frozenset(cands), b0))
+        init = []
+        for y0, cands in sorted(by_y.items()):
+            qid = self.intern((frozenset(cands), obs_init[y0]))
+            self.initial_by_y[y0] = qid
             if qid not in init:
                 init.append(qid)
         # on-the-fly safety game "never reach a blocking belief": explore only what the
@@ -196,6 +204,7 @@ class OFController:
         self.states = [old_states[q] for q in order]
         self.index = {st: i for i, st in enumerate(self.states)}
         self.initial = [new[q] for q in init]
+        self.initial_by_y = {y: new[q] for y, q in self.initial_by_y.items()}
         self.choice = {new[q]: choice.get(q) for q in order}
         self.trans = {new[q]: ({y: new[t] for y, t in graph[q][choice[q]].items()} if choice.get(q) is not None else {})
                       for q in order}
@@ -212,12 +221,12 @@ class OFController:
             sid = self.sc.states[i]
             mode, k = grid.state_of(sid)
             nexts = {self.sc.states[int(t)]: int(t) for t in self._sysc.post(i, v)}
-            for e in plant.edges_from(mode):
-                kp = lat.round_point(plant.maps[e.map].apply(lat.point(k), grid.inputs[j]))
-                if not lat.contains_k(kp):
-                    continue
-                dst = grid.state_id(e.target, kp)
-                if dst not in nexts or nexts[dst] in out:
+            for ei, e in enumerate(plant.edges_from(mode)):
+                dst = self._nominal.get((sid, ei, j), -2)
+                if dst == -2:       # the abstract successor along e (None: outside the lattice)
+                    kp = lat.round_point(plant.maps[e.map].apply(lat.point(k), grid.inputs[j]))
+                    dst = self._nominal[(sid, ei, j)] = grid.state_id(e.target, kp) if lat.contains_k(kp) else None
+                if dst is None or dst not in nexts or nexts[dst] in out:
                     continue
                 if self._consistent(sid, e, dst, u, y, b, b2):
                     out.add(nexts[dst])
@@ -248,13 +257,8 @@ class OFController:
                     if not now:
                         continue
                     if self._lp_ok():
-                        cw, ow = c.weights, o.weights
-                        res = self._consistent_lp(
-                            e, u, y,
-                            [[(cw, grid.lattice.point(k), c.radius(self.eps1))],
-                             [(ow, ogrid.lattice.point(ogrid.state_of(s)[1]), o.radius(self.eps2)) for s in now]],
-                            [[(ow, ogrid.lattice.point(k2), o.radius(self.eps2))],
-                             [(cw, grid.lattice.point(grid.state_of(t)[1]), c.radius(self.eps1)) for t in tgt]], m2)
+                        res = self._consistent_lp(e, u, y, [[("c", sid)], [("o", s) for s in now]],
+                                                  [[("o", s2)], [("c", t) for t in tgt]], m2)
                         if res is not None:
                             if res:
                                 ok = True
@@ -290,15 +294,31 @@ class OFController:
         c, o = self.c.rel, self.o.rel
         return c.norm == "inf" and o.norm == "inf"
 
+    def _ball(self, ref):
+        """The ∞-norm ball of R_X at the band's top for ``("c", Ŝ id)`` or ``("o", Š id)``:
+        ``(weights, centre, radius)``."""
+        b = self._balls.get(ref)
+        if b is None:
+            rm, eps = (self.c, self.eps1) if ref[0] == "c" else (self.o, self.eps2)
+            b = (rm.weights, rm.grid.lattice.point(rm.grid.state_of(ref[1])[1]), rm.radius(eps))
+            self._balls[ref] = b
+        return b
+
     def _consistent_lp(self, e, u, y, xi_ball_sets, xp_ball_sets, m2):
-        """∃ choice of one ball per set: the LP route (None: fall back to SMT)."""
+        """∃ choice of one ball per set (balls named by :meth:`_ball` references): the LP
+        route (None: fall back to SMT)."""
         import itertools
         from .consistency import consistent_inf
         plant = self.c.plant
+        cache = self._lp_cache
         for xb in itertools.product(*xi_ball_sets):
             for pb in itertools.product(*xp_ball_sets):
-                self.queries += 1
-                r = consistent_inf(plant, plant.maps[e.map], u, list(xb), list(pb), m2, y)
+                key = (e.map, u, xb, pb, m2, y)     # the same LPs recur across controller states
+                if key not in cache:
+                    self.queries += 1
+                    cache[key] = consistent_inf(plant, plant.maps[e.map], u, [self._ball(r) for r in xb],
+                                                [self._ball(r) for r in pb], m2, y)
+                r = cache[key]
                 if r is None:
                     return None
                 if r:
@@ -311,13 +331,9 @@ class OFController:
         mode, k = grid.state_of(sid)
         m2, k2 = grid.state_of(dst)
         if self._lp_ok():
-            cw, ow = c.weights, o.weights
-            now = [(ow, ogrid.lattice.point(ogrid.state_of(s)[1]), o.radius(self.eps2))
-                   for s in sorted(self.observer.beliefs[b]) if ogrid.state_of(s)[0] == mode]
-            nxt = [(ow, ogrid.lattice.point(ogrid.state_of(s)[1]), o.radius(self.eps2))
-                   for s in sorted(self.observer.beliefs[b2]) if ogrid.state_of(s)[0] == m2]
-            res = self._consistent_lp(e, u, y, [[(cw, grid.lattice.point(k), c.radius(self.eps1))], now],
-                                      [[(cw, grid.lattice.point(k2), c.radius(self.eps1))], nxt], m2)
+            now = [("o", s) for s in sorted(self.observer.beliefs[b]) if ogrid.state_of(s)[0] == mode]
+            nxt = [("o", s) for s in sorted(self.observer.beliefs[b2]) if ogrid.state_of(s)[0] == m2]
+            res = self._consistent_lp(e, u, y, [[("c", sid)], now], [[("c", dst)], nxt], m2)
             if res is not None:
                 return res
         tag = f"c{self.queries}"
@@ -356,7 +372,10 @@ class OFController:
         out = {"format": 1, "kind": "relcheck.output-feedback-controller",
                "eps_band": {"c": to_json_number(self.eps1), "o": to_json_number(self.eps2)},
                "inputs": [[to_json_number(x) for x in u] for u in self.sc.inputs],
-               "initial": list(self.initial), "states": []}
+               "initial": list(self.initial),
+               "initial_by_measurement": [{"measurement": [to_json_number(x) for x in y], "state": q}
+                                          for y, q in sorted(self.initial_by_y.items())],
+               "states": []}
         for qid, (cands, b) in enumerate(self.states):
             v = self.choice.get(qid)
             out["states"].append({
@@ -381,6 +400,7 @@ class ControllerTable:
     initial: list
     states: list          # dicts: candidates, observer_candidates, input, transitions {y tuple: id}
     eps_band: dict
+    initial_by_y: dict = field(default_factory=dict)   # y0 tuple -> initial id
 
     @staticmethod
     def from_json(data, path: str = "controller") -> "ControllerTable":
@@ -420,13 +440,23 @@ class ControllerTable:
         if not all(isinstance(i, int) and 0 <= i < len(states) for i in initial):
             raise DesignError(f"{path}.initial", "not state ids", value=initial)
         band = {k: num(v, f"{path}.eps_band.{k}") for k, v in need(data, "eps_band", dict, path).items()}
-        return ControllerTable(inputs, list(initial), states, band)
+        by_y = {}
+        for k, e in enumerate(data.get("initial_by_measurement", [])):
+            p = f"{path}.initial_by_measurement[{k}]"
+            y = tuple(num(x, f"{p}.measurement") for x in need(e, "measurement", list, p))
+            q = need(e, "state", int, p)
+            if q not in initial:
+                raise DesignError(f"{p}.state", "not an initial state id", value=q)
+            by_y[y] = q
+        return ControllerTable(inputs, list(initial), states, band, by_y)
 
     def to_json(self) -> dict:
         from .numbers import to_json_number as j
         return {"format": 1, "kind": "relcheck.output-feedback-controller",
                 "eps_band": {k: j(v) for k, v in self.eps_band.items()},
                 "inputs": [[j(x) for x in u] for u in self.inputs], "initial": list(self.initial),
+                "initial_by_measurement": [{"measurement": [j(x) for x in y], "state": q}
+                                           for y, q in sorted(self.initial_by_y.items())],
                 "states": [{"id": i,
                             "candidates": [{"mode": m, "point": [j(x) for x in p]} for m, p in st["candidates"]],
                             "observer": st["observer"],

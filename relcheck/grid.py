@@ -7,6 +7,7 @@ SMT encoder (:func:`relcheck.encode.rounding`) and the exact replay.
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from fractions import Fraction
@@ -83,11 +84,11 @@ class Lattice:
     def n(self) -> int:
         return len(self.eta)
 
-    @property
+    @functools.cached_property
     def shape(self) -> tuple[int, ...]:
         return tuple(h - l + 1 for l, h in zip(self.k_lo, self.k_hi))
 
-    @property
+    @functools.cached_property
     def size(self) -> int:
         return math.prod(self.shape)
 

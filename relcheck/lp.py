@@ -81,17 +81,11 @@ def box_rows(coef_rows, const, lo, hi) -> list[Row]:
     return out
 
 
-def output_rows(row_coef, const, y: Fraction, step: Fraction, ties: str) -> list[Row]:
-    """Rows for ``round((row·x + const)/step) = y/step`` with the tie rule (see
-    :func:`relcheck.grid.round_ratio`)."""
-    k = y / step
-    if k.denominator != 1:
-        return [((Fraction(0),) * len(row_coef), Fraction(-1), False)]   # infeasible
-    k = int(k)
-    a = tuple(Fraction(x) / step for x in row_coef)
-    c = Fraction(const) / step
+def level_interval(k: int, ties: str) -> tuple[Fraction, bool, Fraction, bool]:
+    """The reals t with ``round(t) = k`` under the tie rule (:func:`relcheck.grid.round_ratio`):
+    ``(lo, lo_strict, hi, hi_strict)`` with lo = k − ½, hi = k + ½.  The intervals of all
+    integers k partition ℝ."""
     lo, hi = Fraction(2 * k - 1, 2), Fraction(2 * k + 1, 2)
-    # t = a·x + c must lie in [lo, hi) (half-up) etc.
     if ties == "half-up":
         lo_strict, hi_strict = False, True
     elif ties == "half-down":
@@ -99,7 +93,6 @@ def output_rows(row_coef, const, y: Fraction, step: Fraction, ties: str) -> list
     elif ties == "half-even":
         lo_strict = hi_strict = (k % 2 != 0)
     elif ties == "half-away":
-        lo_strict, hi_strict = (k <= 0), (k >= 0)
         if k > 0:
             lo_strict, hi_strict = False, True
         elif k < 0:
@@ -115,4 +108,17 @@ def output_rows(row_coef, const, y: Fraction, step: Fraction, ties: str) -> list
             lo_strict, hi_strict = False, False
     else:
         raise ValueError(ties)
+    return lo, lo_strict, hi, hi_strict
+
+
+def output_rows(row_coef, const, y: Fraction, step: Fraction, ties: str) -> list[Row]:
+    """Rows for ``round((row·x + const)/step) = y/step`` with the tie rule (see
+    :func:`relcheck.grid.round_ratio`)."""
+    k = y / step
+    if k.denominator != 1:
+        return [((Fraction(0),) * len(row_coef), Fraction(-1), False)]   # infeasible
+    a = tuple(Fraction(x) / step for x in row_coef)
+    c = Fraction(const) / step
+    # t = a·x + c must lie in the level interval of k
+    lo, lo_strict, hi, hi_strict = level_interval(int(k), ties)
     return [(a, hi - c, hi_strict), (tuple(-x for x in a), c - lo, lo_strict)]

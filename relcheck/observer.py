@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 from . import smt
-from .errors import LimitExceeded
+from .errors import LimitExceeded, UsageError
 from .obligations.encoding import sym_plant_succ
 from .obligations.replay import plant_output
 from .relations import RelationModel, smt_round
@@ -110,7 +110,7 @@ class Observer:
         by_y: dict = {}
         for s in plant.initial:
             if s.point is None:
-                raise NotImplementedError("the observer needs point initial states (plant.initial[].point)")
+                raise UsageError("the observer needs point initial states (plant.initial[].point), not boxes")
             y0 = plant_output(plant, s.mode, s.point)
             for mode, pt in self.grid.spec.initial:
                 if mode == s.mode and rm.within(s.point, pt, rm.radius(rm.rel.kappa)):

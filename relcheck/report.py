@@ -147,7 +147,8 @@ def certification_markdown(cert, figures=()) -> str:
         L += ["", "## Sizes", "", "| object | relcheck" + (" | paper |" if paper else " |"), "|---|---|" + ("---|" if paper else ""),
               f"| c-abstraction Ŝ | {s['c_abstraction_states']} states, {s['c_abstraction_transitions']} transitions" + pc("41·41·4 = 6724"),
               f"| o-abstraction Š | {s['o_abstraction_states']} states" + pc("5·5·4 = 100"),
-              f"| Ŝ_C (reachable) = S_C | {s['spec_states']} states, {s['spec_transitions']} transitions" + pc("Fig. 2 (not in the source)"),
+              f"| Ŝ_C (reachable) | {s['spec_states']} states, {s['spec_transitions']} transitions" + pc("Fig. 2 (not in the source)"),
+              f"| S_C = Ŝ_C ×_R̂C Ŝ (reachable) | {s.get('composed_states', '?')} states" + pc("—"),
               f"| observer S̃ (reachable in the closed loop) | {s['observer_states']} states, at most {s['max_observer_candidates']} candidates" + pc("10"),
               f"| output-feedback controller bar-S_C | {s['controller_states']} states, at most {s['max_controller_candidates']} candidates" + pc("27"), ""]
         if paper:

@@ -219,16 +219,10 @@ def monitor(K, qid, mode, xi) -> str | None:
 
 
 def _initial_state(K, plant, s) -> int:
-    """The controller's initial state for the plant initial state ``s`` (as in
-    :meth:`OFController.build`)."""
+    """The controller's initial state for the plant initial state ``s``: the one of its
+    first measurement y0 (:meth:`OFController.build`; the controller only sees y0)."""
     y0 = plant_output(plant, s.mode, s.point)
-    b0 = K.observer.initial.get(y0)
-    cands = set()
-    for i in K.sc.initial:
-        mode, k = K.c.grid.state_of(K.sc.states[i])
-        if mode == s.mode and K.c.within(K.c.grid.lattice.point(k), s.point, K.c.radius(K.c.rel.kappa)):
-            cands.add(i)
-    qid = K.index.get((frozenset(cands), b0))
+    qid = K.initial_by_y.get(y0)
     if qid is None:
         raise MonitorViolation(f"step 0: the controller has no initial state for the plant's initial state "
                                f"{s.mode} {_fmt_vec(s.point)} (measurement y0 = {_fmt_vec(y0)})")

@@ -60,6 +60,7 @@ class Query:
         self._objective = None
         self.comments: list[str] = []
         self._named: dict = {}
+        self._declared: dict = {}      # names declared to the solver by add_smtlib (name -> sort)
 
     # -- terms ---------------------------------------------------------------------
     def real(self, name: str):
@@ -128,17 +129,32 @@ class Query:
     def add_smtlib(self, decls: dict, assertions: list[str]):
         """Assert SMT-LIB2 assertions (text, see relcheck.smtlib) over the constants
         ``decls`` (name → "Real" | "Int"), parsed by the solver in native code."""
-        env = {}
+        lines, env = [], {}
         for name, sort in decls.items():
             v = self._named.get(name)
             if v is None:
-                v = z3.Real(name, self.ctx) if sort == "Real" else z3.Int(name, self.ctx)
-                self._named[name] = v
+                v = self._named[name] = z3.Real(name, self.ctx) if sort == "Real" else z3.Int(name, self.ctx)
             env[name] = v
+            known = self._declared.get(name)
+            if known is None:
+                self._declared[name] = sort
+                lines.append(f"(declare-const {name} {sort})")
+            elif known != sort:
+                lines = None
+                break
         if not assertions:
+            if lines:
+                self.solver.from_string("\n".join(lines))
             return
-        text = "\n".join(f"(assert {a})" for a in assertions)
-        self.solver.add(z3.parse_smt2_string(text, decls=env, ctx=self.ctx))
+        if lines is None:      # a name reused with another sort: parse with an explicit environment
+            text = "\n".join(f"(assert {a})" for a in assertions)
+            self.solver.add(z3.parse_smt2_string(text, decls=env, ctx=self.ctx))
+            return
+        # parsed straight into the solver: no AST vector crosses into Python.  The solver
+        # keeps its declarations across push/pop, so each name is declared once; constants
+        # are identified by name and sort, so they are the ones of _named.
+        lines += [f"(assert {a})" for a in assertions]
+        self.solver.from_string("\n".join(lines))
 
     def real_named(self, name: str):
         v = self._named.get(name)

@@ -10,8 +10,15 @@ from __future__ import annotations
 from fractions import Fraction
 
 
+_F = Fraction
+
+
+def _frac(x) -> Fraction:
+    return x if type(x) is _F else _F(x)
+
+
 def num(q) -> str:
-    q = Fraction(q)
+    q = _frac(q)
     if q.denominator == 1:
         return str(q.numerator) if q >= 0 else f"(- {-q.numerator})"
     p = f"(/ {abs(q.numerator)} {q.denominator})"
@@ -25,7 +32,7 @@ class Lin:
 
     def __init__(self, c=None, k=Fraction(0)):
         self.c = c or {}
-        self.k = Fraction(k)
+        self.k = _frac(k)
 
     @staticmethod
     def var(name) -> "Lin":
@@ -37,17 +44,19 @@ class Lin:
 
     def __add__(self, o):
         if not isinstance(o, Lin):
-            return Lin(dict(self.c), self.k + Fraction(o))
+            return Lin(dict(self.c), self.k + _frac(o))
         c = dict(self.c)
         for v, a in o.c.items():
             c[v] = c.get(v, 0) + a
         return Lin(c, self.k + o.k)
 
     def __sub__(self, o):
-        return self + (o * -1 if isinstance(o, Lin) else -Fraction(o))
+        return self + (o * -1 if isinstance(o, Lin) else -_frac(o))
 
     def __mul__(self, s):
-        s = Fraction(s)
+        if s == 1:
+            return Lin(dict(self.c), self.k)
+        s = _frac(s)
         return Lin({v: a * s for v, a in self.c.items()}, self.k * s)
 
     __rmul__ = __mul__

@@ -4,64 +4,13 @@ controller's candidates do not cover, and ctrl.nonblocking when the target band 
 tight for output feedback (a belief has no input enabled for all its candidates)."""
 from dataclasses import replace
 from fractions import Fraction as F
+from pathlib import Path
 
 from relcheck.certify import certify
 from relcheck.loader import load_design, parse_design
 from relcheck.spec import band_region
 
-THM3 = """
-format = 1
-title = "thm3 fails on the construction"
-[plant]
-dimension = 1
-modes = ["ok", "lost"]
-[plant.maps.f]
-A = [[0.5]]
-B = [[1]]
-[plant.maps.g]
-A = [[0.5]]
-B = [[0]]
-[[plant.edges]]
-from = "ok"
-to = ["ok"]
-map = "f"
-[[plant.edges]]
-from = "ok"
-to = ["lost"]
-map = "f"
-[[plant.edges]]
-from = "lost"
-to = ["ok"]
-map = "g"
-[plant.inputs]
-values = [0.1, 0.2]
-[[plant.outputs]]
-kind = "quantized"
-C = [[1]]
-step = 0.1
-[[plant.initial]]
-mode = "ok"
-point = [0]
-[abstractions.c]
-eta = [0.01]
-lo = [0]
-hi = [0.5]
-[abstractions.o]
-eta = [0.05]
-lo = [0]
-hi = [0.5]
-[relations.c]
-abstraction = "c"
-kappa = 0.01
-beta = 0.5
-[relations.o]
-abstraction = "o"
-kappa = 0.05
-beta = 0.5
-[controller.specification]
-kind = "recurrence"
-target = { constraints = [{ a = [1], lo = 0.15, hi = 0.25 }] }
-"""
+THM3 = (Path(__file__).parent / "designs" / "pipeline" / "thm3-construction.toml").read_text("utf-8")
 
 
 def _v(cert):
@@ -89,18 +38,14 @@ def test_nonblocking_violated_for_a_tight_band_on_the_paper():
     assert _v(cert)["thm1.state-feedback"].verdict == "holds"    # state feedback is fine at δ = 0.2
 
 
-def test_thm1_is_never_holds_when_the_c_claim_is_too_tight(small_loop_design):
-    """With c.acasr.step violated, thm1 is violated when the counterexample lies on a
-    reachable (state, input) pair of S_C and unknown otherwise — never holds.  (A check of
-    the step restricted to S_C's pairs is not implemented yet: see the closing note.)"""
+def test_thm1_is_violated_on_S_C_when_the_c_claim_is_too_tight(small_loop_design):
+    """With c.acasr.step violated, thm1 is decided directly on S_C's reachable pairs: the
+    too-small κ fails on one of them."""
     d = small_loop_design
     d2 = replace(d, relations={**d.relations, "c": replace(d.relations["c"], kappa=F(4, 1000))})
     cert = certify(d2, tightest=False)
     v = _v(cert)
     assert v["c.acasr.step"].verdict == "violated"
     t1 = v["thm1.state-feedback"]
-    assert t1.verdict in ("violated", "unknown")
-    if t1.verdict == "violated":
-        assert t1.counterexample.replayed and t1.counterexample.data["in_S_C"]
-    else:
-        assert "hypothesis" in t1.reason
+    assert t1.verdict == "violated" and "directly on S_C" in t1.route
+    assert t1.counterexample.replayed and t1.counterexample.data["in_S_C"]

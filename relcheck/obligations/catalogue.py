@@ -71,6 +71,10 @@ class Obligation:
             r = ctx.relation(role).rel
             vals.update({f"{role}_kappa": fmt(r.kappa), f"{role}_beta": fmt(r.beta), f"{role}_lambda": fmt(r.lam),
                          f"{role}_norm": {"inf": "∞", "1": "1", "2": "2"}[r.norm]})
+            # the conclusion's radius is ρ(κ + βε + λd) with ρ(x) = scale·x + offset (R_X(x))
+            trivial = r.scale == 1 and r.offset == 0
+            vals[f"{role}_rho_l"] = "" if trivial else f"{fmt(r.scale)}·("
+            vals[f"{role}_rho_r"] = "" if trivial else (")" + (f" + {fmt(r.offset)}" if r.offset else ""))
         return self.statement.format(**vals)
 
     def run(self, ctx: CheckContext) -> Result:
@@ -88,7 +92,7 @@ CATALOGUE: tuple[Obligation, ...] = (
                rc.acasr_init, "c"),
     Obligation("c.acasr.step", "Def. 3, cond. 2",
                "∀ε ≥ {c_kappa} ∀(x̂, x) ∈ R_X(ε) ∀û ∈ Û(x̂) ∃u ∈ U(x): (x̂, x, û, u) ∈ R(ε) ∧ "
-               "∀x' ∈ r(x, u) ∃x̂' ∈ r̂(x̂, û): ‖x̂' − x'‖_{c_norm} ≤ {c_kappa} + {c_beta}·ε + {c_lambda}·d(û, u)",
+               "∀x' ∈ r(x, u) ∃x̂' ∈ r̂(x̂, û): ‖x̂' − x'‖_{c_norm} ≤ {c_rho_l}{c_kappa} + {c_beta}·ε + {c_lambda}·d(û, u){c_rho_r}",
                _step("acASR"), "c"),
     Obligation("o.acsr.monotone", "Def. 2", "Ř(ε) ⊆ Ř(ε') for all {o_kappa} ≤ ε ≤ ε'",
                lambda ctx: rc.monotone(ctx, "o", "o.acsr.monotone"), "o"),
@@ -96,7 +100,7 @@ CATALOGUE: tuple[Obligation, ...] = (
                rc.acsr_init, "o"),
     Obligation("o.acsr.step", "Def. 2, cond. 2",
                "∀ε ≥ {o_kappa} ∀(x, x̌) ∈ Ř_X(ε) ∀u ∈ U(x) ∃ǔ ∈ Ǔ(x̌): (x, x̌, u, ǔ) ∈ Ř(ε) ∧ "
-               "∀x' ∈ r(x, u) ∃x̌' ∈ ř(x̌, ǔ): ‖x' − x̌'‖_{o_norm} ≤ {o_kappa} + {o_beta}·ε + {o_lambda}·ď(u, ǔ)",
+               "∀x' ∈ r(x, u) ∃x̌' ∈ ř(x̌, ǔ): ‖x' − x̌'‖_{o_norm} ≤ {o_rho_l}{o_kappa} + {o_beta}·ε + {o_lambda}·ď(u, ǔ){o_rho_r}",
                _step("acSR"), "o"),
     Obligation("o.output-consistency", "Sec. 3, output condition",
                "∀ε ≥ {o_kappa} ∀x1, x2 ∈ X ∀x̌ ∈ X̌: (x1, x̌) ∈ Ř_X(ε) ∧ (x2, x̌) ∈ Ř_X(ε) ⇒ H(x1) = H(x2)",

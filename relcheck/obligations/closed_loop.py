@@ -165,7 +165,9 @@ def _thm2_states_text(ctx, obs, band, bids):
     n = plant.n
     queries, unknown, cex = 0, [], None
     scripts = []
-    q = smt.Query("thm2.observer", timeout_ms=ctx.options.timeout_ms)
+    q = smt.Query("thm2.observer", timeout_ms=ctx.options.timeout_ms, logic="QF_LRA")   # reals only
+    far_cache: dict = {}
+    succ_cache: dict = {}
 
     def point(sid):
         return list(grid.lattice.point(grid.state_of(sid)[1]))
@@ -194,16 +196,18 @@ def _thm2_states_text(ctx, obs, band, bids):
                         amap = plant.maps[e.map]
                         T = Text()
                         T.decls.update(T0.decls)
-                        xp, ws = _text_plant_succ(T, amap, xi, u)
-                        rb = (eps * rel.beta + (rel.kappa + dterm)) * rel.scale + rel.offset
                         out = plant.outputs[e.target]
-                        ks = _text_output(T, out, xp)
+                        xp, ws, ks = _succ_text(succ_cache, (mode, ei, u), T, amap, xi, u, out)
+                        rb = (eps * rel.beta + (rel.kappa + dterm)) * rel.scale + rel.offset
                         cases, known = [], []
                         for y, b2 in succ.items():
                             eq = _text_output_is(T, out, ks, y)
                             known.append(eq)
-                            far = _far_from(T, w, xp, rb, [point(s_) for s_ in sorted(obs.beliefs[b2])
-                                                           if grid.state_of(s_)[0] == e.target])
+                            key = (mode, ei, u, j, b2)       # shared by every observer state reaching b2
+                            far = far_cache.get(key)
+                            if far is None:
+                                far = far_cache[key] = _far_from(T, w, xp, rb, [point(s_) for s_ in sorted(obs.beliefs[b2])
+                                                                                if grid.state_of(s_)[0] == e.target])
                             cases.append(and_(eq, *far))
                         cases.append(and_(*[not_(k_) for k_ in known]))
                         T.add(or_(*cases))
@@ -470,11 +474,14 @@ def _script(name, T0, T) -> str:
 
 def _thm4_init(K):
     """Def. 3, cond. 1 for bar-R_C: every plant initial point is related at level κ+κ'
-    (ε1 = κ, ε2 = κ') to an initial controller state — exact, finite."""
+    (ε1 = κ, ε2 = κ') to the initial controller state of its measurement y0 — exact, finite."""
     c, o, plant = K.c, K.o, K.c.plant
+    from .replay import plant_output
     for s0 in plant.initial:
         ok = False
-        for qid in K.initial:
+        # the controller only sees y0: the initial state of that measurement must relate
+        y0 = plant_output(plant, s0.mode, s0.point)
+        for qid in [K.initial_by_y[y0]] if y0 in K.initial_by_y else []:
             cands, b = K.states[qid]
             near_c = any(c.grid.state_of(K.sc.states[i])[0] == s0.mode and
                          c.within(c.grid.lattice.point(c.grid.state_of(K.sc.states[i])[1]), s0.point, c.radius(c.rel.kappa))
@@ -513,31 +520,53 @@ def _text_plant_succ(T, amap, xi, u):
     return xp, ws
 
 
-def _text_output(T, out, xp) -> list[str]:
-    """Integer variables y_r with H(x') = step · y (quantized output), declared in T."""
-    from ..smtlib import Lin, round_to
-    ks = []
+def _succ_text(cache, key, T, amap, xi, u, out):
+    """:func:`_text_plant_succ` and :func:`_text_output` into T, built once per ``key``
+    (mode, edge, plant input): the successor's terms do not depend on the state."""
+    from ..smtlib import Text
+    got = cache.get(key)
+    if got is None:
+        T1 = Text()
+        xp, ws = _text_plant_succ(T1, amap, xi, u)
+        ks = _text_output(T1, out, xp)
+        got = cache[key] = (xp, ws, ks, dict(T1.decls), set(T1.ints), list(T1.asserts))
+    xp, ws, ks, decls, ints, asserts = got
+    T.decls.update(decls)
+    T.ints |= ints
+    T.asserts.extend(asserts)
+    return xp, ws, ks
+
+
+def _text_output(T, out, xp) -> list:
+    """The terms t_r = (C x')_r / step of a quantized output (H(x') = step · round(t)),
+    as linear terms; no variables are added, so the queries stay in linear real arithmetic."""
+    from ..smtlib import Lin
+    ts = []
     if out.kind == "quantized":
-        for r_, row in enumerate(out.C):
-            kname = f"y{r_}"
-            T.int(kname)
+        for row in out.C:
             term = Lin.const(0)
             for cc, xx in zip(row, xp):
                 term = term + xx * (cc / out.step)
-            T.add(round_to(T, kname, term, out.ties))
-            ks.append(kname)
-    return ks
+            ts.append(term)
+    return ts
 
 
-def _text_output_is(T, out, ks, y) -> str:
-    """Formula H(x') = y over the variables of :func:`_text_output`."""
-    from ..smtlib import Lin, and_
+def _text_output_is(T, out, ts, y) -> str:
+    """Formula H(x') = y over the terms of :func:`_text_output`: each t_r lies in the
+    interval of reals that round to y_r / step (the tie rule's strictness,
+    :func:`relcheck.lp.level_interval`).  These intervals partition ℝ, so the negation of
+    the known levels is exactly "some other measurement"."""
+    from ..lp import level_interval
+    from ..smtlib import and_
     if out.kind == "constant":
         return "true" if tuple(out.value) == tuple(y) else "false"
     eqs = []
-    for kname, yv in zip(ks, y):
+    for term, yv in zip(ts, y):
         tt = Fraction(yv) / out.step
-        eqs.append(T.cmp(Lin.var(kname), "=", int(tt)) if tt.denominator == 1 else "false")
+        if tt.denominator != 1:
+            return "false"
+        lo, lo_s, hi, hi_s = level_interval(int(tt), out.ties)
+        eqs += [T.cmp(term, ">" if lo_s else ">=", lo), T.cmp(term, "<" if hi_s else "<=", hi)]
     return and_(*eqs)
 
 
@@ -595,8 +624,11 @@ def _thm4_states_text(ctx, K, band, qids):
     wc, wo = c.weights, o.weights
     queries, unknown, cex = 0, [], None
     scripts = []
-    q = smt.Query("thm4.closed-loop", timeout_ms=ctx.options.timeout_ms)
+    q = smt.Query("thm4.closed-loop", timeout_ms=ctx.options.timeout_ms, logic="QF_LRA")   # reals only
     n = plant.n
+
+    lb_cache: dict = {}
+    succ_cache: dict = {}
 
     def point(g, sid):
         return list(g.lattice.point(g.state_of(sid)[1]))
@@ -660,10 +692,9 @@ def _thm4_states_text(ctx, K, band, qids):
                 amap = plant.maps[e.map]
                 T = Text()
                 T.decls.update(T0.decls)
-                xp, ws = _text_plant_succ(T, amap, xi, u)
-                B = (e1 + e2) * bmax + (cr.kappa + orl.kappa + dterm)
                 out = plant.outputs[e.target]
-                ks = _text_output(T, out, xp)
+                xp, ws, ks = _succ_text(succ_cache, (mode, ei, u), T, amap, xi, u, out)
+                B = (e1 + e2) * bmax + (cr.kappa + orl.kappa + dterm)
                 cases, known = [], []
                 for ci, (y, q2) in enumerate(K.trans[qid].items()):
                     eq = _text_output_is(T, out, ks, y)
@@ -673,8 +704,16 @@ def _thm4_states_text(ctx, K, band, qids):
                     o2 = [s_ for s_ in sorted(K.observer.beliefs[b2]) if o.grid.state_of(s_)[0] == e.target]
                     M1, M2 = T.real(f"M1_{ci}"), T.real(f"M2_{ci}")
                     bad = [T.cmp(M1 + M2, ">", B)]
-                    bad += lower_bounds(T, cr, wc, M1, [point(c.grid, sh) for sh in h2], xp, K.eps1 if band else None)
-                    bad += lower_bounds(T, orl, wo, M2, [point(o.grid, so) for so in o2], xp, K.eps2 if band else None)
+                    # the atoms depend on the state only through (edge, input, successor
+                    # points): many controller states share them
+                    for role, rel, wts, M, g, pts, em in (("c", cr, wc, M1, c.grid, h2, K.eps1),
+                                                          ("o", orl, wo, M2, o.grid, o2, K.eps2)):
+                        key = (role, ei, mode, u, tuple(pts), ci)
+                        got = lb_cache.get(key)
+                        if got is None:
+                            got = lb_cache[key] = lower_bounds(T, rel, wts, M, [point(g, x_) for x_ in pts], xp,
+                                                               em if band else None)
+                        bad += got
                     cases.append(and_(eq, *bad))
                 cases.append(and_(*[not_(k_) for k_ in known]))
                 T.add(or_(*cases))

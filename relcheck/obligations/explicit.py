@@ -856,15 +856,26 @@ def _acasr_groups(eng: _Engine):
 
 
 def explicit_acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
-                        oid: str = "c.acasr.step") -> Result:
+                        oid: str = "c.acasr.step", pairs=None) -> Result:
     """Def. 3, cond. 2 for R(ε) from Ŝ to S, decided per cell (see the module docstring);
-    the same semantics and arguments as :func:`.relation_checks.acasr_step`."""
+    the same semantics and arguments as :func:`.relation_checks.acasr_step`.
+
+    ``pairs`` restricts the condition to some (state, input) pairs of Ŝ: a dict
+    ``{(mode index, input index): bool mask over the cells}`` (absent keys: no cell).  This
+    is Thm. 1's condition on the composed system S_C (:mod:`.state_feedback`)."""
     eng = _Engine(ctx, role, kappa, eps_max, oid)
     cex = None
     groups = 0
     with Timer() as tm:
         for mi, j, cells, cands in _acasr_groups(eng):
             mode = eng.plant.modes[mi]
+            if pairs is not None:
+                if (mi, j) not in pairs:
+                    continue
+                if cells is not None:
+                    cells = cells & pairs[(mi, j)]
+                    if not cells.any():
+                        continue
             if cands is None:
                 eng.unknown.append(f"{mode}:u{j}: nearest matching against a plant input box is not supported "
                                    "by the explicit engine")

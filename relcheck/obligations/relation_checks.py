@@ -395,15 +395,18 @@ def _acsr_pieces(rm, mode, cands, decompose):
 
 
 # =================================================================== cond. 1 (init)
-def acasr_init(ctx: CheckContext, role="c", *, kappa=None, oid="c.acasr.init") -> Result:
+def acasr_init(ctx: CheckContext, role="c", *, kappa=None, oid="c.acasr.init", only=None) -> Result:
     """Def. 3, cond. 1: ∀x̂0 ∈ X̂0 ∃x0 ∈ X0: (x̂0, x0) ∈ R_X(κ).  One query per x̂0; a
-    model is a witness, unsat a counterexample (x̂0 has no related initial state)."""
+    model is a witness, unsat a counterexample (x̂0 has no related initial state).
+    ``only``: a set of Ŝ state ids restricting X̂0 (Thm. 1: the initial states of S_C)."""
     rm = ctx.relation(role)
     kappa = rm.rel.kappa if kappa is None else Fraction(kappa)
     run = _Run(ctx, oid)
     cex = None
     with Timer() as tm:
         for mode, pt in rm.grid.spec.initial:
+            if only is not None and rm.grid.state_id(mode, rm.grid.lattice.round_point(pt)) not in only:
+                continue
             inits = [s for s in rm.plant.initial if s.mode == mode]
             ok = False
             for si, s in enumerate(inits):
