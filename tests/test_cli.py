@@ -246,23 +246,47 @@ def test_certify_violated_exit_1(write):
     assert "verdict: violated" in out
 
 
-def test_certify_tiny_timeout_is_unknown_never_holds(tmp_path):
-    out = tmp_path / "out"
-    rc, stdout, err = run("certify", SMALL, "--timeout", "1e-6", "--quiet", "--out", out)
-    assert rc == 3, (stdout, err)
-    doc = json.loads((out / "report.json").read_text(encoding="utf-8"))
-    assert doc["verdict"] == "unknown"
+def _timed_out_are_never_holds(doc):
     timed_out = [o for o in doc["obligations"] if "timeout" in (o.get("reason") or "")]
     assert timed_out, "the tiny timeout did not bite"
     for o in timed_out:
         if "decided by the explicit engine" in o["reason"]:
             # auto: the symbolic engine timed out and the exact per-cell engine decided;
-            # the steps of certify-small hold (tests/test_verdict_table.py)
+            # the steps hold on both designs (tests/test_verdict_table.py, proofs/)
             assert o["engine"] == "explicit" and o["verdict"] == "holds", o["id"]
         else:
             assert o["verdict"] == "unknown", o["id"]
+    return timed_out
+
+
+def test_certify_tiny_timeout_is_unknown_never_holds(tmp_path):
+    """The paper's closed-loop queries take milliseconds: a 1 ms timeout leaves
+    thm4.closed-loop undecided, so the verdict is unknown (exit 3)."""
+    out = tmp_path / "out"
+    rc, stdout, err = run("certify", "--timeout", "1e-6", "--quiet", "--out", out)
+    assert rc == 3, (stdout, err)
+    doc = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    assert doc["verdict"] == "unknown"
+    _timed_out_are_never_holds(doc)
     t4 = next(o for o in doc["obligations"] if o["id"] == "thm4.closed-loop")
-    assert t4["verdict"] != "holds"
+    assert t4["verdict"] == "unknown" and "timeout" in t4["reason"]
+
+
+def test_certify_tiny_timeout_on_small_names_the_undecided_hypotheses(tmp_path):
+    """On the small design the closed-loop queries finish within 1 ms, so thm4 is decided
+    directly although some hypotheses timed out; the basis names them as unknown."""
+    out = tmp_path / "out"
+    rc, stdout, err = run("certify", SMALL, "--timeout", "1e-6", "--quiet", "--out", out)
+    doc = json.loads((out / "report.json").read_text(encoding="utf-8"))
+    timed_out = _timed_out_are_never_holds(doc)
+    t4 = next(o for o in doc["obligations"] if o["id"] == "thm4.closed-loop")
+    if t4["verdict"] == "holds":
+        assert rc == 0 and doc["verdict"] == "certified"
+        for o in timed_out:
+            if o["verdict"] == "unknown":
+                assert f"{o['id']} (unknown)" in doc["basis"]
+    else:
+        assert rc == 3 and t4["verdict"] == "unknown"
 
 
 # --------------------------------------------------------------- atomic report.json

@@ -4,14 +4,12 @@ RelcheckError."""
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
 import os
 import subprocess
 import sys
 import time
 import tomllib
-from fractions import Fraction
 from functools import lru_cache
 from pathlib import Path
 

@@ -19,7 +19,7 @@ from functools import lru_cache
 import pytest
 
 from relcheck.abstraction import build_abstraction
-from relcheck.design import AffineMap, Box, Edge, InitialState, InputMatching, Output
+from relcheck.design import Box, Edge, InitialState, InputMatching, Output
 from relcheck.loader import _embedded_text, load_design, parse_design
 from relcheck.obligations.catalogue import BY_ID, run_obligations
 from relcheck.obligations.context import CheckContext, Options

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import random
-import time
 from fractions import Fraction as F
 
 import numpy as np
@@ -24,7 +23,7 @@ from relcheck.loader import load_design
 from relcheck.numbers import to_json_number
 from relcheck.obligations.finite import check_restrictive_rc, check_spec_asr
 from relcheck.obligations.result import HOLDS, VIOLATED
-from relcheck.spec import band_candidates, band_region, region_mask, spec_masks
+from relcheck.spec import band_candidates, band_region, region_mask
 from relcheck.synthesis import (KINDS, ControllerAutomaton, Game, build_sc, cpre, cpre_inputs,
                                 load_controller, reach_avoid, reach_stay, reachability, recurrence,
                                 safety, synthesize, synthesize_spec, tightest_band)
