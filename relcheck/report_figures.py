@@ -7,21 +7,16 @@ from pathlib import Path
 import numpy as np
 
 
-def _plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
-
-
 def certification_figures(cert, outdir) -> list[str]:
-    plt = _plt()
+    """The report's PNGs, drawn with :func:`relcheck.plots._figure` (Agg canvas, no pyplot)."""
+    from .plots import _figure, _save
     outdir = Path(outdir)
     paths = []
     g = cert.ctx.relation("c").grid
     if g.lattice.n == 2 and cert.synthesis is not None:
         modes = g.plant.modes
-        fig, axes = plt.subplots(1, len(modes), figsize=(3.2 * len(modes), 3.4), squeeze=False)
+        fig = _figure((3.2 * len(modes), 3.4))
+        axes = fig.subplots(1, len(modes), squeeze=False)
         shape = g.lattice.shape
         win = np.asarray(cert.synthesis.winning).reshape(len(modes), *shape)
         sc_cells = np.zeros((len(modes),) + shape, dtype=bool)
@@ -39,15 +34,14 @@ def certification_figures(cert, outdir) -> list[str]:
                 ax.set_ylabel("ξ2")
         fig.suptitle("c-abstraction: winning domain (light) and reachable Ŝ_C states (dark)")
         fig.tight_layout()
-        p = outdir / "winning-domain.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
+        p = _save(fig, outdir / "winning-domain.png")
         paths.append(str(p))
     K = cert.controller
     if K is not None and K.states:
         obs = [len(K.observer.beliefs[b]) for _, b in K.states]
         ctl = [len(c) for c, _ in K.states]
-        fig, ax = plt.subplots(figsize=(6, 3.4))
+        fig = _figure((6, 3.4))
+        ax = fig.subplots()
         bins = np.arange(0, max(obs + ctl) + 2) - 0.5
         ax.hist([obs, ctl], bins=bins, label=["observer candidates |x̃|", "controller candidates |bold x̂_C|"])
         ax.set_xlabel("number of candidates")
@@ -55,20 +49,20 @@ def certification_figures(cert, outdir) -> list[str]:
         ax.set_title("Belief sizes over the reachable output-feedback controller")
         ax.legend()
         fig.tight_layout()
-        p = outdir / "belief-sizes.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
+        p = _save(fig, outdir / "belief-sizes.png")
         paths.append(str(p))
     oc = cert.result("o.output-consistency")
     og = cert.ctx.relation("o").grid
     if oc is not None and oc.counterexample is not None and og.lattice.n == 2:
         ce = oc.counterexample.data
-        fig, ax = plt.subplots(figsize=(5.2, 4.4))
+        fig = _figure((5.2, 4.4))
+        ax = fig.subplots()
         pts = np.array([[float(x) for x in og.lattice.point(og.lattice.k_of(i))] for i in range(og.ncells)])
         ax.scatter(pts[:, 0], pts[:, 1], s=12, c="grey", label="o-cells")
         c = [float(Fraction(x)) for x in ce["cell"]["point"]]
         r = float(cert.design.relations["o"].kappa)
-        ax.add_patch(plt.Rectangle((c[0] - r, c[1] - r), 2 * r, 2 * r, fill=False, color="red"))
+        from matplotlib.patches import Rectangle
+        ax.add_patch(Rectangle((c[0] - r, c[1] - r), 2 * r, 2 * r, fill=False, color="red"))
         ax.scatter([float(Fraction(ce["x1"][0])), float(Fraction(ce["x2"][0]))], [float(Fraction(ce["x1"][1])), float(Fraction(ce["x2"][1]))], c=["tab:blue", "tab:orange"],
                    label=f"H = {ce['H_x1'][0]} and H = {ce['H_x2'][0]}")
         out = cert.design.plant.outputs[ce["mode"]]
@@ -89,8 +83,6 @@ def certification_figures(cert, outdir) -> list[str]:
         ax.set_ylabel("ξ2")
         ax.legend(fontsize=8, loc="lower right")
         fig.tight_layout()
-        p = outdir / "output-condition.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
+        p = _save(fig, outdir / "output-condition.png")
         paths.append(str(p))
     return paths

@@ -108,9 +108,24 @@ class Game:
         return a[self._scratch[a] == pos]
 
 
-def _pairs_leaving(g: Game, Z: np.ndarray) -> np.ndarray:
-    """Bool per pair: ∃x' ∈ r(x, u): x' ∉ Z (one sweep over the transitions)."""
+def _pairs_leaving(g: Game, Z: np.ndarray, among: np.ndarray | None = None) -> np.ndarray:
+    """Bool per pair: ∃x' ∈ r(x, u): x' ∉ Z (one sweep over the transitions).  With
+    ``among`` (a state mask), only the pairs of those states are computed (the others are
+    False): one sweep over their transitions only."""
     out = np.zeros(g.npairs, dtype=bool)
+    if among is not None and len(g.dst):
+        states = np.flatnonzero(among)
+        if states.size * 3 < g.n:
+            sp = g.offsets[::g.U]                      # first transition of each state
+            starts = sp[states]
+            lens = sp[states + 1] - starts
+            total = int(lens.sum())
+            if total:
+                ends = np.cumsum(lens)
+                tr = np.repeat(starts - (ends - lens), lens) + np.arange(total)
+                t = tr[~Z[g.dst[tr]]]
+                out[np.searchsorted(g.offsets, t, side="right") - 1] = True
+            return out
     if len(g.dst):
         leave = ~Z[g.dst]
         t = np.flatnonzero(leave)
@@ -262,10 +277,12 @@ class _Attractor:
 
 def _nu_core(g: Game, cand: np.ndarray, anchor: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """νZ. anchor ∪ (cand ∩ cpre(Z)) by removal: a pair turns bad at its first successor
-    outside Z, a candidate leaves Z when its last good input turns bad.  O(m + p)."""
+    outside Z, a candidate leaves Z when its last good input turns bad.  O(m + p).
+    Returns (Z, bad) with ``bad`` exact on the pairs of the states of cand ∪ anchor."""
     inZ = np.ascontiguousarray(cand | anchor)
     anchor = np.ascontiguousarray(anchor, dtype=bool)
-    bad = _pairs_leaving(g, inZ)                   # ∃x' ∈ r(x,u): x' ∉ Z
+    # ∃x' ∈ r(x,u): x' ∉ Z — only the pairs of states in Z matter (exact there)
+    bad = _pairs_leaving(g, inZ, among=inZ)
     good = _row_count((g.enabled & ~bad).reshape(g.n, g.U))
     ptr = g.pred_ptr
     layer = np.flatnonzero(inZ & ~anchor & (good == 0))

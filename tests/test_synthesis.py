@@ -323,6 +323,13 @@ def test_random_games_match_the_formulas(seed):
     r = reachability(S, mask(n, target))
     assert ids(r.winning) == naive(P, "reach", None, target)
     check_controllers(S, r, None, target)
+    # a sparse safe set (fewer than a third of the states): the removal starts from the
+    # transitions of the safe states only
+    sparse_safe = {x for x in range(n) if rng.random() < 0.25}
+    for kind in ("safety", "reach-stay", "recurrence"):
+        res = synthesize(S, kind, mask(n, sparse_safe), mask(n, target))
+        assert ids(res.winning) == naive(P, kind, sparse_safe, target), (kind, seed, "sparse")
+        check_controllers(S, res, sparse_safe, target if kind != "safety" else None)
 
 
 def test_deep_chains_use_both_layer_paths():

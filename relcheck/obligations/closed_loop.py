@@ -520,6 +520,11 @@ def _text_plant_succ(T, amap, xi, u):
     return xp, ws
 
 
+def _in_mode(g, sids, mode) -> tuple:
+    """The states of ``sids`` (ids of grid ``g``) in channel mode ``mode``."""
+    return tuple(x for x in sids if g.state_of(x)[0] == mode)
+
+
 def _succ_text(cache, key, T, amap, xi, u, out):
     """:func:`_text_plant_succ` and :func:`_text_output` into T, built once per ``key``
     (mode, edge, plant input): the successor's terms do not depend on the state."""
@@ -629,6 +634,7 @@ def _thm4_states_text(ctx, K, band, qids):
 
     lb_cache: dict = {}
     succ_cache: dict = {}
+    decided: set = set()
 
     def point(g, sid):
         return list(g.lattice.point(g.state_of(sid)[1]))
@@ -687,6 +693,15 @@ def _thm4_states_text(ctx, K, band, qids):
             q.push()
             q.add_smtlib(T0.decls, T0.asserts)
             for ei, e in enumerate(plant.edges_from(mode)):
+                # controller states that agree on this mode's candidates, the input and the
+                # successors along e pose the same query: decide it once
+                key = (mode, ei, u, j, jo, tuple(xh), tuple(xc),
+                       tuple((y, _in_mode(c.grid, [K.sc.states[i] for i in sorted(K.states[q2][0])], e.target),
+                              _in_mode(o.grid, sorted(K.observer.beliefs[K.states[q2][1]]), e.target))
+                             for y, q2 in K.trans[qid].items()))
+                if key in decided:
+                    continue
+                decided.add(key)
                 queries += 1
                 q.name = f"thm4.closed-loop:q{qid}:{mode}:e{ei}"
                 amap = plant.maps[e.map]
