@@ -124,18 +124,6 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
         _fill_statements(cert)
         cert.seconds = time.perf_counter() - t0
         return cert
-    boxes = [i for i, s0 in enumerate(design.plant.initial) if s0.point is None]
-    if boxes:
-        # the observer's initial state is built from the measurement y0 of each plant initial
-        # point (Def. 5); initial boxes are not supported there yet
-        why = (f"plant.initial[{boxes[0]}] is a box: the observer and the output-feedback controller need point "
-               "initial states (give one plant.initial entry per point)")
-        cert.results.append(Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", UNKNOWN, 0, 0, "",
-                                   reason=why))
-        cert.verdict, cert.basis = UNKNOWN, why
-        _fill_statements(cert)
-        cert.seconds = time.perf_counter() - t0
-        return cert
     K = build_controller(ctx, cert.sc)
     cert.controller = K
     say("ctrl.nonblocking", stage="closed loop")

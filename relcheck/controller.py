@@ -108,19 +108,17 @@ class OFController:
         t0 = time.perf_counter()
         plant = self.c.plant
         obs_init = self.observer.initial_beliefs()
-        from .obligations.replay import plant_output
         # the controller only sees y0: its initial candidates are the x̂_C0 related (at κ)
         # to some plant initial point with that measurement (output-determined, decision 7)
-        by_y: dict = {}
+        from .observer import initial_related
+        by_y: dict = {y0: set() for y0 in obs_init}
         for s in plant.initial:
-            y0 = plant_output(plant, s.mode, s.point)
-            cands = by_y.setdefault(y0, set())
-            for i in self.sc.initial:
-                mode, k = self.cgrid.state_of(self.sc.states[i])
-                if mode == s.mode and self.c.within(self.cgrid.lattice.point(k), s.point, self.c.radius(self.c.rel.kappa)):
-                    cands.add(i)
+            for y0, sids in initial_related(self.c, s, self.q).items():
+                by_y.setdefault(y0, set()).update(i for i in self.sc.initial if self.sc.states[i] in sids)
         init = []
         for y0, cands in sorted(by_y.items()):
+            if y0 not in obs_init:
+                continue     # no o-abstract state for this first measurement: thm4's initial condition fails
             qid = self.intern((frozenset(cands), obs_init[y0]))
             self.initial_by_y[y0] = qid
             if qid not in init:

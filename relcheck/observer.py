@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 from . import smt
-from .errors import LimitExceeded, UsageError
+from .errors import LimitExceeded
 from .obligations.encoding import sym_plant_succ
 from .obligations.replay import plant_output
 from .relations import RelationModel, smt_round
@@ -73,6 +73,37 @@ def smt_output_is(q, plant, mode, x_terms, y, tag):
     return q.And(*fs)
 
 
+def initial_related(rm: RelationModel, s, q) -> dict:
+    """For the plant initial entry ``s`` (a point or a box): ``{y0: Ŝ/Š state ids}``, the
+    abstract initial states of ``rm``'s grid related at level κ to some x0 ∈ s with
+    H(x0) = y0 (Thm. 2's proof, item 1, for Ř; the same for R and the controller's
+    candidates).  A box is decided exactly by one small query per (abstract initial
+    state, measurement the ball can give)."""
+    plant, grid = rm.plant, rm.grid
+    r = rm.radius(rm.rel.kappa)
+    out: dict = {}
+    xs = None
+    for mode, pt in grid.spec.initial:
+        if mode != s.mode:
+            continue
+        sid = grid.state_id(mode, grid.lattice.round_point(pt))
+        if s.point is not None:
+            if rm.within(s.point, pt, r):
+                out.setdefault(plant_output(plant, mode, s.point), set()).add(sid)
+            continue
+        if xs is None:
+            xs = [q.real(f"ini_x{i}") for i in range(plant.n)]
+            box = [q.And(x >= q.const(lo), x <= q.const(hi)) for x, lo, hi in zip(xs, s.box.lo, s.box.hi)]
+        near = rm.smt_within(q, xs, [q.const(c) for c in pt], q.const(r))
+        for y in output_range(plant, mode, pt, [r / w for w in rm.weights]):
+            res = q.feasible(*box, near, smt_output_is(q, plant, mode, xs, y, "ini"))
+            if res == smt.UNKNOWN:
+                raise LimitExceeded(f"initial-state query undecided: {q.reason}")
+            if res == smt.SAT:
+                out.setdefault(y, set()).add(sid)
+    return out
+
+
 @dataclass
 class Observer:
     """The reachable implementable observer."""
@@ -106,15 +137,13 @@ class Observer:
 
     # -- Def. 5 / proof of Thm. 2, item 1: x̃0 = {x̌0 : ∃x0 ∈ X0: H(x0) = y0 ∧ (x0, x̌0) ∈ Ř_X(κ')}
     def initial_beliefs(self) -> dict:
+        if self.initial:
+            return self.initial
         rm, plant = self.rm, self.rm.plant
         by_y: dict = {}
         for s in plant.initial:
-            if s.point is None:
-                raise UsageError("the observer needs point initial states (plant.initial[].point), not boxes")
-            y0 = plant_output(plant, s.mode, s.point)
-            for mode, pt in self.grid.spec.initial:
-                if mode == s.mode and rm.within(s.point, pt, rm.radius(rm.rel.kappa)):
-                    by_y.setdefault(y0, set()).add(self.grid.state_id(mode, self.grid.lattice.round_point(pt)))
+            for y0, sids in initial_related(rm, s, self.q).items():
+                by_y.setdefault(y0, set()).update(sids)
         for y0, b in sorted(by_y.items()):
             self.initial[y0] = self.intern(frozenset(b))
         return self.initial

@@ -218,15 +218,24 @@ def monitor(K, qid, mode, xi) -> str | None:
     return " and ".join(why)
 
 
-def _initial_state(K, plant, s) -> int:
-    """The controller's initial state for the plant initial state ``s``: the one of its
+def _initial_state(K, plant, mode, x0) -> int:
+    """The controller's initial state for the plant's initial state x0: the one of its
     first measurement y0 (:meth:`OFController.build`; the controller only sees y0)."""
-    y0 = plant_output(plant, s.mode, s.point)
+    y0 = plant_output(plant, mode, x0)
     qid = K.initial_by_y.get(y0)
     if qid is None:
         raise MonitorViolation(f"step 0: the controller has no initial state for the plant's initial state "
-                               f"{s.mode} {_fmt_vec(s.point)} (measurement y0 = {_fmt_vec(y0)})")
+                               f"{mode} {_fmt_vec(x0)} (measurement y0 = {_fmt_vec(y0)})")
     return qid
+
+
+def _draw_initial(rng, s0) -> tuple:
+    """ξ0 of the entry ``s0``: its point, or a seeded point of its box on a grid of 10⁶
+    steps per axis (exact rationals)."""
+    if s0.point is not None:
+        return tuple(Fraction(x) for x in s0.point)
+    return tuple(lo + (hi - lo) * Fraction(int(rng.integers(0, 10 ** 6 + 1)), 10 ** 6)
+                 for lo, hi in zip(s0.box.lo, s0.box.hi))
 
 
 def _draw_w(rng, amap):
@@ -246,12 +255,10 @@ def simulate(design, controller, steps: int = 60, seed: int = 0, dropout_rate: f
         raise UsageError(f"--dropout-rate must lie in [0, 1] (got {dropout_rate})")
     K, plant = controller, design.plant
     rng = np.random.default_rng(seed)
-    inits = [s for s in plant.initial if s.point is not None]
-    if not inits:
-        raise UsageError("simulate needs a point initial state (plant.initial[].point)")
+    inits = list(plant.initial)
     s0 = inits[int(rng.integers(len(inits)))] if len(inits) > 1 else inits[0]
-    mode, xi = s0.mode, tuple(Fraction(x) for x in s0.point)
-    q = _initial_state(K, plant, s0)
+    mode, xi = s0.mode, _draw_initial(rng, s0)
+    q = _initial_state(K, plant, mode, xi)
 
     def record(t, **kw):
         cands, b = K.states[q]

@@ -97,6 +97,9 @@ CASES = {
                       "the thm3 construction with a sensor step 0.15: a belief blocks"),
     "blocking-belief": (lambda tmp: load_design(HERE / "pipeline" / "blocking-belief.toml"),
                         "two initial points with one measurement and no common input"),
+    "initial-box": (lambda tmp: load_design(HERE / "pipeline" / "initial-box.toml"), "ξ0 ∈ [0, 0.02]"),
+    "initial-box-uncovered": (lambda tmp: load_design(HERE / "pipeline" / "initial-box-uncovered.toml"),
+                              "ξ0 ∈ [0, 0.02], c-initial states 0 and 0.01 only"),
     "automaton-unchanged": (_automaton(unchanged), "the synthesised Ŝ_C given back as a file"),
     "automaton-missing-successor": (_automaton(drop_a_successor), "Ŝ_C misses a successor of Ŝ"),
     "automaton-foreign-initial": (_automaton(foreign_initial), "an initial state of Ŝ_C that Ŝ does not start from"),
@@ -143,6 +146,9 @@ TABLE = [
     ("thm3-construction", "thm4.closed-loop", H, "directly, although thm3 fails"),
     ("o-kappa-tight", "thm4.closed-loop", V, "the plant escapes the observer's candidates"),
     ("c-beta-small", "thm4.closed-loop", V, "the plant escapes the controller's candidates"),
+    ("initial-box", "thm4.closed-loop", H, "every ξ0 of the box is related to the initial state of y0"),
+    ("initial-box", "ctrl.nonblocking", H, "the initial belief's three candidates share an input"),
+    ("initial-box-uncovered", "thm4.closed-loop", V, "ξ0 ∈ (0.015, 0.02] is related to no initial candidate"),
 ]
 
 
@@ -238,3 +244,33 @@ def test_spec_states_and_composed_states_agree_when_spec_asr_holds(certs):
         s = certs(name).sizes
         assert s["composed_states"] == s["spec_states"] > 0
         assert type(s["composed_states"]) is int
+
+
+def test_initial_box_gives_exact_initial_beliefs(certs):
+    """ξ0 ∈ [0, 0.02] all measure y0 = 0: one initial controller state with the c-cells
+    0, 0.01, 0.02 as candidates and the o-cell 0 as the observer's belief."""
+    cert = certs("initial-box")
+    K = cert.controller
+    assert list(K.initial_by_y) == [(F(0),)]
+    cands, b = K.states[K.initial_by_y[(F(0),)]]
+    g, og = cert.ctx.relation("c").grid, cert.ctx.relation("o").grid
+    assert sorted(g.lattice.point(g.state_of(K.sc.states[i])[1])[0] for i in cands) == [0, F(1, 100), F(1, 50)]
+    assert [og.lattice.point(og.state_of(x)[1])[0] for x in K.observer.beliefs[b]] == [0]
+
+
+def test_initial_box_counterexample_is_uncovered(certs):
+    cert = certs("initial-box-uncovered")
+    assert cert.result("c.acasr.init").verdict == H        # Def. 3 only asks each x̂0 for some ξ0
+    ce = cert.result("thm4.closed-loop").counterexample.data
+    x0 = F(ce["plant_initial"][0])
+    assert 0 <= x0 <= F(1, 50) and min(abs(x0), abs(x0 - F(1, 100))) > F(1, 200)
+
+
+def test_simulate_from_an_initial_box(certs):
+    from relcheck.simulate import simulate
+    cert = certs("initial-box")
+    for seed in range(3):
+        tr = simulate(cert.design, cert.controller, steps=20, seed=seed)
+        x0 = tr.records[0].xi[0]
+        assert 0 <= x0 <= F(1, 50)
+        assert len(tr.records) == 21

@@ -11,7 +11,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from .. import smt
-from ..errors import InternalError
+from ..errors import InternalError, LimitExceeded
 from ..numbers import fmt
 from ..relations import smt_round
 from .encoding import sym_plant_succ
@@ -473,29 +473,93 @@ def _script(name, T0, T) -> str:
 
 
 def _thm4_init(K):
-    """Def. 3, cond. 1 for bar-R_C: every plant initial point is related at level κ+κ'
-    (ε1 = κ, ε2 = κ') to the initial controller state of its measurement y0 — exact, finite."""
-    c, o, plant = K.c, K.o, K.c.plant
+    """Def. 3, cond. 1 for bar-R_C: every plant initial state x0 is related at level κ+κ'
+    (ε1 = κ, ε2 = κ') to the initial controller state of its measurement y0 — exact:
+    finite for initial points, one small query per (box, measurement) for boxes."""
     from .replay import plant_output
+    c, o, plant = K.c, K.o, K.c.plant
+
+    def related(s0_mode, x0):
+        """None when x0 is related to the initial state of H(x0); else the reason."""
+        y0 = plant_output(plant, s0_mode, x0)
+        qid = K.initial_by_y.get(y0)
+        if qid is None:
+            return f"the controller has no initial state for the measurement y0 = {_pt(y0)}"
+        cands, b = K.states[qid]
+        near_c = any(c.grid.state_of(K.sc.states[i])[0] == s0_mode and
+                     c.within(c.grid.lattice.point(c.grid.state_of(K.sc.states[i])[1]), x0, c.radius(c.rel.kappa))
+                     for i in cands)
+        near_o = any(o.grid.state_of(x)[0] == s0_mode and
+                     o.within(x0, o.grid.lattice.point(o.grid.state_of(x)[1]), o.radius(o.rel.kappa))
+                     for x in K.observer.beliefs[b])
+        return None if near_c and near_o else f"it is related to no initial controller state at level κ+κ' (y0 = {_pt(y0)})"
+
+    def cex(s0, x0, why):
+        return Counterexample({"plant_initial": [str(x) for x in x0], "mode": s0.mode},
+                              f"the plant initial state {_pt(x0)} (mode {s0.mode}): {why}", replayed=True)
+
     for s0 in plant.initial:
-        ok = False
-        # the controller only sees y0: the initial state of that measurement must relate
-        y0 = plant_output(plant, s0.mode, s0.point)
-        for qid in [K.initial_by_y[y0]] if y0 in K.initial_by_y else []:
-            cands, b = K.states[qid]
-            near_c = any(c.grid.state_of(K.sc.states[i])[0] == s0.mode and
-                         c.within(c.grid.lattice.point(c.grid.state_of(K.sc.states[i])[1]), s0.point, c.radius(c.rel.kappa))
-                         for i in cands)
-            near_o = any(o.grid.state_of(x)[0] == s0.mode and
-                         o.within(s0.point, o.grid.lattice.point(o.grid.state_of(x)[1]), o.radius(o.rel.kappa))
-                         for x in K.observer.beliefs[b])
-            if near_c and near_o:
-                ok = True
-                break
-        if not ok:
-            return Counterexample({"plant_initial": [str(x) for x in s0.point], "mode": s0.mode},
-                                  f"the plant initial state {_pt(s0.point)} (mode {s0.mode}) is related to no initial "
-                                  "controller state at level κ+κ'", replayed=True)
+        if s0.point is not None:
+            why = related(s0.mode, tuple(s0.point))
+            if why:
+                return cex(s0, s0.point, why)
+            continue
+        x0 = _box_initial_escape(K, s0)
+        if x0 is not None:
+            why = related(s0.mode, x0)
+            if why is None or not s0.box.contains(x0):
+                raise InternalError(f"thm4.closed-loop: initial-condition model {_pt(x0)} does not replay")
+            return cex(s0, x0, why)
+    return None
+
+
+def _box_initial_escape(K, s0):
+    """∃x0 ∈ box: H(x0) = y0 and x0 is not related to the initial state of y0 (for each
+    known y0), or H(x0) is no known y0.  A model (exact rationals), or None."""
+    c, o, plant, q = K.c, K.o, K.c.plant, K.q
+    xs = [q.real(f"ini_x{i}") for i in range(plant.n)]
+    box = [q.And(x >= q.const(lo), x <= q.const(hi)) for x, lo, hi in zip(xs, s0.box.lo, s0.box.hi)]
+    cst = lambda pt: [q.const(v) for v in pt]
+    # H(x0) as integer levels k_r = round((C x0)_r / step), constrained once, so that "H(x0) ≠ y0"
+    # is a plain disequality of levels (a fresh level per formula would make ¬(H = y0) trivial)
+    out = plant.outputs[s0.mode]
+    levels = []
+    if out.kind == "quantized":
+        for r_, row in enumerate(out.C):
+            kv = q.int(f"ini_y{r_}")
+            box.append(smt_round(q, kv, q.lin([cc / out.step for cc in row], xs), out.ties))
+            levels.append(kv)
+
+    def output_is(y):
+        if out.kind == "constant":
+            return q.true() if tuple(out.value) == tuple(y) else q.false()
+        ks = [Fraction(v) / out.step for v in y]
+        if any(k.denominator != 1 for k in ks):
+            return q.false()
+        return q.And(*[kv == int(k) for kv, k in zip(levels, ks)])
+    known, cases = [], []
+    for y0, qid in sorted(K.initial_by_y.items()):
+        cands, b = K.states[qid]
+        eq = output_is(y0)
+        known.append(eq)
+        far_c = [c.smt_beyond(q, cst(c.grid.lattice.point(c.grid.state_of(K.sc.states[i])[1])), xs,
+                              q.const(c.radius(c.rel.kappa)))
+                 for i in cands if c.grid.state_of(K.sc.states[i])[0] == s0.mode]
+        far_o = [o.smt_beyond(q, xs, cst(o.grid.lattice.point(o.grid.state_of(x)[1])), q.const(o.radius(o.rel.kappa)))
+                 for x in K.observer.beliefs[b] if o.grid.state_of(x)[0] == s0.mode]
+        cases.append(q.And(eq, q.Or(q.And(*far_c), q.And(*far_o))))
+    cases.append(q.And(*[q.Not(k) for k in known]))
+    for case in cases:
+        q.solver.push()
+        try:
+            q.add(*box, case)
+            r = q.check()
+            if r == smt.UNKNOWN:
+                raise LimitExceeded(f"thm4.closed-loop: initial-condition query undecided: {q.reason}")
+            if r == smt.SAT:
+                return tuple(q.values(xs))
+        finally:
+            q.solver.pop()
     return None
 
 
