@@ -33,7 +33,7 @@ def certification_figures(cert, outdir) -> list[str]:
             if mi == 0:
                 ax.set_ylabel("ξ2")
         fig.suptitle("c-abstraction: winning domain (light) and reachable Ŝ_C states (dark)")
-        fig.tight_layout()
+        fig.subplots_adjust(left=0.07, right=0.99, bottom=0.16, top=0.80, wspace=0.35)   # fixed margins: tight_layout costs a full extra draw
         p = _save(fig, outdir / "winning-domain.png")
         paths.append(str(p))
     K = cert.controller
@@ -48,7 +48,7 @@ def certification_figures(cert, outdir) -> list[str]:
         ax.set_ylabel("reachable controller states")
         ax.set_title("Belief sizes over the reachable output-feedback controller")
         ax.legend()
-        fig.tight_layout()
+        fig.subplots_adjust(left=0.10, right=0.98, bottom=0.15, top=0.90)
         p = _save(fig, outdir / "belief-sizes.png")
         paths.append(str(p))
     oc = cert.result("o.output-consistency")
@@ -82,7 +82,7 @@ def certification_figures(cert, outdir) -> list[str]:
         ax.set_xlabel("ξ1")
         ax.set_ylabel("ξ2")
         ax.legend(fontsize=8, loc="lower right")
-        fig.tight_layout()
+        fig.subplots_adjust(left=0.13, right=0.97, bottom=0.11, top=0.87)
         p = _save(fig, outdir / "output-condition.png")
         paths.append(str(p))
     return paths

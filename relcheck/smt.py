@@ -40,11 +40,13 @@ class Query:
     operators; constants must go through :meth:`const` so that they stay exact."""
 
     def __init__(self, name: str, *, timeout_ms: int = DEFAULT_TIMEOUT_MS, expect: str = UNSAT,
-                 logic: str | None = None, optimize: bool = False):
+                 logic: str | None = None, optimize: bool = False, share: "Query | None" = None):
         self.name = name
         self.expect = expect
         self.timeout_ms = int(timeout_ms)
-        self.ctx = z3.Context()
+        # ``share``: reuse that query's solver context (creating one costs milliseconds);
+        # each query still has its own solver, variables are identified by name
+        self.ctx = share.ctx if share is not None else z3.Context()
         self.optimize = optimize
         if optimize:
             self.solver = z3.Optimize(ctx=self.ctx)

@@ -698,20 +698,17 @@ def build_sc(grid, result: SynthesisResult, *, use: str = "permissive",
     if np.any(loc[dst] < 0):
         raise AssertionError("a permitted input leads outside the winning domain")
     init = [int(loc[x]) for x in system.initial if W[x]]
-    labels = None
-    if hasattr(grid, "state_of"):
-        labels = []
-        for s in states:
-            mode, k = grid.state_of(int(s))
-            labels.append((mode, grid.lattice.point(k)))
-        inputs = [tuple(u) for u in grid.inputs]
-    else:
-        inputs = [system.input_label(j) for j in range(system.n_inputs)]
+    has_labels = hasattr(grid, "state_of")
+    inputs = [tuple(u) for u in grid.inputs] if has_labels else [system.input_label(j) for j in range(system.n_inputs)]
     sc = ControllerAutomaton(states.tolist(), init, inputs,
                              np.stack([loc[src], inp, loc[dst]], axis=1),
-                             labels=labels, abstraction=getattr(system, "name", ""),
+                             abstraction=getattr(system, "name", ""),
                              note=f"synthesised: {result.kind} ({use})")
-    return sc.reachable_part() if reachable else sc
+    if reachable:
+        sc = sc.reachable_part()
+    if has_labels:      # (mode, point) of the states kept only: exact points cost Fraction arithmetic
+        sc.labels = [(m, grid.lattice.point(k)) for m, k in (grid.state_of(int(x)) for x in sc.states)]
+    return sc
 
 
 def _controller_from_json(data, grid, path: str) -> ControllerAutomaton:

@@ -60,8 +60,17 @@ def test_drop_semantics_violates_the_step_at_the_domain_edge():
     r = rc.acasr_step(CheckContext(d2))
     assert r.verdict == "violated" and r.counterexample.replayed
     ce = r.counterexample.data
-    assert ce["cell"]["point"][0] == "2/5"             # x̂1 = 0.4: the successor 0.43 left the domain
-    assert ce["branches"][0]["abstract_successors"] == []
+    # near the upper edge x̂1 ≤ 0.4 the successor under û = 0.064 leaves the domain and the
+    # drop semantics removes the abstract successor of that mode (which cell the solver
+    # picks may vary: any such cell is a counterexample)
+    br = ce["branches"][0]
+    assert br["abstract_successors"] == []
+    # the abstract successor was dropped: the cell's nominal successor A x̂ + B û (before
+    # rounding, half a cell of slack) lies outside the c-domain [0, 0.4]²
+    edge = next(e for e in d2.plant.edges_from(ce["mode"]) if br["edge"].startswith(f"{e.source}→{e.target}"))
+    nominal = d2.plant.maps[edge.map].apply(tuple(F(x) for x in ce["cell"]["point"]),
+                                            tuple(F(x) for x in ce["abstract_input"]))
+    assert any(x >= F(2, 5) + F(1, 200) or x < -F(1, 200) for x in nominal), nominal
 
 
 def test_two_norm_claim_is_violated_and_tightest_is_bracketed():

@@ -172,6 +172,17 @@ def _thm2_states_text(ctx, obs, band, bids):
     def point(sid):
         return list(grid.lattice.point(grid.state_of(sid)[1]))
 
+    balls: dict = {}
+
+    def ball(sid):
+        """‖W(ξ − x̌)‖∞ ≤ ρ(ε) as text, shared by every observer state holding x̌."""
+        if sid not in balls:
+            from ..smtlib import Text, Lin
+            T_ = Text()
+            xi_ = [Lin.var(f"xi{i}") for i in range(n)]
+            balls[sid] = _inf_within(T_, w, xi_, point(sid), Lin.var("eps") * rel.scale + rel.offset)
+        return balls[sid]
+
     for b in bids:
         for j in range(len(grid.inputs)):
             succ = obs.successors(b, j)
@@ -187,7 +198,7 @@ def _thm2_states_text(ctx, obs, band, bids):
                     T0.add(T0.cmp(eps, ">=", rel.kappa))
                     if band:
                         T0.add(T0.cmp(eps, "<=", obs.eps_star))
-                    T0.add(or_(*[_inf_within(T0, w, xi, point(s_), eps * rel.scale + rel.offset) for s_ in xs]))
+                    T0.add(or_(*[ball(s_) for s_ in xs]))
                     q.push()
                     q.add_smtlib(T0.decls, T0.asserts)
                     for ei, e in enumerate(plant.edges_from(mode)):
@@ -201,7 +212,9 @@ def _thm2_states_text(ctx, obs, band, bids):
                         rb = (eps * rel.beta + (rel.kappa + dterm)) * rel.scale + rel.offset
                         cases, known = [], []
                         for y, b2 in succ.items():
-                            eq = _text_output_is(T, out, ks, y)
+                            eq = succ_cache.get((mode, ei, u, "y", y))
+                            if eq is None:
+                                eq = succ_cache[(mode, ei, u, "y", y)] = _text_output_is(T, out, ks, y)
                             known.append(eq)
                             key = (mode, ei, u, j, b2)       # shared by every observer state reaching b2
                             far = far_cache.get(key)
@@ -699,6 +712,13 @@ def _thm4_states_text(ctx, K, band, qids):
     lb_cache: dict = {}
     succ_cache: dict = {}
     decided: set = set()
+    balls: dict = {}
+
+    def ball(role, sid, make):
+        """The ball of one candidate as text, shared by every controller state holding it."""
+        if (role, sid) not in balls:
+            balls[(role, sid)] = make()
+        return balls[(role, sid)]
 
     def point(g, sid):
         return list(g.lattice.point(g.state_of(sid)[1]))
@@ -752,8 +772,10 @@ def _thm4_states_text(ctx, K, band, qids):
             T0.add(T0.cmp(e1, ">=", cr.kappa), T0.cmp(e2, ">=", orl.kappa))
             if band:
                 T0.add(T0.cmp(e1, "<=", K.eps1), T0.cmp(e2, "<=", K.eps2))
-            T0.add(or_(*[_inf_within(T0, wc, point(c.grid, sh), xi, e1 * cr.scale + cr.offset) for sh in xh]))
-            T0.add(or_(*[_inf_within(T0, wo, xi, point(o.grid, so), e2 * orl.scale + orl.offset) for so in xc]))
+            T0.add(or_(*[ball("c", sh, lambda: _inf_within(T0, wc, point(c.grid, sh), xi, e1 * cr.scale + cr.offset))
+                         for sh in xh]))
+            T0.add(or_(*[ball("o", so, lambda: _inf_within(T0, wo, xi, point(o.grid, so), e2 * orl.scale + orl.offset))
+                         for so in xc]))
             q.push()
             q.add_smtlib(T0.decls, T0.asserts)
             for ei, e in enumerate(plant.edges_from(mode)):
@@ -776,7 +798,9 @@ def _thm4_states_text(ctx, K, band, qids):
                 B = (e1 + e2) * bmax + (cr.kappa + orl.kappa + dterm)
                 cases, known = [], []
                 for ci, (y, q2) in enumerate(K.trans[qid].items()):
-                    eq = _text_output_is(T, out, ks, y)
+                    eq = succ_cache.get((mode, ei, u, "y", y))
+                    if eq is None:
+                        eq = succ_cache[(mode, ei, u, "y", y)] = _text_output_is(T, out, ks, y)
                     known.append(eq)
                     c2, b2 = K.states[q2]
                     h2 = [K.sc.states[i] for i in sorted(c2) if c.grid.state_of(K.sc.states[i])[0] == e.target]

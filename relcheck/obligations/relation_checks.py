@@ -51,7 +51,9 @@ class _Run:
 
     def query(self, label: str, expect=smt.UNSAT, **kw) -> smt.Query:
         self.queries += 1
-        return smt.Query(f"{self.oid}:{label}", timeout_ms=self.ctx.options.timeout_ms, expect=expect, **kw)
+        self._last = smt.Query(f"{self.oid}:{label}", timeout_ms=self.ctx.options.timeout_ms, expect=expect,
+                               share=getattr(self, "_last", None), **kw)
+        return self._last
 
     def solve(self, q: smt.Query) -> str:
         r = q.check()
@@ -125,6 +127,8 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                     for ui, u in enumerate(cands):
                         for ei, e in enumerate(edges):
                             plant_succ[(ui, ei)] = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), f"u{ui}e{ei}")
+                    atom_cache: dict = {}
+                    bounds: dict = {}
                     for piece in _acasr_pieces(rm, mode, cands, ctx.options.decompose):
                         if pass_no in (0, 2) and 1 in passes and (mode, j, piece["label"]) not in deferred:
                             continue
@@ -140,7 +144,10 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                             if piece["u"] is not None and ui != piece["u"]:
                                 continue
                             # R_X(κ + βε + λd): the radius ρ(·) = scale·(·) + offset of that level
-                            bound = q.const(rel.scale) * (kap + q.const(rel.lam * rm.d(uhat, u)) + q.const(rel.beta) * eps) + q.const(rel.offset)
+                            if ui not in bounds:
+                                bounds[ui] = q.const(rel.scale) * (kap + q.const(rel.lam * rm.d(uhat, u)) +
+                                                                   q.const(rel.beta) * eps) + q.const(rel.offset)
+                            bound = bounds[ui]
                             per_e = []
                             for ei, e in enumerate(edges):
                                 if piece["e"] is not None and ei != piece["e"]:
@@ -150,8 +157,11 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                                 same = [s for s in succs if s.edge.target == e.target]
                                 if piece["atom"] is not None:
                                     s = same[0]
-                                    atoms = rm.smt_beyond_atoms(q, s.point, xp, bound)
-                                    per_e.append(atoms[piece["atom"]][2])
+                                    # the 2n atoms of one (input, edge) serve its 2n pieces
+                                    akey = (ui, ei, piece["u"])
+                                    if akey not in atom_cache:
+                                        atom_cache[akey] = rm.smt_beyond_atoms(q, s.point, xp, bound)
+                                    per_e.append(atom_cache[akey][piece["atom"]][2])
                                 else:
                                     per_e.append(q.And(*[q.Or(q.Not(s.present), rm.smt_beyond(q, s.point, xp, bound))
                                                          for s in same]))
@@ -274,6 +284,8 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                 cand_succ = [sym_successors(q, grid, cell, mode, uc, f"s{ci}") for ci, (uc, sel) in enumerate(cands)]
                 plant_succ = {(ci, ei): sym_plant_succ(q, plant, plant.maps[e.map], xi, u_terms, f"c{ci}e{ei}")
                               for ci in range(len(cands)) for ei, e in enumerate(edges)}
+                atom_cache: dict = {}
+                enabled = {}
                 for piece in _acsr_pieces(rm, mode, cands, ctx.options.decompose):
                     run.queries += 1
                     q.name = f"{oid}:{mode}:u{ui if ui is not None else 'box'}:{piece['label']}"
@@ -284,8 +296,11 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                         if piece["c"] is not None and ci != piece["c"]:
                             continue
                         succs = cand_succ[ci]
-                        en = sym_enabled(q, grid, succs)
-                        bound = q.const(rel.scale) * (kap + q.const(rel.beta) * eps + q.const(rel.lam) * rm.smt_d(q, u_terms, uc)) + q.const(rel.offset)
+                        if ci not in enabled:        # built once per candidate, shared by the pieces
+                            enabled[ci] = (sym_enabled(q, grid, succs),
+                                           q.const(rel.scale) * (kap + q.const(rel.beta) * eps + q.const(rel.lam) *
+                                                                 rm.smt_d(q, u_terms, uc)) + q.const(rel.offset))
+                        en, bound = enabled[ci]
                         if piece["kind"] == "blocked":
                             clauses.append(q.Not(en))
                             continue
@@ -299,7 +314,10 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                             wvars[(ci, ei)] = ws
                             same = [s for s in succs if s.edge.target == e.target]
                             if piece["atom"] is not None:
-                                per_e.append(rm.smt_beyond_atoms(q, xp, same[0].point, bound)[piece["atom"]][2])
+                                akey = (ci, ei)      # the 2n atoms of one (o-input, edge) serve its 2n pieces
+                                if akey not in atom_cache:
+                                    atom_cache[akey] = rm.smt_beyond_atoms(q, xp, same[0].point, bound)
+                                per_e.append(atom_cache[akey][piece["atom"]][2])
                             else:
                                 per_e.append(q.And(*[q.Or(q.Not(s.present), rm.smt_beyond(q, xp, s.point, bound))
                                                      for s in same]))

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-import sympy
 
 from ..numbers import fmt, to_json_number
 from . import relation_checks as rc
@@ -32,6 +31,7 @@ def induced_norm(A, weights, norm: str):
         return max(sum(abs(x) for x in row) for row in M)
     if norm == "1":
         return max(sum(abs(M[i][j]) for i in range(n)) for j in range(n))
+    import sympy          # only the 2-norm needs it (importing sympy costs ~0.4 s)
     S = sympy.Matrix(M)
     ev = (S.T * S).eigenvals()
     return sympy.sqrt(max(ev, key=lambda e: sympy.N(e, 50)))
@@ -41,6 +41,7 @@ def smallest_beta(ctx: CheckContext, role: str):
     rm = ctx.relation(role)
     vals = [induced_norm(rm.plant.maps[e.map].A, rm.weights, rm.rel.norm) for e in rm.plant.edges]
     if rm.rel.norm == "2":
+        import sympy
         return max(vals, key=lambda v: sympy.N(v, 50))
     return max(vals)
 
@@ -54,6 +55,7 @@ def _init_kappa(ctx, role) -> Fraction:
     def dist(a, b):
         v = rm.norm_value([Fraction(x) - Fraction(y) for x, y in zip(a, b)])
         if rm.rel.norm == "2":
+            import sympy
             r = sympy.sqrt(sympy.Rational(v.numerator, v.denominator))
             return Fraction(str(sympy.nsimplify(r))) if r.is_rational else None
         return v
@@ -85,6 +87,7 @@ def tightest_kappa(ctx: CheckContext, role: str) -> dict:
     out = {"claimed_kappa": fmt(rm.rel.kappa), "beta": fmt(rm.rel.beta), "norm": rm.rel.norm}
     sb = smallest_beta(ctx, role)
     if rm.rel.norm == "2":
+        import sympy
         from .explicit import explicit_acasr_step, explicit_acsr_step
         out["smallest_beta"] = str(sb)
         out["smallest_beta_text"] = f"{sb} ≈ {float(sympy.N(sb, 20)):.6g}"
