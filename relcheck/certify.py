@@ -38,6 +38,7 @@ class Certification:
     parameters: dict = field(default_factory=dict)
     extra: dict = field(default_factory=dict)
     seconds: float = 0.0
+    figure_worker: object = field(default=None, repr=False)   # report_figures.FigureWorker, when started
 
     def result(self, oid):
         return next((r for r in self.results if r.id == oid), None)
@@ -71,7 +72,26 @@ def _fill_statements(cert):
             r.statement = STATEMENTS[r.id].format(**vals)
 
 
-def certify(design, options: Options | None = None, progress=None, tightest: bool = True, jobs: int = 1) -> Certification:
+def _tightest_job(key):
+    from .executor import shared
+    from .obligations.tightest import tightest_parameters
+    return tightest_parameters(shared(key))
+
+
+def certify(design, options: Options | None = None, progress=None, tightest: bool = True, jobs: int = 1,
+            figures_dir=None) -> Certification:
+    """The whole pipeline (see the module docstring); ``jobs`` worker processes for the
+    independent work (the tightest κ in the background, the closed-loop queries, and with
+    ``figures_dir`` the report's figures, drawn there by a forked worker)."""
+    pending: list = []
+    try:
+        return _certify(design, options, progress, tightest, jobs, pending, figures_dir)
+    finally:
+        for p in pending:      # the background tightest κ: waited for on every exit path
+            p[0].parameters = p[1].result()
+
+
+def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir=None) -> Certification:
     from .controller import build_controller
     from .obligations import closed_loop as cl
     from .obligations.finite import check_restrictive_rc, check_spec_asr
@@ -88,10 +108,13 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
     cg = ctx.relation("c").grid
     say("relation obligations", stage="obligations")
     cert.results += run_obligations(ctx, progress=lambda i: say(i))
+    pending = None
     if tightest:
-        from .obligations.tightest import tightest_parameters
-        say("tightest κ", stage="parameters")
-        cert.parameters = tightest_parameters(ctx)
+        # independent of everything after it: with workers, computed in the background
+        from .executor import Background
+        say("tightest κ" + (" (in the background)" if jobs > 1 else ""), stage="parameters")
+        pending = Background(_tightest_job, "tightest", ctx, jobs)
+        pending_out.append((cert, pending))
     say("Ŝ_C", stage="synthesis")
     spec = design.controller.specification
     if design.controller.automaton:
@@ -124,8 +147,13 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
         _fill_statements(cert)
         cert.seconds = time.perf_counter() - t0
         return cert
+    if figures_dir is not None and jobs > 1:
+        from .report_figures import FigureWorker
+        cert.figure_worker = FigureWorker(cert, figures_dir)
     K = build_controller(ctx, cert.sc)
     cert.controller = K
+    if cert.figure_worker is not None:
+        cert.figure_worker.send_beliefs(K)
     say("ctrl.nonblocking", stage="closed loop")
     cert.results.append(cl.ctrl_nonblocking(ctx, K))
     say("thm2.observer", stage="closed loop")

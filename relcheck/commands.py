@@ -100,9 +100,13 @@ def cmd_certify(args) -> int:
     d = load_design(args.design)
     out = _prepare_out(args.out, args.force) if args.out else None
     prog = Progress(not args.quiet)
+    if args.jobs is None:
+        from .executor import default_jobs
+        args.jobs = default_jobs()
     if args.jobs < 1:
         raise UsageError(f"--jobs must be ≥ 1 (got {args.jobs})")
-    cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=out is not None), progress=prog, jobs=args.jobs)
+    cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=out is not None), progress=prog, jobs=args.jobs,
+                   figures_dir=None if out is None else Path(out) / "figures")
     if args.cross_check:
         from .crosscheck import cross_check
         prog("cvc5", stage="cross-check")
@@ -153,7 +157,9 @@ def add_parsers(sub, design_arg, positive):
     c.add_argument("--out", metavar="DIR", help="write report.json, report.md, smt2/, controller.json, figures/")
     c.add_argument("--force", action="store_true", help="write into a non-empty --out directory")
     c.add_argument("--timeout", type=positive, default=60.0, metavar="S", help="per-query timeout in seconds")
-    c.add_argument("--jobs", type=int, default=1, metavar="N", help="worker processes for independent queries")
+    c.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="worker processes for the closed-loop queries (default: the usable cores, at most 4; "
+                        "1: all in this process)")
     c.add_argument("--strict", action="store_true", help="exit 1 on any violated hypothesis too")
     c.add_argument("--cross-check", choices=("cvc5",), help="re-solve the written queries with cvc5")
     c.add_argument("--quiet", action="store_true")

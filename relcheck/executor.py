@@ -49,6 +49,76 @@ class ForkExecutor:
                 _SHARED.pop(k, None)
 
 
+class Background:
+    """One call ``fn(key)`` run in a forked child while this process goes on (the state
+    under ``key`` is inherited, not sent; the result comes back pickled through a pipe);
+    :meth:`result` waits for it.  A bare ``os.fork`` (no pool, no helper threads in this
+    process).  Without fork, or with ``jobs`` = 1, the call runs in :meth:`result`."""
+
+    def __init__(self, fn: Callable, key: str, state, jobs: int = 2):
+        import os
+        self.fn, self.key = fn, key
+        _SHARED[key] = state
+        self._pid = None
+        if jobs > 1 and hasattr(os, "fork"):
+            r, w = os.pipe()
+            pid = os.fork()
+            if pid == 0:                      # the child: compute, send, never return into the caller
+                code = 1
+                try:
+                    os.close(r)
+                    try:
+                        payload, code = _dumps(("ok", fn(key))), 0
+                    except BaseException as e:    # sent to the parent, which raises it
+                        payload = _dumps(("error", e))
+                    with os.fdopen(w, "wb") as f:
+                        f.write(payload)
+                finally:
+                    os._exit(code)
+            os.close(w)
+            self._pid, self._fd = pid, r
+
+    def result(self):
+        import os
+        import pickle
+        try:
+            if self._pid is None:
+                return self.fn(self.key)
+            with os.fdopen(self._fd, "rb") as f:
+                data = f.read()
+            os.waitpid(self._pid, 0)
+            self._pid = None
+            if not data:
+                from .errors import InternalError
+                raise InternalError(f"the background worker for {self.key!r} died without a result")
+            kind, value = pickle.loads(data)
+            if kind == "error":
+                raise value
+            return value
+        finally:
+            _SHARED.pop(self.key, None)
+
+
+def _dumps(obj) -> bytes:
+    import pickle
+    try:
+        return pickle.dumps(obj)
+    except Exception:                          # an unpicklable exception: keep its text
+        from .errors import InternalError
+        kind, value = obj
+        return pickle.dumps((kind, InternalError(f"{type(value).__name__}: {value}")))
+
+
+def default_jobs(cap: int = 4) -> int:
+    """The usable cores (the process's CPU affinity), at most ``cap``: the CLI's default."""
+    import os
+    try:
+        n = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        n = os.cpu_count() or 1
+    return max(1, min(cap, n))
+
+
 def make_executor(jobs: int | None):
     if not jobs or jobs <= 1 or "fork" not in mp.get_all_start_methods():
         return SerialExecutor()

@@ -194,11 +194,17 @@ def write_certification(cert, out) -> None:
     if cert.sc is not None and getattr(cert.sc, "labels", None) is not None:
         atomic_write(out / "sc.json", _json.dumps(cert.sc.to_json(), indent=1))
     figures = []
-    try:
-        from .report_figures import certification_figures
-        (out / "figures").mkdir(exist_ok=True)
-        figures = certification_figures(cert, out / "figures")
-    except Exception as e:  # figures are optional; the verdict never depends on them
-        cert.extra["figures_error"] = str(e)
+    worker = getattr(cert, "figure_worker", None)
+    if worker is not None and Path(worker.outdir).resolve() == (out / "figures").resolve():
+        figures, err = worker.result()         # drawn while certify ran
+        if err:
+            cert.extra["figures_error"] = err
+    else:
+        try:
+            from .report_figures import certification_figures
+            (out / "figures").mkdir(exist_ok=True)
+            figures = certification_figures(cert, out / "figures")
+        except Exception as e:  # figures are optional; the verdict never depends on them
+            cert.extra["figures_error"] = str(e)
     atomic_write(out / "report.json", _json.dumps(certification_json(cert), indent=1, ensure_ascii=False))
     atomic_write(out / "report.md", certification_markdown(cert, figures))

@@ -9,6 +9,18 @@ import numpy as np
 
 def certification_figures(cert, outdir) -> list[str]:
     """The report's PNGs, drawn with :func:`relcheck.plots._figure` (Agg canvas, no pyplot)."""
+    return early_figures(cert, outdir) + belief_figure(_belief_sizes(cert.controller), outdir)
+
+
+def _belief_sizes(K):
+    if K is None or not K.states:
+        return None
+    return [len(K.observer.beliefs[b]) for _, b in K.states], [len(c) for c, _ in K.states]
+
+
+def early_figures(cert, outdir) -> list[str]:
+    """The figures known before the output-feedback stage: the winning domain and the
+    output condition's counterexample."""
     from .plots import _figure, _save
     outdir = Path(outdir)
     paths = []
@@ -36,10 +48,16 @@ def certification_figures(cert, outdir) -> list[str]:
         fig.subplots_adjust(left=0.07, right=0.99, bottom=0.16, top=0.80, wspace=0.35)   # fixed margins: tight_layout costs a full extra draw
         p = _save(fig, outdir / "winning-domain.png")
         paths.append(str(p))
-    K = cert.controller
-    if K is not None and K.states:
-        obs = [len(K.observer.beliefs[b]) for _, b in K.states]
-        ctl = [len(c) for c, _ in K.states]
+    return paths + _output_figure(cert, outdir)
+
+
+def belief_figure(sizes, outdir) -> list[str]:
+    """Histogram of the candidate counts over the reachable controller states."""
+    from .plots import _figure, _save
+    outdir = Path(outdir)
+    paths = []
+    if sizes is not None:
+        obs, ctl = sizes
         fig = _figure((6, 3.4))
         ax = fig.subplots()
         bins = np.arange(0, max(obs + ctl) + 2) - 0.5
@@ -51,6 +69,12 @@ def certification_figures(cert, outdir) -> list[str]:
         fig.subplots_adjust(left=0.10, right=0.98, bottom=0.15, top=0.90)
         p = _save(fig, outdir / "belief-sizes.png")
         paths.append(str(p))
+    return paths
+
+
+def _output_figure(cert, outdir) -> list[str]:
+    from .plots import _figure, _save
+    paths = []
     oc = cert.result("o.output-consistency")
     og = cert.ctx.relation("o").grid
     if oc is not None and oc.counterexample is not None and og.lattice.n == 2:
@@ -86,3 +110,65 @@ def certification_figures(cert, outdir) -> list[str]:
         p = _save(fig, outdir / "output-condition.png")
         paths.append(str(p))
     return paths
+
+
+class FigureWorker:
+    """Draws the report's figures in a forked child while certify goes on: the early
+    figures at once, the belief-size histogram when :meth:`send_beliefs` delivers the
+    controller's counts (through a pipe).  Importing matplotlib and drawing take about a
+    second, so on two cores this takes them off the critical path.  :meth:`result` waits
+    and returns ``(paths, error)``."""
+
+    def __init__(self, cert, outdir):
+        import os
+        self.outdir = Path(outdir)
+        self.outdir.mkdir(parents=True, exist_ok=True)
+        sizes_r, sizes_w = os.pipe()        # parent → child: the belief sizes
+        paths_r, paths_w = os.pipe()        # child → parent: the result
+        pid = os.fork()
+        if pid == 0:                        # the child never returns into the caller's code
+            code = 1
+            try:
+                import pickle
+                os.close(sizes_w)
+                os.close(paths_r)
+                try:
+                    paths = early_figures(cert, self.outdir)
+                    with os.fdopen(sizes_r, "rb") as f:
+                        data = f.read()
+                    paths += belief_figure(pickle.loads(data) if data else None, self.outdir)
+                    out, code = ("ok", paths), 0
+                except BaseException as e:  # reported by the parent as figures_error
+                    out = ("error", f"{type(e).__name__}: {e}")
+                with os.fdopen(paths_w, "wb") as f:
+                    f.write(pickle.dumps(out))
+            finally:
+                os._exit(code)
+        os.close(sizes_r)
+        os.close(paths_w)
+        self._pid, self._send, self._recv = pid, sizes_w, paths_r
+
+    def send_beliefs(self, K):
+        import os
+        import pickle
+        if self._send is None:
+            return
+        sizes = _belief_sizes(K)
+        with os.fdopen(self._send, "wb") as f:
+            if sizes is not None:
+                f.write(pickle.dumps(sizes))
+        self._send = None
+
+    def result(self):
+        import os
+        import pickle
+        if self._pid is None:
+            return self._done
+        self.send_beliefs(None)
+        with os.fdopen(self._recv, "rb") as f:
+            data = f.read()
+        os.waitpid(self._pid, 0)
+        self._pid = None
+        kind, value = pickle.loads(data) if data else ("error", "the figure worker died")
+        self._done = (value, None) if kind == "ok" else ([], value)
+        return self._done

@@ -62,7 +62,7 @@ def thm2_observer(ctx, obs, *, band=True, executor=None) -> Result:
     ex = executor or SerialExecutor()
     with Timer() as tm:
         obs.close()      # every successor computed here, before any fork
-        parts = ex.run(_thm2_states, chunks(len(obs.beliefs), 4 * ex.jobs), {"thm2": (ctx, obs, band)})
+        parts = ex.run(_thm2_states, chunks(len(obs.beliefs), ex.jobs), {"thm2": (ctx, obs, band)})
     return _merged("thm2.observer", "Thm. 2 (eq. def_R'(epsilon))", parts, tm.seconds,
                    "SMT per (observer state, o-input, mode, edge)" + (", ε in the band" if band else ", every ε ≥ κ'"))
 
@@ -280,16 +280,20 @@ def _D(K, cands, b):
     """max over observer candidates x̌ of min over controller candidates x̂ (same mode)
     of ‖x̂ − x̌‖ (∞ when some x̌ has no candidate of its mode)."""
     c, o = K.c, K.o
+    memo = K.__dict__.setdefault("_thm3_dist", {})      # ‖x̂ − x̌‖ per (Ŝ_C index, Š id), or None across modes
     worst = Fraction(0)
     for s in K.observer.beliefs[b]:
-        mo, ko = o.grid.state_of(s)
-        po = o.grid.lattice.point(ko)
         best = None
         for i in cands:
-            mc, kc = c.grid.state_of(K.sc.states[i])
-            if mc != mo:
+            key = (i, s)
+            dv = memo.get(key, False)
+            if dv is False:
+                mo, ko = o.grid.state_of(s)
+                mc, kc = c.grid.state_of(K.sc.states[i])
+                dv = memo[key] = None if mc != mo else \
+                    c.norm_value([a - bb for a, bb in zip(c.grid.lattice.point(kc), o.grid.lattice.point(ko))])
+            if dv is None:
                 continue
-            dv = c.norm_value([a - bb for a, bb in zip(c.grid.lattice.point(kc), po)])
             best = dv if best is None or dv < best else best
         if best is None:
             return None
@@ -388,7 +392,7 @@ def thm4_closed_loop(ctx, K, *, band=True, executor=None) -> Result:
                       "initial condition (Def. 3, cond. 1)", init_cex)
     ex = executor or SerialExecutor()
     with Timer() as tm:
-        parts = ex.run(_thm4_states, chunks(len(K.states), 4 * ex.jobs), {"thm4": (ctx, K, band)})
+        parts = ex.run(_thm4_states, chunks(len(K.states), ex.jobs), {"thm4": (ctx, K, band)})
     return _merged("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", parts, tm.seconds,
                    "SMT per (controller state, mode, edge)" + (", ε1, ε2 in the band" if band else ", every ε ≥ κ+κ'"))
 

@@ -1,0 +1,56 @@
+"""The executor's background worker and the report's figure worker (forked children)."""
+import os
+
+import pytest
+
+from relcheck.errors import LimitExceeded
+from relcheck.executor import Background, default_jobs, shared
+
+needs_fork = pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
+
+
+def _square(key):
+    return shared(key) ** 2, os.getpid()
+
+
+def _fail(key):
+    raise LimitExceeded(f"cap {shared(key)} exceeded")
+
+
+@needs_fork
+def test_background_runs_in_a_child_and_returns_its_result():
+    b = Background(_square, "bg-test", 12, jobs=2)
+    value, pid = b.result()
+    assert value == 144 and pid != os.getpid()
+
+
+def test_background_without_workers_runs_here():
+    value, pid = Background(_square, "bg-test", 3, jobs=1).result()
+    assert value == 9 and pid == os.getpid()
+
+
+@needs_fork
+def test_background_reraises_the_childs_exception():
+    b = Background(_fail, "bg-fail", 7, jobs=2)
+    with pytest.raises(LimitExceeded, match="cap 7"):
+        b.result()
+
+
+def test_default_jobs_is_bounded():
+    assert 1 <= default_jobs() <= 4
+    assert default_jobs(cap=1) == 1
+
+
+@needs_fork
+def test_certify_with_workers_gives_the_serial_result(small_loop_design, small_loop_cert, tmp_path):
+    """jobs = 2 (tightest κ in the background, the closed-loop queries in workers, the
+    figures drawn by a forked worker) gives the same verdicts, parameters and sizes."""
+    from relcheck.certify import certify
+    from relcheck.report import write_certification
+    par = certify(small_loop_design, tightest=True, jobs=2, figures_dir=tmp_path / "figures")
+    ser = certify(small_loop_design, tightest=True, jobs=1)
+    assert [(r.id, r.verdict) for r in par.results] == [(r.id, r.verdict) for r in ser.results]
+    assert par.parameters == ser.parameters and par.sizes == ser.sizes and par.verdict == ser.verdict
+    write_certification(par, tmp_path)
+    assert "figures_error" not in par.extra
+    assert sorted(p.name for p in (tmp_path / "figures").glob("*.png")) == ["belief-sizes.png"]   # 1-D: no grid figures
