@@ -72,10 +72,35 @@ def _fill_statements(cert):
             r.statement = STATEMENTS[r.id].format(**vals)
 
 
-def _tightest_job(key):
+def _relations_job(key):
+    """The relation obligations (the catalogue) and, when asked, the tightest κ."""
     from .executor import shared
     from .obligations.tightest import tightest_parameters
-    return tightest_parameters(shared(key))
+    ctx, tightest, progress = shared(key)
+    results = run_obligations(ctx, progress=progress)
+    return results, (tightest_parameters(ctx) if tightest else {})
+
+
+class _Relations:
+    """The relation obligations and the tightest κ: nothing later in the pipeline needs
+    them until thm1 (the synthesis, the observer and the controller do not), so with
+    workers they run in a forked child meanwhile (:class:`relcheck.executor.Background`)
+    and :meth:`join` puts their results first in ``cert.results``."""
+
+    def __init__(self, cert, tightest, jobs, say):
+        from .executor import Background
+        self.cert, self.done = cert, False
+        progress = (lambda i: say(i)) if jobs <= 1 else None   # a child does not print
+        self.bg = Background(_relations_job, "relations", (cert.ctx, tightest, progress), jobs)
+        if jobs > 1:
+            say("relation obligations and tightest κ (in the background)", stage="obligations")
+
+    def join(self):
+        if not self.done:
+            self.done = True
+            results, params = self.bg.result()
+            self.cert.results[:0] = results
+            self.cert.parameters = params
 
 
 def certify(design, options: Options | None = None, progress=None, tightest: bool = True, jobs: int = 1,
@@ -87,8 +112,8 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
     try:
         return _certify(design, options, progress, tightest, jobs, pending, figures_dir)
     finally:
-        for p in pending:      # the background tightest κ: waited for on every exit path
-            p[0].parameters = p[1].result()
+        for rel in pending:      # the background relation work: joined on every exit path
+            rel.join()
 
 
 def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir=None) -> Certification:
@@ -107,14 +132,12 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     ctx.grids   # build the abstractions now (progress reports the stage)
     cg = ctx.relation("c").grid
     say("relation obligations", stage="obligations")
-    cert.results += run_obligations(ctx, progress=lambda i: say(i))
-    pending = None
-    if tightest:
-        # independent of everything after it: with workers, computed in the background
-        from .executor import Background
-        say("tightest κ" + (" (in the background)" if jobs > 1 else ""), stage="parameters")
-        pending = Background(_tightest_job, "tightest", ctx, jobs)
-        pending_out.append((cert, pending))
+    # o.acsr.init decides whether the observer has an initial state: needed now
+    init_o = run_obligations(ctx, only=["o.acsr.init"])[0]
+    rel = _Relations(cert, tightest, jobs, say)
+    pending_out.append(rel)
+    if jobs <= 1:
+        rel.join()
     say("Ŝ_C", stage="synthesis")
     spec = design.controller.specification
     if design.controller.automaton:
@@ -134,10 +157,18 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     for f in (check_spec_asr, check_restrictive_rc):
         say(f.__name__, stage="synthesis")
         cert.results.append(f(cert.sc, cg))
-    cert.results.append(thm1_state_feedback(ctx, cert))
+
+    def thm1():                    # after the relation obligations are in (it uses c.acasr.*)
+        tw = time.perf_counter()
+        rel.join()
+        if time.perf_counter() - tw > 0.2:
+            say(f"relation obligations: waited {time.perf_counter() - tw:.1f} s for the background worker",
+                stage="obligations")
+        i = next(k for k, r in enumerate(cert.results) if r.id == "side.restrictive-rc")
+        cert.results.insert(i + 1, thm1_state_feedback(ctx, cert))
     say("observer and controller", stage="output feedback")
-    init_o = cert.result("o.acsr.init")
-    if init_o is not None and init_o.verdict == VIOLATED:
+    if init_o.verdict == VIOLATED:
+        thm1()
         # no o-abstract initial state is related to a plant initial state: the observer has
         # no initial state, so bar-R_C's initial condition (Def. 3, cond. 1) fails
         cert.results.append(Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", VIOLATED, 0, 0, "exact",
@@ -154,6 +185,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     cert.controller = K
     if cert.figure_worker is not None:
         cert.figure_worker.send_beliefs(K)
+    thm1()
     say("ctrl.nonblocking", stage="closed loop")
     cert.results.append(cl.ctrl_nonblocking(ctx, K))
     say("thm2.observer", stage="closed loop")

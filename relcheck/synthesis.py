@@ -40,12 +40,15 @@ from fractions import Fraction
 from typing import Callable, Sequence
 
 import numpy as np
-import scipy.sparse as sparse
 
 from .errors import DesignError
 from .systems import FiniteSystem
 
 KINDS = ("safety", "reach", "reach-avoid", "reach-stay", "recurrence")
+
+# Games with at least this many transitions build their predecessor lists with scipy's
+# counting sort (CSR → CSC); smaller ones with a numpy stable sort, without importing scipy.
+_SCIPY_FROM = 2_000_000
 
 # Roles of winning states for the permissive controller (see _finish).
 _RESET, _STAY, _PROGRESS = 0, 1, 2
@@ -71,12 +74,19 @@ class Game:
         it = np.int32 if max(m, self.npairs, n) < 2 ** 31 - 1 else np.int64
         self.dst = np.asarray(system.dst).astype(np.intp, copy=False)
         self.starts = self.offsets[:-1][self.enabled]    # first transition of each enabled pair
-        if m:
+        if m >= _SCIPY_FROM:
+            import scipy.sparse as sparse   # imported only for large games (≈ 0.2 s to import)
             succ = sparse.csr_matrix((np.ones(m, dtype=np.int8), self.dst.astype(it),
                                       self.offsets.astype(it)), shape=(self.npairs, n))
             pred = succ.tocsc()  # counting sort by destination: O(m + n)
             self.pred_ptr = pred.indptr.astype(np.int64)
             self.pred_pair = pred.indices.astype(it, copy=False)
+        elif m:
+            # the same lists by a stable sort on the destination (pairs ascending within a state)
+            pair_of = np.repeat(np.arange(self.npairs, dtype=np.int64), self.count)
+            order = np.argsort(self.dst, kind="stable")
+            self.pred_ptr = np.concatenate(([0], np.cumsum(np.bincount(self.dst, minlength=n)))).astype(np.int64)
+            self.pred_pair = pair_of[order].astype(it, copy=False)
         else:
             self.pred_ptr = np.zeros(n + 1, dtype=np.int64)
             self.pred_pair = np.zeros(0, dtype=it)
