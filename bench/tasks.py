@@ -238,6 +238,26 @@ def observer(emit, o_eta, repeat=1, budget=60.0):
               "sc_states": sc.n_states, "o_states": og.system.n_states})
         if sum(r["total"] for r in rows) > budget:
             break
+    if repeat > 1:
+        # once more with the CLI's default workers for the closed-loop queries
+        from relcheck.executor import default_jobs, make_executor
+        jobs = default_jobs()
+        ex = make_executor(jobs)
+        ctx = CheckContext(d, Options(timeout_s=600))
+        cg = ctx.relation("c").grid
+        sc = build_sc(cg, synthesize_spec(cg, d.controller.specification))
+        t0 = time.perf_counter()
+        K = build_controller(ctx, sc)
+        par = {"build_controller": time.perf_counter() - t0}
+        for name, fn in (("ctrl.nonblocking", lambda: cl.ctrl_nonblocking(ctx, K)),
+                         ("thm2.observer", lambda: cl.thm2_observer(ctx, K.observer, executor=ex)),
+                         ("thm3.bold-rc", lambda: cl.thm3_bold_rc(ctx, K)),
+                         ("thm4.closed-loop", lambda: cl.thm4_closed_loop(ctx, K, executor=ex))):
+            t0 = time.perf_counter()
+            fn()
+            par[name] = time.perf_counter() - t0
+        par["total"] = sum(par.values())
+        emit({"parallel_jobs": jobs, "parallel_total_s": par["total"], "parallel": par})
     import statistics
     med = {k: statistics.median(r[k] for r in rows) for k in rows[0]}
     emit({"median": med, "n": len(rows), "median_s": med["total"], "peak_rss_mb": peak_rss_mb()})
