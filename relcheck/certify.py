@@ -90,7 +90,8 @@ class _Relations:
     def __init__(self, cert, tightest, jobs, say):
         from .executor import Background
         self.cert, self.done = cert, False
-        progress = (lambda i: say(i)) if jobs <= 1 else None   # a child does not print
+        # in a child too: its lines (stage "obligations", the same clock) interleave with ours
+        progress = (lambda i: say(i, stage="obligations"))
         self.bg = Background(_relations_job, "relations", (cert.ctx, tightest, progress), jobs)
         if jobs > 1:
             say("relation obligations and tightest κ (in the background)", stage="obligations")

@@ -34,6 +34,7 @@ and the ranks that justify them; :func:`build_sc` turns it into Ŝ_C.
 """
 from __future__ import annotations
 
+import sys
 import time
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -47,8 +48,10 @@ from .systems import FiniteSystem
 KINDS = ("safety", "reach", "reach-avoid", "reach-stay", "recurrence")
 
 # Games with at least this many transitions build their predecessor lists with scipy's
-# counting sort (CSR → CSC); smaller ones with a numpy stable sort, without importing scipy.
-_SCIPY_FROM = 2_000_000
+# counting sort (CSR → CSC, about 4× faster per transition); smaller ones with a numpy
+# stable sort unless scipy is imported already (importing it costs about 0.2 s, the numpy
+# sort of 10⁶ transitions about 45 ms).
+_SCIPY_FROM = 1_000_000
 
 # Roles of winning states for the permissive controller (see _finish).
 _RESET, _STAY, _PROGRESS = 0, 1, 2
@@ -74,7 +77,7 @@ class Game:
         it = np.int32 if max(m, self.npairs, n) < 2 ** 31 - 1 else np.int64
         self.dst = np.asarray(system.dst).astype(np.intp, copy=False)
         self.starts = self.offsets[:-1][self.enabled]    # first transition of each enabled pair
-        if m >= _SCIPY_FROM:
+        if m >= _SCIPY_FROM or (m and "scipy.sparse" in sys.modules):
             import scipy.sparse as sparse   # imported only for large games (≈ 0.2 s to import)
             succ = sparse.csr_matrix((np.ones(m, dtype=np.int8), self.dst.astype(it),
                                       self.offsets.astype(it)), shape=(self.npairs, n))

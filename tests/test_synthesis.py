@@ -583,3 +583,19 @@ def test_tightest_bands_on_the_paper(paper):
 def test_game_is_cached_per_system(paper):
     _, g = paper
     assert Game.of(g.system) is Game.of(g.system)
+
+
+def test_predecessor_lists_agree_between_numpy_and_scipy(monkeypatch):
+    """Game's predecessor lists: the numpy stable sort (small games) and scipy's CSR → CSC
+    counting sort (large ones) give the same arrays."""
+    import sys as _sys
+    import relcheck.synthesis as syn
+    rng = random.Random(5)
+    S = random_system(rng, 40, 3)
+    monkeypatch.setattr(syn, "_SCIPY_FROM", 10 ** 12)
+    monkeypatch.delitem(_sys.modules, "scipy.sparse", raising=False)
+    a = syn.Game(S)
+    monkeypatch.setattr(syn, "_SCIPY_FROM", 0)
+    b = syn.Game(S)
+    assert np.array_equal(a.pred_ptr, b.pred_ptr) and np.array_equal(a.pred_pair, b.pred_pair)
+    assert a.pred_pair.dtype == b.pred_pair.dtype
