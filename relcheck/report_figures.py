@@ -154,10 +154,13 @@ class FigureWorker:
         if self._send is None:
             return
         sizes = _belief_sizes(K)
-        with os.fdopen(self._send, "wb") as f:
-            if sizes is not None:
-                f.write(pickle.dumps(sizes))
-        self._send = None
+        fd, self._send = self._send, None
+        try:
+            with os.fdopen(fd, "wb") as f:
+                if sizes is not None:
+                    f.write(pickle.dumps(sizes))
+        except OSError:        # the child ended early (e.g. no matplotlib): result() reports why
+            pass
 
     def result(self):
         import os

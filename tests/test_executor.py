@@ -54,3 +54,23 @@ def test_certify_with_workers_gives_the_serial_result(small_loop_design, small_l
     write_certification(par, tmp_path)
     assert "figures_error" not in par.extra
     assert sorted(p.name for p in (tmp_path / "figures").glob("*.png")) == ["belief-sizes.png"]   # 1-D: no grid figures
+
+
+@needs_fork
+def test_a_figure_worker_that_fails_early_is_reported_not_fatal(small_loop_design, tmp_path, monkeypatch):
+    """The figure child dies before reading the belief sizes (as without matplotlib): the
+    parent's write meets a closed pipe; certify and the report go on, and report.json
+    names the reason."""
+    import json
+    import relcheck.report_figures as rf
+    from relcheck.certify import certify
+    from relcheck.report import write_certification
+
+    def broken(cert, outdir):
+        raise ImportError("no matplotlib here")
+    monkeypatch.setattr(rf, "early_figures", broken)
+    cert = certify(small_loop_design, tightest=False, jobs=2, figures_dir=tmp_path / "figures")
+    write_certification(cert, tmp_path)
+    doc = json.loads((tmp_path / "report.json").read_text(encoding="utf-8"))
+    assert doc["verdict"] == "certified"
+    assert "no matplotlib here" in doc["extra"]["figures_error"]
