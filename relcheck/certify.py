@@ -184,9 +184,9 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         cert.figure_worker = FigureWorker(cert, figures_dir)
     K = build_controller(ctx, cert.sc)
     cert.controller = K
-    if cert.figure_worker is not None:
-        cert.figure_worker.send_beliefs(K)
     thm1()
+    if cert.figure_worker is not None:
+        cert.figure_worker.send_beliefs(K, cert)
     say("ctrl.nonblocking", stage="closed loop")
     cert.results.append(cl.ctrl_nonblocking(ctx, K))
     say("thm2.observer", stage="closed loop")

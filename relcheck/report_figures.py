@@ -21,6 +21,10 @@ def _belief_sizes(K):
 def early_figures(cert, outdir) -> list[str]:
     """The figures known before the output-feedback stage: the winning domain and the
     output condition's counterexample."""
+    return _winning_figure(cert, outdir) + _output_figure(cert, outdir)
+
+
+def _winning_figure(cert, outdir) -> list[str]:
     from .plots import _figure, _save
     outdir = Path(outdir)
     paths = []
@@ -48,7 +52,7 @@ def early_figures(cert, outdir) -> list[str]:
         fig.subplots_adjust(left=0.07, right=0.99, bottom=0.16, top=0.80, wspace=0.35)   # fixed margins: tight_layout costs a full extra draw
         p = _save(fig, outdir / "winning-domain.png")
         paths.append(str(p))
-    return paths + _output_figure(cert, outdir)
+    return paths
 
 
 def belief_figure(sizes, outdir) -> list[str]:
@@ -74,6 +78,7 @@ def belief_figure(sizes, outdir) -> list[str]:
 
 def _output_figure(cert, outdir) -> list[str]:
     from .plots import _figure, _save
+    outdir = Path(outdir)
     paths = []
     oc = cert.result("o.output-consistency")
     og = cert.ctx.relation("o").grid
@@ -113,9 +118,9 @@ def _output_figure(cert, outdir) -> list[str]:
 
 
 class FigureWorker:
-    """Draws the report's figures in a forked child while certify goes on: the early
-    figures at once, the belief-size histogram when :meth:`send_beliefs` delivers the
-    controller's counts (through a pipe).  Importing matplotlib and drawing take about a
+    """Draws the report's figures in a forked child while certify goes on: the winning
+    domain at once, the output condition's and the belief-size figures when
+    :meth:`send_beliefs` delivers their data (through a pipe).  Importing matplotlib and drawing take about a
     second, so on two cores this takes them off the critical path.  :meth:`result` waits
     and returns ``(paths, error)``."""
 
@@ -133,10 +138,13 @@ class FigureWorker:
                 os.close(sizes_w)
                 os.close(paths_r)
                 try:
-                    paths = early_figures(cert, self.outdir)
+                    paths = _winning_figure(cert, self.outdir)
                     with os.fdopen(sizes_r, "rb") as f:
                         data = f.read()
-                    paths += belief_figure(pickle.loads(data) if data else None, self.outdir)
+                    sizes, oc = pickle.loads(data) if data else (None, None)
+                    if oc is not None and cert.result(oc.id) is None:
+                        cert.results.append(oc)      # this copy of cert predates the relation results
+                    paths += _output_figure(cert, self.outdir) + belief_figure(sizes, self.outdir)
                     out, code = ("ok", paths), 0
                 except BaseException as e:  # reported by the parent as figures_error
                     out = ("error", f"{type(e).__name__}: {e}")
@@ -148,17 +156,20 @@ class FigureWorker:
         os.close(paths_w)
         self._pid, self._send, self._recv = pid, sizes_w, paths_r
 
-    def send_beliefs(self, K):
+    def send_beliefs(self, K, cert=None):
+        """Deliver the controller's candidate counts and, from ``cert``, the output
+        condition's result (the relation obligations may have run in another child)."""
         import os
         import pickle
         if self._send is None:
             return
         sizes = _belief_sizes(K)
+        oc = cert.result("o.output-consistency") if cert is not None else None
         fd, self._send = self._send, None
         try:
             with os.fdopen(fd, "wb") as f:
-                if sizes is not None:
-                    f.write(pickle.dumps(sizes))
+                if sizes is not None or oc is not None:
+                    f.write(pickle.dumps((sizes, oc)))
         except OSError:        # the child ended early (e.g. no matplotlib): result() reports why
             pass
 

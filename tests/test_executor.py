@@ -68,9 +68,26 @@ def test_a_figure_worker_that_fails_early_is_reported_not_fatal(small_loop_desig
 
     def broken(cert, outdir):
         raise ImportError("no matplotlib here")
-    monkeypatch.setattr(rf, "early_figures", broken)
+    monkeypatch.setattr(rf, "_winning_figure", broken)
     cert = certify(small_loop_design, tightest=False, jobs=2, figures_dir=tmp_path / "figures")
     write_certification(cert, tmp_path)
     doc = json.loads((tmp_path / "report.json").read_text(encoding="utf-8"))
     assert doc["verdict"] == "certified"
     assert "no matplotlib here" in doc["extra"]["figures_error"]
+
+
+@needs_fork
+def test_figure_worker_draws_every_figure_of_a_2d_design(tmp_path):
+    """With workers, the output condition's figure is drawn from the result delivered after
+    the background relation obligations are joined (the worker's copy predates them)."""
+    from pathlib import Path
+    from relcheck.certify import certify
+    from relcheck.loader import load_design
+    from relcheck.report import write_certification
+    d = load_design(Path(__file__).parent / "designs" / "cases" / "certify-small.toml")
+    cert = certify(d, tightest=False, jobs=2, figures_dir=tmp_path / "figures")
+    assert cert.result("o.output-consistency").verdict == "violated"
+    write_certification(cert, tmp_path)
+    assert "figures_error" not in cert.extra
+    names = sorted(p.name for p in (tmp_path / "figures").glob("*.png"))
+    assert names == ["belief-sizes.png", "output-condition.png", "winning-domain.png"]
