@@ -51,7 +51,6 @@ class OFController:
         self._by_sid = {s: i for i, s in enumerate(self.sc.states)}
         self._lp_cache: dict = {}
         self._balls: dict = {}
-        self._nominal: dict = {}
 
     @property
     def cgrid(self):
@@ -213,21 +212,20 @@ class OFController:
         return self
 
     def _update(self, cands, b, v, j, u, y, b2) -> set:
-        plant, grid, lat = self.c.plant, self.cgrid, self.cgrid.lattice
+        plant, grid = self.c.plant, self.cgrid
         out = set()
         for i in sorted(cands):
             sid = self.sc.states[i]
-            mode, k = grid.state_of(sid)
+            mode = grid.state_of(sid)[0]
             nexts = {self.sc.states[int(t)]: int(t) for t in self._sysc.post(i, v)}
-            for ei, e in enumerate(plant.edges_from(mode)):
-                dst = self._nominal.get((sid, ei, j), -2)
-                if dst == -2:       # the abstract successor along e (None: outside the lattice)
-                    kp = lat.round_point(plant.maps[e.map].apply(lat.point(k), grid.inputs[j]))
-                    dst = self._nominal[(sid, ei, j)] = grid.state_id(e.target, kp) if lat.contains_k(kp) else None
-                if dst is None or dst not in nexts or nexts[dst] in out:
-                    continue
-                if self._consistent(sid, e, dst, u, y, b, b2):
-                    out.add(nexts[dst])
+            for e in plant.edges_from(mode):
+                # every Ŝ_C successor in e's target mode (with several edges into one mode the
+                # plant's successor along e may lie near another edge's abstract successor)
+                for dst, t in nexts.items():
+                    if t in out or grid.state_of(dst)[0] != e.target:
+                        continue
+                    if self._consistent(sid, e, dst, u, y, b, b2):
+                        out.add(t)
         return out
 
     def _refine(self, cands, b, u, y, b2, c2) -> int:

@@ -238,20 +238,21 @@ class Observer:
             if j not in grid.system.enabled(sid):
                 continue
             m, k = grid.state_of(sid)
-            posts = set(map(int, grid.system.post(sid, j)))
+            posts = sorted(map(int, grid.system.post(sid, j)))
+            radius_axes = [r_next / w for w in rm.weights]
             for e in plant.edges_from(m):
-                kp = lat.round_point(plant.maps[e.map].apply(lat.point(k), grid.inputs[j]))
-                if not lat.contains_k(kp):
-                    continue
-                dst = grid.state_id(e.target, kp)
-                if dst not in posts:
-                    continue
-                radius_axes = [r_next / w for w in rm.weights]
-                for y in output_range(plant, e.target, lat.point(kp), radius_axes):
-                    if dst in by_y.get(y, ()):
+                # every abstract successor in e's target mode, not only e's own rounding:
+                # with several edges into one mode, the plant's successor along e may lie
+                # near the abstract successor of another edge
+                for dst in posts:
+                    m2, k2 = grid.state_of(dst)
+                    if m2 != e.target:
                         continue
-                    if self.consistent(sid, e, dst, j, y):
-                        by_y.setdefault(y, set()).add(dst)
+                    for y in output_range(plant, e.target, lat.point(k2), radius_axes):
+                        if dst in by_y.get(y, ()):
+                            continue
+                        if self.consistent(sid, e, dst, j, y):
+                            by_y.setdefault(y, set()).add(dst)
         res = {y: self.intern(frozenset(s)) for y, s in sorted(by_y.items())}
         self.trans[(bid, j)] = res
         self.seconds += time.perf_counter() - t0

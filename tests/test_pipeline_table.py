@@ -100,6 +100,7 @@ CASES = {
     "initial-box": (lambda tmp: load_design(HERE / "pipeline" / "initial-box.toml"), "ξ0 ∈ [0, 0.02]"),
     "initial-box-uncovered": (lambda tmp: load_design(HERE / "pipeline" / "initial-box-uncovered.toml"),
                               "ξ0 ∈ [0, 0.02], c-initial states 0 and 0.01 only"),
+    "two-edges": (lambda tmp: load_design(HERE / "pipeline" / "two-edges.toml"), "two edges from ok into ok"),
     "automaton-unchanged": (_automaton(unchanged), "the synthesised Ŝ_C given back as a file"),
     "automaton-missing-successor": (_automaton(drop_a_successor), "Ŝ_C misses a successor of Ŝ"),
     "automaton-foreign-initial": (_automaton(foreign_initial), "an initial state of Ŝ_C that Ŝ does not start from"),
@@ -149,6 +150,8 @@ TABLE = [
     ("initial-box", "thm4.closed-loop", H, "every ξ0 of the box is related to the initial state of y0"),
     ("initial-box", "ctrl.nonblocking", H, "the initial belief's three candidates share an input"),
     ("initial-box-uncovered", "thm4.closed-loop", V, "ξ0 ∈ (0.015, 0.02] is related to no initial candidate"),
+    ("two-edges", "thm2.observer", H, "every edge paired with every abstract successor of its target mode"),
+    ("two-edges", "thm4.closed-loop", H, "the same for the controller"),
 ]
 
 
@@ -274,3 +277,32 @@ def test_simulate_from_an_initial_box(certs):
         x0 = tr.records[0].xi[0]
         assert 0 <= x0 <= F(1, 50)
         assert len(tr.records) == 21
+
+
+def test_observer_pairs_each_edge_with_every_successor_of_its_target_mode(certs):
+    """With two edges into one mode, an abstract successor is kept for y' when the plant's
+    successor along *any* edge into its mode can be near it and measure y'."""
+    from relcheck.observer import output_range
+    cert = certs("two-edges")
+    obs = cert.controller.observer
+    rm, grid, plant = obs.rm, obs.grid, obs.rm.plant
+    r_next = rm.radius(rm.rel.kappa + rm.rel.beta * obs.eps_star)
+    cross = 0
+    for b in range(min(len(obs.beliefs), 12)):
+        for j in range(len(grid.inputs)):
+            succ = obs.successors(b, j)
+            for sid in obs.beliefs[b]:
+                if j not in grid.system.enabled(sid):
+                    continue
+                m = grid.state_of(sid)[0]
+                for e in plant.edges_from(m):
+                    for dst in map(int, grid.system.post(sid, j)):
+                        m2, k2 = grid.state_of(dst)
+                        if m2 != e.target:
+                            continue
+                        for y in output_range(plant, m2, grid.lattice.point(k2), [r_next / w for w in rm.weights]):
+                            if obs.consistent(sid, e, dst, j, y):
+                                assert y in succ and dst in obs.beliefs[succ[y]], (b, j, sid, e.map, dst, y)
+                                nominal = grid.lattice.round_point(plant.maps[e.map].apply(grid.lattice.point(grid.state_of(sid)[1]), grid.inputs[j]))
+                                cross += tuple(nominal) != tuple(k2)
+    assert cross > 0      # some kept successor is another edge's rounding: the case the pairing is for
