@@ -44,7 +44,12 @@ def sym_successors(q, grid: GridSystem, cell: SymCell, mode: str, u, tag: str) -
     lat = grid.lattice
     plant = grid.plant
     out = []
+    by_map: dict = {}      # edges with the same map round the same point: one set of variables
     for ei, e in enumerate(plant.edges_from(mode)):
+        if e.map in by_map:
+            kp, pt, present = by_map[e.map]
+            out.append(SymSucc(e, kp, pt, present))
+            continue
         A = plant.maps[e.map]
         kp = [q.int(f"{tag}_e{ei}_k{i}") for i in range(lat.n)]
         present = []
@@ -55,7 +60,8 @@ def sym_successors(q, grid: GridSystem, cell: SymCell, mode: str, u, tag: str) -
             q.add(smt_round(q, kp[i], t, grid.spec.ties))
             present.append(q.And(kp[i] >= lat.k_lo[i], kp[i] <= lat.k_hi[i]))
         pt = [q.const(2 * lat.eta[i]) * q.to_real(kp[i]) for i in range(lat.n)]
-        out.append(SymSucc(e, kp, pt, q.And(*present)))
+        by_map[e.map] = (kp, pt, q.And(*present))
+        out.append(SymSucc(e, kp, pt, by_map[e.map][2]))
     return out
 
 

@@ -126,7 +126,10 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                     plant_succ = {}
                     for ui, u in enumerate(cands):
                         for ei, e in enumerate(edges):
-                            plant_succ[(ui, ei)] = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), f"u{ui}e{ei}")
+                            same = next((plant_succ[(ui, f)] for f in range(ei) if edges[f].map == e.map), None)
+                            # edges with the same undisturbed map share the successor's terms
+                            plant_succ[(ui, ei)] = same if same is not None and plant.maps[e.map].E is None else \
+                                sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), f"u{ui}e{ei}")
                     atom_cache: dict = {}
                     bounds: dict = {}
                     for piece in _acasr_pieces(rm, mode, cands, ctx.options.decompose):
@@ -282,8 +285,13 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                     u_terms = list(u)
                 edges = plant.edges_from(mode)
                 cand_succ = [sym_successors(q, grid, cell, mode, uc, f"s{ci}") for ci, (uc, sel) in enumerate(cands)]
-                plant_succ = {(ci, ei): sym_plant_succ(q, plant, plant.maps[e.map], xi, u_terms, f"c{ci}e{ei}")
-                              for ci in range(len(cands)) for ei, e in enumerate(edges)}
+                plant_succ = {}
+                for ci in range(len(cands)):
+                    for ei, e in enumerate(edges):
+                        same = next((plant_succ[(ci, f)] for f in range(ei) if edges[f].map == e.map), None)
+                        # edges with the same undisturbed map share the successor's terms
+                        plant_succ[(ci, ei)] = same if same is not None and plant.maps[e.map].E is None else \
+                            sym_plant_succ(q, plant, plant.maps[e.map], xi, u_terms, f"c{ci}e{ei}")
                 atom_cache: dict = {}
                 enabled = {}
                 for piece in _acsr_pieces(rm, mode, cands, ctx.options.decompose):
