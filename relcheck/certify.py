@@ -96,6 +96,11 @@ class _Relations:
         if jobs > 1:
             say("relation obligations and tightest κ (in the background)", stage="obligations")
 
+    def cancel(self):
+        if not self.done:
+            self.done = True
+            self.bg.cancel()
+
     def join(self):
         if not self.done:
             self.done = True
@@ -109,12 +114,17 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
     """The whole pipeline (see the module docstring); ``jobs`` worker processes for the
     independent work (the tightest κ in the background, the closed-loop queries, and with
     ``figures_dir`` the report's figures, drawn there by a forked worker)."""
-    pending: list = []
+    pending: list = []           # forked helpers: the relation obligations, the figure worker
     try:
-        return _certify(design, options, progress, tightest, jobs, pending, figures_dir)
-    finally:
-        for rel in pending:      # the background relation work: joined on every exit path
-            rel.join()
+        cert = _certify(design, options, progress, tightest, jobs, pending, figures_dir)
+    except BaseException:        # an error or Ctrl-C: stop the helpers, do not wait for them
+        for helper in pending:
+            helper.cancel()
+        raise
+    for helper in pending:
+        if isinstance(helper, _Relations):
+            helper.join()        # the relation results go first in cert.results
+    return cert
 
 
 def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir=None) -> Certification:
@@ -182,6 +192,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     if figures_dir is not None and jobs > 1:
         from .report_figures import FigureWorker
         cert.figure_worker = FigureWorker(cert, figures_dir)
+        pending_out.append(cert.figure_worker)
     K = build_controller(ctx, cert.sc)
     cert.controller = K
     thm1()

@@ -42,11 +42,32 @@ class ForkExecutor:
         _SHARED.update(state)
         try:
             ctx = mp.get_context("fork")
-            with ctx.Pool(self.jobs) as pool:
+            # Ctrl-C goes to the whole process group: the workers ignore it, this process
+            # gets KeyboardInterrupt and leaving the ``with`` terminates them
+            with ctx.Pool(self.jobs, initializer=_ignore_sigint) as pool:
                 return pool.map(fn, items, chunksize=1)
         finally:
             for k in state:
                 _SHARED.pop(k, None)
+
+
+def _ignore_sigint():
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def kill_child(pid):
+    """Kill and reap a forked child (used when this process is interrupted)."""
+    import os
+    import signal
+    try:
+        os.kill(pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+    try:
+        os.waitpid(pid, 0)
+    except ChildProcessError:
+        pass
 
 
 class Background:
@@ -66,6 +87,7 @@ class Background:
             if pid == 0:                      # the child: compute, send, never return into the caller
                 code = 1
                 try:
+                    _ignore_sigint()              # Ctrl-C is the parent's to handle (it kills us)
                     os.close(r)
                     try:
                         payload, code = _dumps(("ok", fn(key))), 0
@@ -77,6 +99,15 @@ class Background:
                     os._exit(code)
             os.close(w)
             self._pid, self._fd = pid, r
+
+    def cancel(self):
+        """Stop the child without waiting for its result (after an interruption)."""
+        import os
+        if self._pid is not None:
+            kill_child(self._pid)
+            self._pid = None
+            os.close(self._fd)
+        _SHARED.pop(self.key, None)
 
     def result(self):
         import os

@@ -34,9 +34,17 @@ def _figure(figsize):
 
 
 def _save(fig, path):
+    """Write the PNG atomically (a temporary file renamed over ``path``)."""
+    import os
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110, metadata={"Software": "relcheck"})
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        fig.savefig(tmp, dpi=110, format="png", metadata={"Software": "relcheck"})
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
     fig.clf()
     return path
 

@@ -135,6 +135,8 @@ class FigureWorker:
             code = 1
             try:
                 import pickle
+                import signal
+                signal.signal(signal.SIGINT, signal.SIG_IGN)   # Ctrl-C is the parent's (it kills us)
                 os.close(sizes_w)
                 os.close(paths_r)
                 try:
@@ -172,6 +174,22 @@ class FigureWorker:
                     f.write(pickle.dumps((sizes, oc)))
         except OSError:        # the child ended early (e.g. no matplotlib): result() reports why
             pass
+
+    def cancel(self):
+        """Stop the child (after an interruption); :meth:`result` then reports no figures."""
+        import os
+        from .executor import kill_child
+        if self._pid is not None:
+            kill_child(self._pid)
+            self._pid = None
+            for fd in (self._send, self._recv):
+                if fd is not None:
+                    try:
+                        os.close(fd)
+                    except OSError:
+                        pass
+            self._send = None
+            self._done = ([], "interrupted")
 
     def result(self):
         import os

@@ -91,3 +91,35 @@ def test_figure_worker_draws_every_figure_of_a_2d_design(tmp_path):
     assert "figures_error" not in cert.extra
     names = sorted(p.name for p in (tmp_path / "figures").glob("*.png"))
     assert names == ["belief-sizes.png", "output-condition.png", "winning-domain.png"]
+
+
+@needs_fork
+@pytest.mark.parametrize("after", [0.4, 2.0])
+def test_ctrl_c_stops_certify_and_its_workers(tmp_path, after):
+    """Ctrl-C (SIGINT to the whole process group) at any stage: exit 130, no traceback, no
+    process left behind, no report.json (the forked helpers ignore SIGINT and are killed by
+    the parent; the pool workers are terminated)."""
+    import signal
+    import subprocess
+    import sys
+    import time
+    out = tmp_path / "out"
+    p = subprocess.Popen([sys.executable, "-m", "relcheck.cli", "certify", "--out", str(out)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    time.sleep(after)
+    os.killpg(p.pid, signal.SIGINT)
+    try:
+        _, err = p.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        pytest.fail("certify hung after Ctrl-C")
+    if p.returncode == 0:
+        pytest.skip("certify finished before the interrupt")
+    assert p.returncode == 130, err
+    assert "Traceback" not in err and "interrupted" in err
+    time.sleep(0.5)
+    import shutil
+    if shutil.which("pgrep"):
+        left = subprocess.run(["pgrep", "-g", str(p.pid)], capture_output=True, text=True).stdout.split()
+        assert left == [], f"processes left behind: {left}"
+    assert not (out / "report.json").exists()
