@@ -30,6 +30,9 @@ class DesignError(RelcheckError, ValueError):
         self.message = message
         super().__init__(self.render())
 
+    def __reduce__(self):     # picklable (it crosses from forked workers to the parent)
+        return (_rebuild, (type(self), self.path, self.message, self.value, self.expected, self.hint, self.source))
+
     def render(self) -> str:
         where = f"{self.source}: " if self.source else ""
         text = f"{where}{self.path}: {self.message}" if self.path else f"{where}{self.message}"
@@ -43,6 +46,10 @@ class DesignError(RelcheckError, ValueError):
         if self.hint:
             text += f". Hint: {self.hint}"
         return text
+
+
+def _rebuild(cls, path, message, value, expected, hint, source):
+    return cls(path, message, value=value, expected=expected, hint=hint, source=source)
 
 
 class DesignFileError(DesignError, OSError):

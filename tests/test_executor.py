@@ -123,3 +123,14 @@ def test_ctrl_c_stops_certify_and_its_workers(tmp_path, after):
         left = subprocess.run(["pgrep", "-g", str(p.pid)], capture_output=True, text=True).stdout.split()
         assert left == [], f"processes left behind: {left}"
     assert not (out / "report.json").exists()
+
+
+def test_relcheck_errors_survive_pickling():
+    """Errors raised in a forked worker are pickled back to the parent intact."""
+    import pickle
+    from relcheck.errors import DesignError, DesignFileError, InternalError
+    for e in (DesignError("plant.maps.f.A", "not square", value=[[1, 2]], expected="n × n", hint="fix it"),
+              DesignFileError("x.toml", "cannot read"), LimitExceeded("cap 3"), InternalError("boom")):
+        e2 = pickle.loads(pickle.dumps(e))
+        assert type(e2) is type(e) and str(e2) == str(e)
+        assert getattr(e2, "path", None) == getattr(e, "path", None)
