@@ -103,8 +103,8 @@ class _Relations:
 
     def join(self):
         if not self.done:
+            results, params = self.bg.result()      # (if interrupted here, cancel() still kills the child)
             self.done = True
-            results, params = self.bg.result()
             self.cert.results[:0] = results
             self.cert.parameters = params
 

@@ -45,7 +45,12 @@ class ForkExecutor:
             # Ctrl-C goes to the whole process group: the workers ignore it, this process
             # gets KeyboardInterrupt and leaving the ``with`` terminates them
             with ctx.Pool(self.jobs, initializer=_ignore_sigint) as pool:
-                return pool.map(fn, items, chunksize=1)
+                res = pool.map_async(fn, items, chunksize=1)
+                while True:        # short waits: a Ctrl-C taken by another thread still gets here
+                    try:
+                        return res.get(timeout=0.2)
+                    except mp.TimeoutError:
+                        pass
         finally:
             for k in state:
                 _SHARED.pop(k, None)
@@ -54,6 +59,21 @@ class ForkExecutor:
 def _ignore_sigint():
     import signal
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def child_setup():
+    """In a forked helper: leave Ctrl-C to the parent (which kills its helpers), and on
+    Linux die with the parent (PR_SET_PDEATHSIG), so that a killed certify leaves nothing
+    running or writing."""
+    import signal
+    import sys
+    _ignore_sigint()
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+            ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, int(signal.SIGKILL))   # PR_SET_PDEATHSIG
+        except Exception:
+            pass
 
 
 def kill_child(pid):
@@ -80,14 +100,14 @@ class Background:
         import os
         self.fn, self.key = fn, key
         _SHARED[key] = state
-        self._pid = None
+        self._pid = self._fd = None
         if jobs > 1 and hasattr(os, "fork"):
             r, w = os.pipe()
             pid = os.fork()
             if pid == 0:                      # the child: compute, send, never return into the caller
                 code = 1
                 try:
-                    _ignore_sigint()              # Ctrl-C is the parent's to handle (it kills us)
+                    child_setup()                 # Ctrl-C is the parent's to handle (it kills us)
                     os.close(r)
                     try:
                         payload, code = _dumps(("ok", fn(key))), 0
@@ -106,7 +126,9 @@ class Background:
         if self._pid is not None:
             kill_child(self._pid)
             self._pid = None
+        if self._fd is not None:
             os.close(self._fd)
+            self._fd = None
         _SHARED.pop(self.key, None)
 
     def result(self):
@@ -115,19 +137,32 @@ class Background:
         try:
             if self._pid is None:
                 return self.fn(self.key)
-            with os.fdopen(self._fd, "rb") as f:
+            _wait_readable(self._fd)
+            fd, self._fd = self._fd, None          # the file object owns it from here
+            with os.fdopen(fd, "rb") as f:
                 data = f.read()
             os.waitpid(self._pid, 0)
             self._pid = None
+            from .errors import InternalError
             if not data:
-                from .errors import InternalError
                 raise InternalError(f"the background worker for {self.key!r} died without a result")
-            kind, value = pickle.loads(data)
+            try:
+                kind, value = pickle.loads(data)
+            except Exception as e:
+                raise InternalError(f"the background worker's result for {self.key!r} cannot be read: {e}") from None
             if kind == "error":
                 raise value
             return value
         finally:
             _SHARED.pop(self.key, None)
+
+
+def _wait_readable(fd):
+    """Wait for ``fd`` in short slices: a Ctrl-C handled by another thread (z3 keeps timer
+    threads) still reaches this one between slices, instead of after the child is done."""
+    import select
+    while not select.select([fd], [], [], 0.2)[0]:
+        pass
 
 
 def _dumps(obj) -> bytes:
@@ -141,8 +176,12 @@ def _dumps(obj) -> bytes:
 
 
 def default_jobs(cap: int = 4) -> int:
-    """The usable cores (the process's CPU affinity), at most ``cap``: the CLI's default."""
+    """The usable cores (the process's CPU affinity), at most ``cap``: the CLI's default.
+    1 off Linux, where forking a process that has used the solver is less dependable."""
     import os
+    import sys
+    if not sys.platform.startswith("linux"):
+        return 1
     try:
         n = len(os.sched_getaffinity(0))
     except (AttributeError, OSError):

@@ -135,8 +135,8 @@ class FigureWorker:
             code = 1
             try:
                 import pickle
-                import signal
-                signal.signal(signal.SIGINT, signal.SIG_IGN)   # Ctrl-C is the parent's (it kills us)
+                from .executor import child_setup
+                child_setup()               # Ctrl-C is the parent's (it kills us); die with it
                 os.close(sizes_w)
                 os.close(paths_r)
                 try:
@@ -197,7 +197,10 @@ class FigureWorker:
         if self._pid is None:
             return self._done
         self.send_beliefs(None)
-        with os.fdopen(self._recv, "rb") as f:
+        from .executor import _wait_readable
+        _wait_readable(self._recv)
+        fd, self._recv = self._recv, None
+        with os.fdopen(fd, "rb") as f:
             data = f.read()
         os.waitpid(self._pid, 0)
         self._pid = None

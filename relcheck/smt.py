@@ -14,6 +14,8 @@ from fractions import Fraction
 
 import z3
 
+from .errors import InternalError
+
 SAT, UNSAT, UNKNOWN = "sat", "unsat", "unknown"
 DEFAULT_TIMEOUT_MS = 60_000
 
@@ -131,32 +133,23 @@ class Query:
     def add_smtlib(self, decls: dict, assertions: list[str]):
         """Assert SMT-LIB2 assertions (text, see relcheck.smtlib) over the constants
         ``decls`` (name → "Real" | "Int"), parsed by the solver in native code."""
-        lines, env = [], {}
+        lines = []
         for name, sort in decls.items():
-            v = self._named.get(name)
-            if v is None:
-                v = self._named[name] = z3.Real(name, self.ctx) if sort == "Real" else z3.Int(name, self.ctx)
-            env[name] = v
             known = self._declared.get(name)
+            if known is not None and known != sort:
+                # the solver keeps its declarations: one name has one sort per query
+                raise InternalError(f"{self.name}: SMT-LIB name {name!r} reused as {sort} (declared {known})")
+            if name not in self._named:
+                self._named[name] = z3.Real(name, self.ctx) if sort == "Real" else z3.Int(name, self.ctx)
             if known is None:
                 self._declared[name] = sort
                 lines.append(f"(declare-const {name} {sort})")
-            elif known != sort:
-                lines = None
-                break
-        if not assertions:
-            if lines:
-                self.solver.from_string("\n".join(lines))
-            return
-        if lines is None:      # a name reused with another sort: parse with an explicit environment
-            text = "\n".join(f"(assert {a})" for a in assertions)
-            self.solver.add(z3.parse_smt2_string(text, decls=env, ctx=self.ctx))
-            return
         # parsed straight into the solver: no AST vector crosses into Python.  The solver
         # keeps its declarations across push/pop, so each name is declared once; constants
         # are identified by name and sort, so they are the ones of _named.
         lines += [f"(assert {a})" for a in assertions]
-        self.solver.from_string("\n".join(lines))
+        if lines:
+            self.solver.from_string("\n".join(lines))
 
     def real_named(self, name: str):
         v = self._named.get(name)

@@ -123,8 +123,9 @@ class Game:
 
 def _pairs_leaving(g: Game, Z: np.ndarray, among: np.ndarray | None = None) -> np.ndarray:
     """Bool per pair: ∃x' ∈ r(x, u): x' ∉ Z (one sweep over the transitions).  With
-    ``among`` (a state mask), only the pairs of those states are computed (the others are
-    False): one sweep over their transitions only."""
+    ``among`` (a state mask) covering under a third of the states, only the pairs of those
+    states are computed (the others are left False): a sweep over their transitions only.
+    Callers use the result only on the pairs of ``among``."""
     out = np.zeros(g.npairs, dtype=bool)
     if among is not None and len(g.dst):
         states = np.flatnonzero(among)

@@ -1,5 +1,7 @@
 """The executor's background worker and the report's figure worker (forked children)."""
 import os
+import time
+from pathlib import Path
 
 import pytest
 
@@ -134,3 +136,41 @@ def test_relcheck_errors_survive_pickling():
         e2 = pickle.loads(pickle.dumps(e))
         assert type(e2) is type(e) and str(e2) == str(e)
         assert getattr(e2, "path", None) == getattr(e, "path", None)
+
+
+@needs_fork
+def test_ctrl_c_while_waiting_for_the_background_worker_kills_it(tmp_path):
+    """The parent waits for the relation obligations' child (made slow here) when Ctrl-C
+    arrives: the interrupt is taken at once (short waits, even if another thread got the
+    signal) and the child is killed, not left to finish."""
+    import subprocess
+    import sys
+    import textwrap
+    script = textwrap.dedent(f"""
+        import os, signal, time, threading
+        from pathlib import Path
+        import relcheck.certify as C
+        from relcheck.loader import load_design
+        d = load_design(Path({str(Path(__file__).parent / "designs" / "cases" / "certify-small.toml")!r}))
+        real = C.run_obligations
+        def slow(ctx, only=None, progress=None):
+            if only:
+                return real(ctx, only=only)
+            Path({str(tmp_path / "pid")!r}).write_text(str(os.getpid()))
+            time.sleep(5)
+            Path({str(tmp_path / "done")!r}).write_text("finished")
+            return real(ctx, progress=progress)
+        C.run_obligations = slow
+        threading.Timer(1.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+        t0 = time.time()
+        try:
+            C.certify(d, tightest=False, jobs=2)
+            print("no interrupt")
+        except KeyboardInterrupt:
+            print(f"interrupted after {{time.time() - t0:.1f}} s")
+    """)
+    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
+    assert "interrupted after" in p.stdout, (p.stdout, p.stderr)
+    assert float(p.stdout.split("after")[1].split()[0]) < 5
+    time.sleep(4.5)
+    assert not (tmp_path / "done").exists(), "the background child ran to the end"
