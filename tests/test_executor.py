@@ -11,6 +11,13 @@ from relcheck.executor import Background, default_jobs, shared
 needs_fork = pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
 
 
+def _default_sigint():
+    """In a test's child process: SIGINT as at a terminal.  A runner started in the
+    background inherits SIGINT ignored, and Python then never raises KeyboardInterrupt."""
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _square(key):
     return shared(key) ** 2, os.getpid()
 
@@ -107,7 +114,8 @@ def test_ctrl_c_stops_certify_and_its_workers(tmp_path, after):
     import time
     out = tmp_path / "out"
     p = subprocess.Popen([sys.executable, "-m", "relcheck.cli", "certify", "--out", str(out)],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                         preexec_fn=_default_sigint)
     time.sleep(after)
     os.killpg(p.pid, signal.SIGINT)
     try:
@@ -169,7 +177,8 @@ def test_ctrl_c_while_waiting_for_the_background_worker_kills_it(tmp_path):
         except KeyboardInterrupt:
             print(f"interrupted after {{time.time() - t0:.1f}} s")
     """)
-    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
+    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60,
+                       preexec_fn=_default_sigint)
     assert "interrupted after" in p.stdout, (p.stdout, p.stderr)
     assert float(p.stdout.split("after")[1].split()[0]) < 5
     time.sleep(4.5)
