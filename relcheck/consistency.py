@@ -27,11 +27,14 @@ def consistent_inf(plant, amap, u, xi_balls, xp_balls, out_mode, y, u_cell=None)
     rows = []
     # ξ coefficient rows
     eye = [tuple(Fraction(int(i == j)) for j in range(nv)) for i in range(n)]
-    for wts, c, r in xi_balls:
+    # the balls of each side intersect in a box: two rows per axis instead of two per ball
+    if xi_balls:
+        box = _box(xi_balls, n)
+        if box is None:
+            return False
         for i in range(n):
-            rad = Fraction(r) / wts[i]
-            rows.append((eye[i], Fraction(c[i]) + rad, False))
-            rows.append((tuple(-x for x in eye[i]), rad - Fraction(c[i]), False))
+            rows.append((eye[i], box[1][i], False))
+            rows.append((tuple(-x for x in eye[i]), -box[0][i], False))
     # successor x' = A ξ + E w + B u + c
     coef, const = [], []
     for i in range(n):
@@ -41,11 +44,13 @@ def consistent_inf(plant, amap, u, xi_balls, xp_balls, out_mode, y, u_cell=None)
         if u is not None:
             k += sum((Fraction(b) * Fraction(uu) for b, uu in zip(amap.B[i], u)), Fraction(0))
         const.append(k)
-    for wts, c, r in xp_balls:
+    if xp_balls:
+        pbox = _box(xp_balls, n)
+        if pbox is None:
+            return False
         for i in range(n):
-            rad = Fraction(r) / wts[i]
-            rows.append((coef[i], Fraction(c[i]) + rad - const[i], False))
-            rows.append((tuple(-x for x in coef[i]), rad - Fraction(c[i]) + const[i], False))
+            rows.append((coef[i], pbox[1][i] - const[i], False))
+            rows.append((tuple(-x for x in coef[i]), const[i] - pbox[0][i], False))
     if q:
         for p in range(q):
             e = tuple(Fraction(int(j == n + p)) for j in range(nv))
@@ -66,6 +71,21 @@ def consistent_inf(plant, amap, u, xi_balls, xp_balls, out_mode, y, u_cell=None)
             cst = sum((row[i] * const[i] for i in range(n)), Fraction(0))
             rows += lp.output_rows(a, cst, Fraction(y[r]), out.step, out.ties)
     return lp.feasible(rows, nv)
+
+
+def _box(balls, n):
+    """The intersection of (at least one) weighted ∞-norm balls ``(weights, centre,
+    radius)``: the box ``(lo, hi)``, or None when it is empty."""
+    lo, hi = None, None
+    for wts, c, r in balls:
+        r = Fraction(r)
+        l_ = [Fraction(c[i]) - r / wts[i] for i in range(n)]
+        h_ = [Fraction(c[i]) + r / wts[i] for i in range(n)]
+        lo = l_ if lo is None else [max(a, b) for a, b in zip(lo, l_)]
+        hi = h_ if hi is None else [min(a, b) for a, b in zip(hi, h_)]
+    if any(a > b for a, b in zip(lo, hi)):
+        return None
+    return lo, hi
 
 
 def nearest_cell(rm, uc, inputs, box):
