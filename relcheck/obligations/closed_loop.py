@@ -158,7 +158,7 @@ def _thm2_states(bids):
 def _thm2_states_text(ctx, obs, band, bids):
     """thm2 per (observer state, o-input, plant input, mode, edge), formulas as SMT-LIB2
     text (∞-norm, finite plant inputs)."""
-    from ..smtlib import Text, and_, not_, or_
+    from ..smtlib import Text, and_, or_
     rm, plant, grid = obs.rm, obs.rm.plant, obs.grid
     rel = rm.rel
     w = rm.weights
@@ -212,9 +212,7 @@ def _thm2_states_text(ctx, obs, band, bids):
                         rb = (eps * rel.beta + (rel.kappa + dterm)) * rel.scale + rel.offset
                         cases, known = [], []
                         for y, b2 in succ.items():
-                            eq = succ_cache.get((mode, ei, u, "y", y))
-                            if eq is None:
-                                eq = succ_cache[(mode, ei, u, "y", y)] = _text_output_is(T, out, ks, y)
+                            eq = _output_is_cached(succ_cache, (mode, ei, u), T, out, ks, y)
                             known.append(eq)
                             key = (mode, ei, u, j, b2)       # shared by every observer state reaching b2
                             far = far_cache.get(key)
@@ -222,16 +220,8 @@ def _thm2_states_text(ctx, obs, band, bids):
                                 far = far_cache[key] = _far_from(T, w, xp, rb, [point(s_) for s_ in sorted(obs.beliefs[b2])
                                                                                 if grid.state_of(s_)[0] == e.target])
                             cases.append(and_(eq, *far))
-                        cases.append(and_(*[not_(k_) for k_ in known]))
-                        T.add(or_(*cases))
-                        q.push()
-                        q.add_smtlib(T.decls, T.asserts)
-                        if ctx.options.keep_smt2:
-                            scripts.append(_script(q.name, T0, T))
-                        r = q.check()
-                        if r == smt.UNKNOWN:
-                            unknown.append(f"{q.name}: {q.reason}")
-                        elif r == smt.SAT:
+                        r = _check_cases(ctx, q, T0, T, cases, known, scripts, unknown)
+                        if r == smt.SAT:
                             xiv = [q.value(q.real_named(f"xi{i}")) for i in range(n)]
                             epsv = q.value(q.real_named("eps"))
                             wv = [q.value(q.real_named(f"w{p}")) for p in range(len(ws))] if ws else None
@@ -479,6 +469,31 @@ def _thm4_states(qids):
     return queries, unknown, cex, []
 
 
+def _output_is_cached(cache, key, T, out, ks, y) -> str:
+    """:func:`_text_output_is` for the successor terms of ``key`` (mode, edge, input),
+    built once per measurement y."""
+    k = (*key, "y", y)
+    if k not in cache:
+        cache[k] = _text_output_is(T, out, ks, y)
+    return cache[k]
+
+
+def _check_cases(ctx, q, T0, T, cases, known, scripts, unknown) -> str:
+    """Push T (on top of T0, already asserted) with "one of ``cases``, or a measurement
+    none of ``known`` is", and check; the caller pops.  Keeps the script when asked and
+    records an unknown with the solver's reason."""
+    from ..smtlib import and_, not_, or_
+    T.add(or_(*cases, and_(*[not_(k_) for k_ in known])))
+    q.push()
+    q.add_smtlib(T.decls, T.asserts)
+    if ctx.options.keep_smt2:
+        scripts.append(_script(q.name, T0, T))
+    r = q.check()
+    if r == smt.UNKNOWN:
+        unknown.append(f"{q.name}: {q.reason}")
+    return r
+
+
 def _script(name, T0, T) -> str:
     """One query of a text path as a stand-alone SMT-LIB2 script."""
     decls = {**T0.decls, **T.decls}
@@ -701,7 +716,7 @@ def _inf_beyond(T, w, a, b, r):
 
 def _thm4_states_text(ctx, K, band, qids):
     """thm4 per (state, mode, edge) with the formulas built as SMT-LIB2 text (∞-norm)."""
-    from ..smtlib import Lin, Text, and_, not_, or_
+    from ..smtlib import Lin, Text, and_, or_
     c, o = K.c, K.o
     plant = c.plant
     cr, orl = c.rel, o.rel
@@ -802,9 +817,7 @@ def _thm4_states_text(ctx, K, band, qids):
                 B = (e1 + e2) * bmax + (cr.kappa + orl.kappa + dterm)
                 cases, known = [], []
                 for ci, (y, q2) in enumerate(K.trans[qid].items()):
-                    eq = succ_cache.get((mode, ei, u, "y", y))
-                    if eq is None:
-                        eq = succ_cache[(mode, ei, u, "y", y)] = _text_output_is(T, out, ks, y)
+                    eq = _output_is_cached(succ_cache, (mode, ei, u), T, out, ks, y)
                     known.append(eq)
                     c2, b2 = K.states[q2]
                     h2 = [K.sc.states[i] for i in sorted(c2) if c.grid.state_of(K.sc.states[i])[0] == e.target]
@@ -822,16 +835,8 @@ def _thm4_states_text(ctx, K, band, qids):
                                                                em if band else None)
                         bad += got
                     cases.append(and_(eq, *bad))
-                cases.append(and_(*[not_(k_) for k_ in known]))
-                T.add(or_(*cases))
-                q.push()
-                q.add_smtlib(T.decls, T.asserts)
-                if ctx.options.keep_smt2:
-                    scripts.append(_script(q.name, T0, T))
-                r = q.check()
-                if r == smt.UNKNOWN:
-                    unknown.append(f"{q.name}: {q.reason}")
-                elif r == smt.SAT:
+                r = _check_cases(ctx, q, T0, T, cases, known, scripts, unknown)
+                if r == smt.SAT:
                     vals = dict(xi=[q.value(q.real_named(f"xi{i}")) for i in range(n)],
                                 e1=q.value(q.real_named("eps1")), e2=q.value(q.real_named("eps2")),
                                 w=[q.value(q.real_named(f"w{p}")) for p in range(len(ws))] if ws else None)

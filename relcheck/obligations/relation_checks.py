@@ -112,24 +112,11 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                     # the common part of every piece of (mode, û): built once, pieces pushed on top
                     q = run.query(f"{mode}:u{j}", optimize=sup_kappa is not None)
                     run.queries -= 1
-                    cell = sym_cell(q, grid, "c")
-                    xi = [q.real(f"xi{i}") for i in range(plant.n)]
-                    eps = q.real("eps")
-                    kap = _kappa_term(q, kappa, sup_kappa)
-                    q.add(eps >= kap)
-                    if eps_max is not None:
-                        q.add(eps <= q.const(eps_max))
-                    q.add(rm.smt_within(q, cell.point, xi, q.const(rel.scale) * eps + q.const(rel.offset)))
+                    cell, xi, eps, kap = _cell_state(q, rm, kappa, sup_kappa, eps_max, cell_first=True)
                     succs = sym_successors(q, grid, cell, mode, uhat, "s")
                     q.add(sym_enabled(q, grid, succs))
                     edges = plant.edges_from(mode)
-                    plant_succ = {}
-                    for ui, u in enumerate(cands):
-                        for ei, e in enumerate(edges):
-                            same = next((plant_succ[(ui, f)] for f in range(ei) if edges[f].map == e.map), None)
-                            # edges with the same undisturbed map share the successor's terms
-                            plant_succ[(ui, ei)] = same if same is not None and plant.maps[e.map].E is None else \
-                                sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), f"u{ui}e{ei}")
+                    plant_succ = _plant_succs(q, plant, edges, xi, [list(u) for u in cands], "u")
                     atom_cache: dict = {}
                     bounds: dict = {}
                     for piece in _acasr_pieces(rm, mode, cands, ctx.options.decompose):
@@ -266,14 +253,7 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                     cands = [(c, "sel") for c in grid.inputs]
                 q = run.query(f"{mode}:u{ui if ui is not None else 'box'}", optimize=sup_kappa is not None)
                 run.queries -= 1
-                cell = sym_cell(q, grid, "c")
-                xi = [q.real(f"xi{i}") for i in range(plant.n)]
-                eps = q.real("eps")
-                kap = _kappa_term(q, kappa, sup_kappa)
-                q.add(eps >= kap)
-                if eps_max is not None:
-                    q.add(eps <= q.const(eps_max))
-                q.add(rm.smt_within(q, xi, cell.point, q.const(rel.scale) * eps + q.const(rel.offset)))
+                cell, xi, eps, kap = _cell_state(q, rm, kappa, sup_kappa, eps_max)
                 if u is None:
                     uvars = [q.real(f"u{p}") for p in range(plant.m)]
                     box = plant.inputs.box
@@ -285,13 +265,7 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                     u_terms = list(u)
                 edges = plant.edges_from(mode)
                 cand_succ = [sym_successors(q, grid, cell, mode, uc, f"s{ci}") for ci, (uc, sel) in enumerate(cands)]
-                plant_succ = {}
-                for ci in range(len(cands)):
-                    for ei, e in enumerate(edges):
-                        same = next((plant_succ[(ci, f)] for f in range(ei) if edges[f].map == e.map), None)
-                        # edges with the same undisturbed map share the successor's terms
-                        plant_succ[(ci, ei)] = same if same is not None and plant.maps[e.map].E is None else \
-                            sym_plant_succ(q, plant, plant.maps[e.map], xi, u_terms, f"c{ci}e{ei}")
+                plant_succ = _plant_succs(q, plant, edges, xi, [u_terms] * len(cands), "c")
                 atom_cache: dict = {}
                 enabled = {}
                 for piece in _acsr_pieces(rm, mode, cands, ctx.options.decompose):
@@ -360,6 +334,35 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
     return Result(oid, "Def. 2, cond. 2", "", verdict, tm.seconds, run.queries, "symbolic",
                   "SMT: lattice indices as bounded integers, ε as a real ≥ κ", cex,
                   "; ".join(run.unknown[:3]), smt2=run.smt2)
+
+
+def _cell_state(q, rm, kappa, sup_kappa, eps_max, cell_first=False):
+    """The common part of a step query (Defs. 2, 3): a lattice cell, a plant state ξ and
+    ε ≥ κ (≤ eps_max when given) with ‖W(ξ − cell)‖ ≤ ρ(ε), written as ‖W(x̂ − ξ)‖ for the
+    acASR (``cell_first``, the relation's own order).  Returns (cell, ξ, ε, κ term)."""
+    rel = rm.rel
+    cell = sym_cell(q, rm.grid, "c")
+    xi = [q.real(f"xi{i}") for i in range(rm.plant.n)]
+    eps = q.real("eps")
+    kap = _kappa_term(q, kappa, sup_kappa)
+    q.add(eps >= kap)
+    if eps_max is not None:
+        q.add(eps <= q.const(eps_max))
+    a, b = (cell.point, xi) if cell_first else (xi, cell.point)
+    q.add(rm.smt_within(q, a, b, q.const(rel.scale) * eps + q.const(rel.offset)))
+    return cell, xi, eps, kap
+
+
+def _plant_succs(q, plant, edges, xi, inputs, tag):
+    """{(input index, edge index): (successor terms, w vars)}; edges with the same
+    undisturbed map share the successor's terms."""
+    out = {}
+    for ui, u in enumerate(inputs):
+        for ei, e in enumerate(edges):
+            same = next((out[(ui, f)] for f in range(ei) if edges[f].map == e.map), None)
+            out[(ui, ei)] = same if same is not None and plant.maps[e.map].E is None else \
+                sym_plant_succ(q, plant, plant.maps[e.map], xi, u, f"{tag}{ui}e{ei}")
+    return out
 
 
 def _kappa_term(q, kappa, sup_kappa):
