@@ -129,6 +129,33 @@ def test_engines_agree_many_bounded_epsilon(seed):
     compare(seed, norms=DEFAULT_NORMS, timeout_s=5.0, tightest=False, eps_max=True)
 
 
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2 ** 32 - 1))
+@example(seed=2)
+@example(seed=6)
+@example(seed=26)
+def test_encodings_agree(seed):
+    """The step queries built as text or as z3 objects, split below (mode, input) or not
+    (docs/semantics.md §2.5, §2.6): one verdict, the explicit engine's."""
+    design = random_design(seed, norms=DEFAULT_NORMS, max_cells=300)
+    for role, (sym, exp) in ENGINES.items():
+        e = exp(CheckContext(design, Options(timeout_s=3.0)), role).verdict
+        seen = {}
+        for text in (True, False):
+            for split in ("auto", True, False):
+                saved, rc.TEXT = rc.TEXT, text
+                try:
+                    r = sym(CheckContext(design, Options(timeout_s=3.0, decompose=split)), role)
+                finally:
+                    rc.TEXT = saved
+                _replayed(r)
+                seen[(text, split)] = r.verdict
+        decided = {v for v in seen.values() if v != "unknown"}
+        if e != "unknown":
+            decided.add(e)
+        assert len(decided) <= 1, (seed, role, e, seen)
+
+
 def test_generator_is_reproducible_and_varied():
     a, b = random_design(7), random_design(7)
     assert a == b

@@ -16,7 +16,12 @@ class Options:
     timeout_s: float = 60.0
     engine: str = "auto"          # auto | symbolic | explicit
     keep_smt2: bool = False
-    decompose: bool = True
+    # split the negated step below the (mode, input) level (docs/semantics.md §2.5):
+    # "auto" splits only the tightest-κ optimisation, True / False always / never
+    decompose: bool | str = "auto"
+
+    def splits(self, optimising: bool) -> bool:
+        return optimising if self.decompose == "auto" else bool(self.decompose)
 
     @property
     def timeout_ms(self) -> int:

@@ -9,10 +9,13 @@ is *unknown*.  ε is a real variable constrained by ``ε ≥ κ`` so one query c
 
 Decomposition (docs/semantics.md): the negated step condition is an existential
 formula; where it is a disjunction (over plant edges, and for the ∞-norm over
-coordinates and signs of ``‖v‖∞ > b``) it is split into one query per disjunct.  This
-is sound and complete: ``∃x. φ1 ∨ φ2`` is satisfiable iff ``∃x. φ1`` or ``∃x. φ2`` is.
-Splitting is only done where the disjunction is at the top (a single matched input
-and a single abstract edge per target mode).
+coordinates and signs of ``‖v‖∞ > b``) it can be split into one query per disjunct.
+This is sound and complete: ``∃x. φ1 ∨ φ2`` is satisfiable iff ``∃x. φ1`` or ``∃x. φ2``
+is.  Splitting is only done where the disjunction is at the top (a single matched input
+and a single abstract edge per target mode), and by default only for the tightest-κ
+optimisation (``Options.decompose``); decisions ask one query per (mode, input).
+
+The queries are built as SMT-LIB2 text (``smt.Query(text=True)``, module flag ``TEXT``).
 """
 from __future__ import annotations
 
@@ -27,6 +30,7 @@ from .result import HOLDS, UNKNOWN, VIOLATED, Result, Timer
 from ..errors import InternalError
 
 
+TEXT = True                 # build the queries as SMT-LIB2 text (docs/semantics.md §2.6)
 FIRST_PASS_MS = 50
 WINDOW_MS = 250
 WINDOW_CELLS = 10 ** 4      # lattices larger than this get the window pass
@@ -52,7 +56,7 @@ class _Run:
     def query(self, label: str, expect=smt.UNSAT, **kw) -> smt.Query:
         self.queries += 1
         self._last = smt.Query(f"{self.oid}:{label}", timeout_ms=self.ctx.options.timeout_ms, expect=expect,
-                               share=getattr(self, "_last", None), **kw)
+                               share=getattr(self, "_last", None), text=TEXT, **kw)
         return self._last
 
     def solve(self, q: smt.Query) -> str:
@@ -119,7 +123,7 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                     plant_succ = _plant_succs(q, plant, edges, xi, [list(u) for u in cands], "u")
                     atom_cache: dict = {}
                     bounds: dict = {}
-                    for piece in _acasr_pieces(rm, mode, cands, ctx.options.decompose):
+                    for piece in _acasr_pieces(rm, mode, cands, ctx.options.splits(sup_kappa is not None)):
                         if pass_no in (0, 2) and 1 in passes and (mode, j, piece["label"]) not in deferred:
                             continue
                         q.set_timeout(short if pass_no == 1 else min(ctx.options.timeout_ms, WINDOW_MS) if pass_no == 0
@@ -268,7 +272,7 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                 plant_succ = _plant_succs(q, plant, edges, xi, [u_terms] * len(cands), "c")
                 atom_cache: dict = {}
                 enabled = {}
-                for piece in _acsr_pieces(rm, mode, cands, ctx.options.decompose):
+                for piece in _acsr_pieces(rm, mode, cands, ctx.options.splits(sup_kappa is not None)):
                     run.queries += 1
                     q.name = f"{oid}:{mode}:u{ui if ui is not None else 'box'}:{piece['label']}"
                     q.push()

@@ -1,6 +1,6 @@
-; relcheck query c.acasr.step:run:u0:e0:coord1:+
+; relcheck query c.acasr.step:run:u2:all
 ; expected status: unsat
-; mode run, abstract input ['0'], piece e0:coord1:+
+; mode run, abstract input ['1/50'], piece all
 (set-info :status unsat)
 ; benchmark generated from python API
 (set-info :status unknown)
@@ -20,36 +20,37 @@
 (assert
  (<= c_k1 30))
 (assert
- (<= (/ 1.0 200.0) eps))
+ (let ((?x13 (/ 1.0 200.0)))
+ (>= eps ?x13)))
 (assert
- (let ((?x44 (+ (* 1.0 eps) 0.0)))
- (let (($x56 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1)) ?x44) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x44))))
- (let (($x52 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0)) ?x44) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x44))))
- (and $x52 $x56)))))
+ (let ((?x39 (+ (* 1.0 eps) 0.0)))
+ (let (($x23 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x39)))
+ (let ((?x60 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))))
+ (let (($x42 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x39)))
+ (let ((?x37 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))))
+ (and (and (<= ?x37 ?x39) $x42) (and (<= ?x60 ?x39) $x23))))))))
 (assert
- (let ((?x93 (to_real s_e0_k0)))
- (let ((?x94 (- ?x93 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x91 (* (/ 1.0 10.0) ?x33)))
- (let ((?x92 (+ (+ 0.0 (* (/ 1.0 2.0) (to_real c_k0))) ?x91)))
- (or (and (< ?x94 ?x92) (< ?x92 (+ ?x93 (/ 1.0 2.0)))) (= ?x92 ?x94))))))))
+ (let ((?x28 (/ 1.0 2.0)))
+ (let ((?x27 (to_real s_e0_k0)))
+ (let ((?x30 (- ?x27 ?x28)))
+ (let ((?x46 (+ (* ?x28 (to_real c_k0)) (* (/ 1.0 10.0) (to_real c_k1)) 2.0)))
+ (or (and (< ?x30 ?x46) (< ?x46 (+ ?x27 ?x28))) (= ?x46 ?x30)))))))
 (assert
- (let ((?x126 (to_real s_e0_k1)))
- (let ((?x127 (- ?x126 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x124 (* (/ 2.0 5.0) ?x33)))
- (let ((?x125 (+ 0.0 ?x124)))
- (or (and (< ?x127 ?x125) (< ?x125 (+ ?x126 (/ 1.0 2.0)))) (= ?x125 ?x127))))))))
+ (let ((?x28 (/ 1.0 2.0)))
+ (let ((?x67 (to_real s_e0_k1)))
+ (let ((?x68 (- ?x67 ?x28)))
+ (let ((?x24 (+ (* (/ 2.0 5.0) (to_real c_k1)) 1.0)))
+ (or (and (< ?x68 ?x24) (< ?x24 (+ ?x67 ?x28))) (= ?x24 ?x68)))))))
 (assert
- (let (($x155 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
- (and $x155)))
+ (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30))))
 (assert
- (let ((?x79 (+ (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps))) 0.0)))
-(let ((?x165 (+ (+ 0.0 (* (/ 2.0 5.0) xi1)) 0.0)))
-(let ((?x126 (to_real s_e0_k1)))
-(let ((?x154 (* (/ 1.0 100.0) ?x126)))
-(let ((?x112 (* 1.0 (- ?x154 ?x165))))
-(let (($x105 (> ?x112 ?x79)))
-(let (($x179 (or $x105)))
-(and $x179)))))))))
+ (let ((?x127 (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps)))))
+(let ((?x126 (+ ?x127 0.0)))
+(let ((?x191 (- (* (/ 1.0 100.0) (to_real s_e0_k1)) (+ (* (/ 2.0 5.0) xi1) (/ 1.0 100.0)))))
+(let ((?x104 (* 1.0 ?x191)))
+(let ((?x198 (+ (+ (* (/ 1.0 2.0) xi0) (* (/ 1.0 10.0) xi1)) (/ 1.0 50.0))))
+(let ((?x109 (* 1.0 (- (* (/ 1.0 100.0) (to_real s_e0_k0)) ?x198))))
+(let (($x158 (and (and (<= ?x109 ?x126) (<= (- ?x109) ?x126)) (and (<= ?x104 ?x126) (<= (- ?x104) ?x126)))))
+(let (($x70 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
+(or (not $x70) (not $x158)))))))))))
 (check-sat)

@@ -1,6 +1,6 @@
-; relcheck query c.acasr.step:run:u1:e0:coord0:+
+; relcheck query c.acasr.step:run:u4:all
 ; expected status: unsat
-; mode run, abstract input ['1/100'], piece e0:coord0:+
+; mode run, abstract input ['1/25'], piece all
 (set-info :status unsat)
 ; benchmark generated from python API
 (set-info :status unknown)
@@ -20,36 +20,37 @@
 (assert
  (<= c_k1 30))
 (assert
- (<= (/ 1.0 200.0) eps))
+ (let ((?x20 (/ 1.0 200.0)))
+ (>= eps ?x20)))
 (assert
- (let ((?x46 (+ (* 1.0 eps) 0.0)))
- (let (($x57 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1)) ?x46) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x46))))
- (let (($x53 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0)) ?x46) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x46))))
- (and $x53 $x57)))))
+ (let ((?x60 (+ (* 1.0 eps) 0.0)))
+ (let (($x66 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x60)))
+ (let ((?x64 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))))
+ (let (($x23 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x60)))
+ (let ((?x55 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))))
+ (and (and (<= ?x55 ?x60) $x23) (and (<= ?x64 ?x60) $x66))))))))
 (assert
- (let ((?x93 (to_real s_e0_k0)))
- (let ((?x72 (- ?x93 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x76 (* (/ 1.0 10.0) ?x33)))
- (let ((?x59 (+ (+ 1.0 (* (/ 1.0 2.0) (to_real c_k0))) ?x76)))
- (or (and (< ?x72 ?x59) (< ?x59 (+ ?x93 (/ 1.0 2.0)))) (= ?x59 ?x72))))))))
+ (let ((?x44 (/ 1.0 2.0)))
+ (let ((?x36 (to_real s_e0_k0)))
+ (let ((?x37 (- ?x36 ?x44)))
+ (let ((?x28 (+ (* ?x44 (to_real c_k0)) (* (/ 1.0 10.0) (to_real c_k1)) 4.0)))
+ (or (and (< ?x37 ?x28) (< ?x28 (+ ?x36 ?x44))) (= ?x28 ?x37)))))))
 (assert
- (let ((?x126 (to_real s_e0_k1)))
- (let ((?x180 (- ?x126 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x170 (* (/ 2.0 5.0) ?x33)))
- (let ((?x69 (+ (/ 1.0 2.0) ?x170)))
- (or (and (< ?x180 ?x69) (< ?x69 (+ ?x126 (/ 1.0 2.0)))) (= ?x69 ?x180))))))))
+ (let ((?x44 (/ 1.0 2.0)))
+ (let ((?x51 (to_real s_e0_k1)))
+ (let ((?x52 (- ?x51 ?x44)))
+ (let ((?x30 (+ (* (/ 2.0 5.0) (to_real c_k1)) 2.0)))
+ (or (and (< ?x52 ?x30) (< ?x30 (+ ?x51 ?x44))) (= ?x30 ?x52)))))))
 (assert
- (let (($x155 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
- (and $x155)))
+ (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30))))
 (assert
- (let ((?x79 (+ (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps))) 0.0)))
-(let ((?x185 (+ (+ (+ 0.0 (* (/ 1.0 2.0) xi0)) (* (/ 1.0 10.0) xi1)) (/ 1.0 100.0))))
-(let ((?x93 (to_real s_e0_k0)))
-(let ((?x153 (* (/ 1.0 100.0) ?x93)))
-(let ((?x165 (* 1.0 (- ?x153 ?x185))))
-(let (($x104 (> ?x165 ?x79)))
-(let (($x117 (or $x104)))
-(and $x117)))))))))
+ (let ((?x152 (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps)))))
+(let ((?x97 (+ ?x152 0.0)))
+(let ((?x105 (- (* (/ 1.0 100.0) (to_real s_e0_k1)) (+ (* (/ 2.0 5.0) xi1) (/ 1.0 50.0)))))
+(let ((?x156 (* 1.0 ?x105)))
+(let ((?x173 (+ (+ (* (/ 1.0 2.0) xi0) (* (/ 1.0 10.0) xi1)) (/ 1.0 25.0))))
+(let ((?x122 (* 1.0 (- (* (/ 1.0 100.0) (to_real s_e0_k0)) ?x173))))
+(let (($x107 (and (and (<= ?x122 ?x97) (<= (- ?x122) ?x97)) (and (<= ?x156 ?x97) (<= (- ?x156) ?x97)))))
+(let (($x74 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
+(or (not $x74) (not $x107)))))))))))
 (check-sat)

@@ -1,6 +1,6 @@
-; relcheck query c.acasr.step:run:u1:e0:coord0:-
+; relcheck query c.acasr.step:run:u5:all
 ; expected status: unsat
-; mode run, abstract input ['1/100'], piece e0:coord0:-
+; mode run, abstract input ['1/20'], piece all
 (set-info :status unsat)
 ; benchmark generated from python API
 (set-info :status unknown)
@@ -20,36 +20,37 @@
 (assert
  (<= c_k1 30))
 (assert
- (<= (/ 1.0 200.0) eps))
+ (let ((?x75 (/ 1.0 200.0)))
+ (>= eps ?x75)))
 (assert
- (let ((?x46 (+ (* 1.0 eps) 0.0)))
- (let (($x57 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1)) ?x46) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x46))))
- (let (($x53 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0)) ?x46) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x46))))
- (and $x53 $x57)))))
+ (let ((?x34 (+ (* 1.0 eps) 0.0)))
+ (let (($x40 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x34)))
+ (let ((?x42 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))))
+ (let (($x59 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x34)))
+ (let ((?x27 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))))
+ (and (and (<= ?x27 ?x34) $x59) (and (<= ?x42 ?x34) $x40))))))))
 (assert
- (let ((?x93 (to_real s_e0_k0)))
- (let ((?x72 (- ?x93 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x76 (* (/ 1.0 10.0) ?x33)))
- (let ((?x59 (+ (+ 1.0 (* (/ 1.0 2.0) (to_real c_k0))) ?x76)))
- (or (and (< ?x72 ?x59) (< ?x59 (+ ?x93 (/ 1.0 2.0)))) (= ?x59 ?x72))))))))
+ (let ((?x47 (/ 1.0 2.0)))
+ (let ((?x19 (to_real s_e0_k0)))
+ (let ((?x24 (- ?x19 ?x47)))
+ (let ((?x63 (+ (* ?x47 (to_real c_k0)) (* (/ 1.0 10.0) (to_real c_k1)) 5.0)))
+ (or (and (< ?x24 ?x63) (< ?x63 (+ ?x19 ?x47))) (= ?x63 ?x24)))))))
 (assert
- (let ((?x126 (to_real s_e0_k1)))
- (let ((?x180 (- ?x126 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x170 (* (/ 2.0 5.0) ?x33)))
- (let ((?x69 (+ (/ 1.0 2.0) ?x170)))
- (or (and (< ?x180 ?x69) (< ?x69 (+ ?x126 (/ 1.0 2.0)))) (= ?x69 ?x180))))))))
+ (let ((?x47 (/ 1.0 2.0)))
+ (let ((?x22 (to_real s_e0_k1)))
+ (let ((?x23 (- ?x22 ?x47)))
+ (let ((?x64 (+ (* (/ 2.0 5.0) (to_real c_k1)) (/ 5.0 2.0))))
+ (or (and (< ?x23 ?x64) (< ?x64 (+ ?x22 ?x47))) (= ?x64 ?x23)))))))
 (assert
- (let (($x155 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
- (and $x155)))
+ (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30))))
 (assert
- (let ((?x79 (+ (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps))) 0.0)))
-(let ((?x185 (+ (+ (+ 0.0 (* (/ 1.0 2.0) xi0)) (* (/ 1.0 10.0) xi1)) (/ 1.0 100.0))))
-(let ((?x93 (to_real s_e0_k0)))
-(let ((?x153 (* (/ 1.0 100.0) ?x93)))
-(let ((?x165 (* 1.0 (- ?x153 ?x185))))
-(let (($x113 (> (- ?x165) ?x79)))
-(let (($x109 (or $x113)))
-(and $x109)))))))))
+ (let ((?x129 (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps)))))
+(let ((?x157 (+ ?x129 0.0)))
+(let ((?x142 (- (* (/ 1.0 100.0) (to_real s_e0_k1)) (+ (* (/ 2.0 5.0) xi1) (/ 1.0 40.0)))))
+(let ((?x191 (* 1.0 ?x142)))
+(let ((?x99 (+ (+ (* (/ 1.0 2.0) xi0) (* (/ 1.0 10.0) xi1)) (/ 1.0 20.0))))
+(let ((?x103 (* 1.0 (- (* (/ 1.0 100.0) (to_real s_e0_k0)) ?x99))))
+(let (($x190 (and (and (<= ?x103 ?x157) (<= (- ?x103) ?x157)) (and (<= ?x191 ?x157) (<= (- ?x191) ?x157)))))
+(let (($x136 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
+(or (not $x136) (not $x190)))))))))))
 (check-sat)

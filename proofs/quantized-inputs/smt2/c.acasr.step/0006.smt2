@@ -1,6 +1,6 @@
-; relcheck query c.acasr.step:run:u1:e0:coord1:+
+; relcheck query c.acasr.step:run:u6:all
 ; expected status: unsat
-; mode run, abstract input ['1/100'], piece e0:coord1:+
+; mode run, abstract input ['3/50'], piece all
 (set-info :status unsat)
 ; benchmark generated from python API
 (set-info :status unknown)
@@ -20,36 +20,37 @@
 (assert
  (<= c_k1 30))
 (assert
- (<= (/ 1.0 200.0) eps))
+ (let ((?x13 (/ 1.0 200.0)))
+ (>= eps ?x13)))
 (assert
- (let ((?x46 (+ (* 1.0 eps) 0.0)))
- (let (($x57 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1)) ?x46) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x46))))
- (let (($x53 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0)) ?x46) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x46))))
- (and $x53 $x57)))))
+ (let ((?x64 (+ (* 1.0 eps) 0.0)))
+ (let (($x50 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x64)))
+ (let ((?x24 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))))
+ (let (($x66 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x64)))
+ (let ((?x15 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))))
+ (and (and (<= ?x15 ?x64) $x66) (and (<= ?x24 ?x64) $x50))))))))
 (assert
- (let ((?x93 (to_real s_e0_k0)))
- (let ((?x72 (- ?x93 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x76 (* (/ 1.0 10.0) ?x33)))
- (let ((?x59 (+ (+ 1.0 (* (/ 1.0 2.0) (to_real c_k0))) ?x76)))
- (or (and (< ?x72 ?x59) (< ?x59 (+ ?x93 (/ 1.0 2.0)))) (= ?x59 ?x72))))))))
+ (let ((?x54 (/ 1.0 2.0)))
+ (let ((?x43 (to_real s_e0_k0)))
+ (let ((?x55 (- ?x43 ?x54)))
+ (let ((?x44 (+ (* ?x54 (to_real c_k0)) (* (/ 1.0 10.0) (to_real c_k1)) 6.0)))
+ (or (and (< ?x55 ?x44) (< ?x44 (+ ?x43 ?x54))) (= ?x44 ?x55)))))))
 (assert
- (let ((?x126 (to_real s_e0_k1)))
- (let ((?x180 (- ?x126 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x170 (* (/ 2.0 5.0) ?x33)))
- (let ((?x69 (+ (/ 1.0 2.0) ?x170)))
- (or (and (< ?x180 ?x69) (< ?x69 (+ ?x126 (/ 1.0 2.0)))) (= ?x69 ?x180))))))))
+ (let ((?x54 (/ 1.0 2.0)))
+ (let ((?x32 (to_real s_e0_k1)))
+ (let ((?x59 (- ?x32 ?x54)))
+ (let ((?x37 (+ (* (/ 2.0 5.0) (to_real c_k1)) 3.0)))
+ (or (and (< ?x59 ?x37) (< ?x37 (+ ?x32 ?x54))) (= ?x37 ?x59)))))))
 (assert
- (let (($x155 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
- (and $x155)))
+ (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30))))
 (assert
- (let ((?x79 (+ (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps))) 0.0)))
-(let ((?x186 (+ (+ 0.0 (* (/ 2.0 5.0) xi1)) (/ 1.0 200.0))))
-(let ((?x126 (to_real s_e0_k1)))
-(let ((?x154 (* (/ 1.0 100.0) ?x126)))
-(let ((?x133 (* 1.0 (- ?x154 ?x186))))
-(let (($x184 (> ?x133 ?x79)))
-(let (($x80 (or $x184)))
-(and $x80)))))))))
+ (let ((?x158 (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps)))))
+(let ((?x98 (+ ?x158 0.0)))
+(let ((?x180 (- (* (/ 1.0 100.0) (to_real s_e0_k1)) (+ (* (/ 2.0 5.0) xi1) (/ 3.0 100.0)))))
+(let ((?x132 (* 1.0 ?x180)))
+(let ((?x86 (+ (+ (* (/ 1.0 2.0) xi0) (* (/ 1.0 10.0) xi1)) (/ 3.0 50.0))))
+(let ((?x85 (* 1.0 (- (* (/ 1.0 100.0) (to_real s_e0_k0)) ?x86))))
+(let (($x191 (and (and (<= ?x85 ?x98) (<= (- ?x85) ?x98)) (and (<= ?x132 ?x98) (<= (- ?x132) ?x98)))))
+(let (($x72 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
+(or (not $x72) (not $x191)))))))))))
 (check-sat)

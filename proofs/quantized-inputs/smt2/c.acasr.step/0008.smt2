@@ -1,6 +1,6 @@
-; relcheck query c.acasr.step:run:u2:e0:coord0:+
+; relcheck query c.acasr.step:run:u8:all
 ; expected status: unsat
-; mode run, abstract input ['1/50'], piece e0:coord0:+
+; mode run, abstract input ['2/25'], piece all
 (set-info :status unsat)
 ; benchmark generated from python API
 (set-info :status unknown)
@@ -20,36 +20,37 @@
 (assert
  (<= c_k1 30))
 (assert
- (<= (/ 1.0 200.0) eps))
+ (let ((?x210 (/ 1.0 200.0)))
+ (>= eps ?x210)))
 (assert
- (let ((?x49 (+ (* 1.0 eps) 0.0)))
- (let (($x39 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1)) ?x49) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x49))))
- (let (($x54 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0)) ?x49) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x49))))
- (and $x54 $x39)))))
+ (let ((?x52 (+ (* 1.0 eps) 0.0)))
+ (let (($x31 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x52)))
+ (let ((?x30 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))))
+ (let (($x41 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x52)))
+ (let ((?x19 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))))
+ (and (and (<= ?x19 ?x52) $x41) (and (<= ?x30 ?x52) $x31))))))))
 (assert
- (let ((?x93 (to_real s_e0_k0)))
- (let ((?x116 (- ?x93 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x115 (* (/ 1.0 10.0) ?x33)))
- (let ((?x28 (+ (+ 2.0 (* (/ 1.0 2.0) (to_real c_k0))) ?x115)))
- (or (and (< ?x116 ?x28) (< ?x28 (+ ?x93 (/ 1.0 2.0)))) (= ?x28 ?x116))))))))
+ (let ((?x15 (/ 1.0 2.0)))
+ (let ((?x62 (to_real s_e0_k0)))
+ (let ((?x35 (- ?x62 ?x15)))
+ (let ((?x54 (+ (* ?x15 (to_real c_k0)) (* (/ 1.0 10.0) (to_real c_k1)) 8.0)))
+ (or (and (< ?x35 ?x54) (< ?x54 (+ ?x62 ?x15))) (= ?x54 ?x35)))))))
 (assert
- (let ((?x126 (to_real s_e0_k1)))
- (let ((?x149 (- ?x126 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x142 (* (/ 2.0 5.0) ?x33)))
- (let ((?x139 (+ 1.0 ?x142)))
- (or (and (< ?x149 ?x139) (< ?x139 (+ ?x126 (/ 1.0 2.0)))) (= ?x139 ?x149))))))))
+ (let ((?x15 (/ 1.0 2.0)))
+ (let ((?x39 (to_real s_e0_k1)))
+ (let ((?x40 (- ?x39 ?x15)))
+ (let ((?x55 (+ (* (/ 2.0 5.0) (to_real c_k1)) 4.0)))
+ (or (and (< ?x40 ?x55) (< ?x55 (+ ?x39 ?x15))) (= ?x55 ?x40)))))))
 (assert
- (let (($x155 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
- (and $x155)))
+ (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30))))
 (assert
- (let ((?x79 (+ (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps))) 0.0)))
-(let ((?x188 (+ (+ (+ 0.0 (* (/ 1.0 2.0) xi0)) (* (/ 1.0 10.0) xi1)) (/ 1.0 50.0))))
-(let ((?x93 (to_real s_e0_k0)))
-(let ((?x153 (* (/ 1.0 100.0) ?x93)))
-(let ((?x186 (* 1.0 (- ?x153 ?x188))))
-(let (($x114 (> ?x186 ?x79)))
-(let (($x16 (or $x114)))
-(and $x16)))))))))
+ (let ((?x125 (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps)))))
+(let ((?x209 (+ ?x125 0.0)))
+(let ((?x86 (- (* (/ 1.0 100.0) (to_real s_e0_k1)) (+ (* (/ 2.0 5.0) xi1) (/ 1.0 25.0)))))
+(let ((?x92 (* 1.0 ?x86)))
+(let ((?x190 (+ (+ (* (/ 1.0 2.0) xi0) (* (/ 1.0 10.0) xi1)) (/ 2.0 25.0))))
+(let ((?x168 (* 1.0 (- (* (/ 1.0 100.0) (to_real s_e0_k0)) ?x190))))
+(let (($x217 (and (and (<= ?x168 ?x209) (<= (- ?x168) ?x209)) (and (<= ?x92 ?x209) (<= (- ?x92) ?x209)))))
+(let (($x76 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
+(or (not $x76) (not $x217)))))))))))
 (check-sat)

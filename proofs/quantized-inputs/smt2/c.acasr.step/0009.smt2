@@ -1,6 +1,6 @@
-; relcheck query c.acasr.step:run:u2:e0:coord0:-
+; relcheck query c.acasr.step:run:u9:all
 ; expected status: unsat
-; mode run, abstract input ['1/50'], piece e0:coord0:-
+; mode run, abstract input ['9/100'], piece all
 (set-info :status unsat)
 ; benchmark generated from python API
 (set-info :status unknown)
@@ -20,36 +20,37 @@
 (assert
  (<= c_k1 30))
 (assert
- (<= (/ 1.0 200.0) eps))
+ (let ((?x75 (/ 1.0 200.0)))
+ (>= eps ?x75)))
 (assert
- (let ((?x49 (+ (* 1.0 eps) 0.0)))
- (let (($x39 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1)) ?x49) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x49))))
- (let (($x54 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0)) ?x49) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x49))))
- (and $x54 $x39)))))
+ (let ((?x23 (+ (* 1.0 eps) 0.0)))
+ (let (($x65 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x23)))
+ (let ((?x33 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))))
+ (let (($x58 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x23)))
+ (let ((?x43 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))))
+ (and (and (<= ?x43 ?x23) $x58) (and (<= ?x33 ?x23) $x65))))))))
 (assert
- (let ((?x93 (to_real s_e0_k0)))
- (let ((?x116 (- ?x93 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x115 (* (/ 1.0 10.0) ?x33)))
- (let ((?x28 (+ (+ 2.0 (* (/ 1.0 2.0) (to_real c_k0))) ?x115)))
- (or (and (< ?x116 ?x28) (< ?x28 (+ ?x93 (/ 1.0 2.0)))) (= ?x28 ?x116))))))))
+ (let ((?x36 (/ 1.0 2.0)))
+ (let ((?x56 (to_real s_e0_k0)))
+ (let ((?x37 (- ?x56 ?x36)))
+ (let ((?x21 (+ (* ?x36 (to_real c_k0)) (* (/ 1.0 10.0) (to_real c_k1)) 9.0)))
+ (or (and (< ?x37 ?x21) (< ?x21 (+ ?x56 ?x36))) (= ?x21 ?x37)))))))
 (assert
- (let ((?x126 (to_real s_e0_k1)))
- (let ((?x149 (- ?x126 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x142 (* (/ 2.0 5.0) ?x33)))
- (let ((?x139 (+ 1.0 ?x142)))
- (or (and (< ?x149 ?x139) (< ?x139 (+ ?x126 (/ 1.0 2.0)))) (= ?x139 ?x149))))))))
+ (let ((?x36 (/ 1.0 2.0)))
+ (let ((?x41 (to_real s_e0_k1)))
+ (let ((?x63 (- ?x41 ?x36)))
+ (let ((?x59 (+ (* (/ 2.0 5.0) (to_real c_k1)) (/ 9.0 2.0))))
+ (or (and (< ?x63 ?x59) (< ?x59 (+ ?x41 ?x36))) (= ?x59 ?x63)))))))
 (assert
- (let (($x155 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
- (and $x155)))
+ (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30))))
 (assert
- (let ((?x79 (+ (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps))) 0.0)))
-(let ((?x188 (+ (+ (+ 0.0 (* (/ 1.0 2.0) xi0)) (* (/ 1.0 10.0) xi1)) (/ 1.0 50.0))))
-(let ((?x93 (to_real s_e0_k0)))
-(let ((?x153 (* (/ 1.0 100.0) ?x93)))
-(let ((?x186 (* 1.0 (- ?x153 ?x188))))
-(let (($x25 (> (- ?x186) ?x79)))
-(let (($x129 (or $x25)))
-(and $x129)))))))))
+ (let ((?x132 (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps)))))
+(let ((?x151 (+ ?x132 0.0)))
+(let ((?x89 (- (* (/ 1.0 100.0) (to_real s_e0_k1)) (+ (* (/ 2.0 5.0) xi1) (/ 9.0 200.0)))))
+(let ((?x152 (* 1.0 ?x89)))
+(let ((?x96 (+ (+ (* (/ 1.0 2.0) xi0) (* (/ 1.0 10.0) xi1)) (/ 9.0 100.0))))
+(let ((?x241 (* 1.0 (- (* (/ 1.0 100.0) (to_real s_e0_k0)) ?x96))))
+(let (($x112 (and (and (<= ?x241 ?x151) (<= (- ?x241) ?x151)) (and (<= ?x152 ?x151) (<= (- ?x152) ?x151)))))
+(let (($x102 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
+(or (not $x102) (not $x112)))))))))))
 (check-sat)

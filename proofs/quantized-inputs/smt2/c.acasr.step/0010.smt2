@@ -1,6 +1,6 @@
-; relcheck query c.acasr.step:run:u2:e0:coord1:+
+; relcheck query c.acasr.step:run:u10:all
 ; expected status: unsat
-; mode run, abstract input ['1/50'], piece e0:coord1:+
+; mode run, abstract input ['1/10'], piece all
 (set-info :status unsat)
 ; benchmark generated from python API
 (set-info :status unknown)
@@ -20,36 +20,38 @@
 (assert
  (<= c_k1 30))
 (assert
- (<= (/ 1.0 200.0) eps))
+ (let ((?x165 (/ 1.0 200.0)))
+ (>= eps ?x165)))
 (assert
- (let ((?x49 (+ (* 1.0 eps) 0.0)))
- (let (($x39 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1)) ?x49) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x49))))
- (let (($x54 (and (<= (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0)) ?x49) (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x49))))
- (and $x54 $x39)))))
+ (let ((?x59 (+ (* 1.0 eps) 0.0)))
+ (let (($x38 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x59)))
+ (let ((?x37 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))))
+ (let (($x22 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x59)))
+ (let ((?x26 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))))
+ (and (and (<= ?x26 ?x59) $x22) (and (<= ?x37 ?x59) $x38))))))))
 (assert
- (let ((?x93 (to_real s_e0_k0)))
- (let ((?x116 (- ?x93 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x115 (* (/ 1.0 10.0) ?x33)))
- (let ((?x28 (+ (+ 2.0 (* (/ 1.0 2.0) (to_real c_k0))) ?x115)))
- (or (and (< ?x116 ?x28) (< ?x28 (+ ?x93 (/ 1.0 2.0)))) (= ?x28 ?x116))))))))
+ (let ((?x19 (/ 1.0 2.0)))
+ (let ((?x69 (to_real s_e0_k0)))
+ (let ((?x24 (- ?x69 ?x19)))
+ (let ((?x39 (+ (* ?x19 (to_real c_k0)) (* (/ 1.0 10.0) (to_real c_k1)) 10.0)))
+ (or (and (< ?x24 ?x39) (< ?x39 (+ ?x69 ?x19))) (= ?x39 ?x24)))))))
 (assert
- (let ((?x126 (to_real s_e0_k1)))
- (let ((?x149 (- ?x126 (/ 1.0 2.0))))
- (let ((?x33 (to_real c_k1)))
- (let ((?x142 (* (/ 2.0 5.0) ?x33)))
- (let ((?x139 (+ 1.0 ?x142)))
- (or (and (< ?x149 ?x139) (< ?x139 (+ ?x126 (/ 1.0 2.0)))) (= ?x139 ?x149))))))))
+ (let ((?x19 (/ 1.0 2.0)))
+ (let ((?x57 (to_real s_e0_k1)))
+ (let ((?x60 (- ?x57 ?x19)))
+ (let ((?x62 (+ (* (/ 2.0 5.0) (to_real c_k1)) 5.0)))
+ (or (and (< ?x60 ?x62) (< ?x62 (+ ?x57 ?x19))) (= ?x62 ?x60)))))))
 (assert
- (let (($x155 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
- (and $x155)))
+ (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30))))
 (assert
- (let ((?x79 (+ (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps))) 0.0)))
-(let ((?x189 (+ (+ 0.0 (* (/ 2.0 5.0) xi1)) (/ 1.0 100.0))))
-(let ((?x126 (to_real s_e0_k1)))
-(let ((?x154 (* (/ 1.0 100.0) ?x126)))
-(let ((?x119 (* 1.0 (- ?x154 ?x189))))
-(let (($x95 (> ?x119 ?x79)))
-(let (($x104 (or $x95)))
-(and $x104)))))))))
+ (let ((?x114 (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 3.0 5.0) eps)))))
+(let ((?x181 (+ ?x114 0.0)))
+(let ((?x201 (- (* (/ 1.0 100.0) (to_real s_e0_k1)) (+ (* (/ 2.0 5.0) xi1) (/ 1.0 20.0)))))
+(let ((?x174 (* 1.0 ?x201)))
+(let ((?x48 (/ 1.0 10.0)))
+(let ((?x98 (- (* (/ 1.0 100.0) (to_real s_e0_k0)) (+ (+ (* (/ 1.0 2.0) xi0) (* ?x48 xi1)) ?x48))))
+(let ((?x86 (* 1.0 ?x98)))
+(let (($x144 (and (and (<= ?x86 ?x181) (<= (- ?x86) ?x181)) (and (<= ?x174 ?x181) (<= (- ?x174) ?x181)))))
+(let (($x71 (and (and (>= s_e0_k0 0) (<= s_e0_k0 30)) (and (>= s_e0_k1 0) (<= s_e0_k1 30)))))
+(or (not $x71) (not $x144))))))))))))
 (check-sat)

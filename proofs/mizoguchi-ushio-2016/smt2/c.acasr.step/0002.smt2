@@ -1,0 +1,88 @@
+; relcheck query c.acasr.step:01:u0:all
+; expected status: unsat
+; mode 01, abstract input ['4/125'], piece all
+(set-info :status unsat)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun c_k0 () Int)
+(declare-fun c_k1 () Int)
+(declare-fun eps () Real)
+(declare-fun xi1 () Real)
+(declare-fun xi0 () Real)
+(declare-fun s_e0_k0 () Int)
+(declare-fun s_e0_k1 () Int)
+(declare-fun s_e1_k0 () Int)
+(declare-fun s_e1_k1 () Int)
+(assert
+ (>= c_k0 0))
+(assert
+ (<= c_k0 40))
+(assert
+ (>= c_k1 0))
+(assert
+ (<= c_k1 40))
+(assert
+ (let ((?x43 (/ 1.0 200.0)))
+ (>= eps ?x43)))
+(assert
+ (let ((?x15 (+ (* 1.0 eps) 0.0)))
+ (let (($x35 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x15)))
+ (let ((?x32 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))))
+ (let (($x29 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x15)))
+ (let ((?x18 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))))
+ (and (and (<= ?x18 ?x15) $x29) (and (<= ?x32 ?x15) $x35))))))))
+(assert
+ (let ((?x100 (/ 1.0 2.0)))
+ (let ((?x57 (to_real s_e0_k0)))
+ (let ((?x77 (- ?x57 ?x100)))
+ (let ((?x22 (to_real c_k0)))
+ (let ((?x58 (* ?x100 ?x22)))
+ (let ((?x25 (+ ?x58 (/ 36056.0 3125.0))))
+ (or (and (< ?x77 ?x25) (< ?x25 (+ ?x57 ?x100))) (= ?x25 ?x77)))))))))
+(assert
+ (let ((?x100 (/ 1.0 2.0)))
+ (let ((?x74 (to_real s_e0_k1)))
+ (let ((?x46 (- ?x74 ?x100)))
+ (let ((?x37 (to_real c_k1)))
+ (let ((?x49 (/ 1.0 4.0)))
+ (let ((?x51 (* ?x49 ?x37)))
+ (let ((?x55 (+ ?x51 (/ 39051.0 3125.0))))
+ (or (and (< ?x46 ?x55) (< ?x55 (+ ?x74 ?x100))) (= ?x55 ?x46))))))))))
+(assert
+ (let ((?x100 (/ 1.0 2.0)))
+ (let ((?x61 (to_real s_e1_k0)))
+ (let ((?x62 (- ?x61 ?x100)))
+ (let ((?x22 (to_real c_k0)))
+ (let ((?x58 (* ?x100 ?x22)))
+ (or (and (< ?x62 ?x58) (< ?x58 (+ ?x61 ?x100))) (= ?x58 ?x62))))))))
+(assert
+ (let ((?x100 (/ 1.0 2.0)))
+ (let ((?x102 (to_real s_e1_k1)))
+ (let ((?x103 (- ?x102 ?x100)))
+ (let ((?x37 (to_real c_k1)))
+ (let ((?x49 (/ 1.0 4.0)))
+ (let ((?x51 (* ?x49 ?x37)))
+ (or (and (< ?x103 ?x51) (< ?x51 (+ ?x102 ?x100))) (= ?x51 ?x103)))))))))
+(assert
+ (let (($x92 (and (and (>= s_e1_k0 0) (<= s_e1_k0 40)) (and (>= s_e1_k1 0) (<= s_e1_k1 40)))))
+ (let (($x90 (and (and (>= s_e0_k0 0) (<= s_e0_k0 40)) (and (>= s_e0_k1 0) (<= s_e0_k1 40)))))
+ (and $x90 $x92))))
+(assert
+ (let ((?x125 (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 1.0 2.0) eps)))))
+(let ((?x262 (+ ?x125 0.0)))
+(let ((?x49 (/ 1.0 4.0)))
+(let ((?x109 (* ?x49 xi1)))
+(let ((?x167 (* 1.0 (- (* (/ 1.0 100.0) (to_real s_e1_k1)) ?x109))))
+(let ((?x100 (/ 1.0 2.0)))
+(let ((?x129 (* ?x100 xi0)))
+(let ((?x308 (* 1.0 (- (* (/ 1.0 100.0) (to_real s_e1_k0)) ?x129))))
+(let (($x226 (and (and (<= ?x308 ?x262) (<= (- ?x308) ?x262)) (and (<= ?x167 ?x262) (<= (- ?x167) ?x262)))))
+(let (($x92 (and (and (>= s_e1_k0 0) (<= s_e1_k0 40)) (and (>= s_e1_k1 0) (<= s_e1_k1 40)))))
+(let ((?x171 (- (* (/ 1.0 100.0) (to_real s_e0_k1)) (+ ?x109 (/ 39051.0 312500.0)))))
+(let ((?x160 (* 1.0 ?x171)))
+(let ((?x110 (- (* (/ 1.0 100.0) (to_real s_e0_k0)) (+ ?x129 (/ 9014.0 78125.0)))))
+(let ((?x209 (* 1.0 ?x110)))
+(let (($x149 (and (and (<= ?x209 ?x262) (<= (- ?x209) ?x262)) (and (<= ?x160 ?x262) (<= (- ?x160) ?x262)))))
+(let (($x90 (and (and (>= s_e0_k0 0) (<= s_e0_k0 40)) (and (>= s_e0_k1 0) (<= s_e0_k1 40)))))
+(or (or (not $x90) (not $x149)) (or (not $x92) (not $x226))))))))))))))))))))
+(check-sat)

@@ -1,0 +1,88 @@
+; relcheck query c.acasr.step:01:u1:all
+; expected status: unsat
+; mode 01, abstract input ['8/125'], piece all
+(set-info :status unsat)
+; benchmark generated from python API
+(set-info :status unknown)
+(declare-fun c_k0 () Int)
+(declare-fun c_k1 () Int)
+(declare-fun eps () Real)
+(declare-fun xi1 () Real)
+(declare-fun xi0 () Real)
+(declare-fun s_e0_k0 () Int)
+(declare-fun s_e0_k1 () Int)
+(declare-fun s_e1_k0 () Int)
+(declare-fun s_e1_k1 () Int)
+(assert
+ (>= c_k0 0))
+(assert
+ (<= c_k0 40))
+(assert
+ (>= c_k1 0))
+(assert
+ (<= c_k1 40))
+(assert
+ (let ((?x89 (/ 1.0 200.0)))
+ (>= eps ?x89)))
+(assert
+ (let ((?x91 (+ (* 1.0 eps) 0.0)))
+ (let (($x84 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))) ?x91)))
+ (let ((?x105 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k1)) xi1))))
+ (let (($x103 (<= (- (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))) ?x91)))
+ (let ((?x93 (* 1.0 (- (* (/ 1.0 100.0) (to_real c_k0)) xi0))))
+ (and (and (<= ?x93 ?x91) $x103) (and (<= ?x105 ?x91) $x84))))))))
+(assert
+ (let ((?x22 (/ 1.0 2.0)))
+ (let ((?x62 (to_real s_e0_k0)))
+ (let ((?x58 (- ?x62 ?x22)))
+ (let ((?x96 (to_real c_k0)))
+ (let ((?x66 (* ?x22 ?x96)))
+ (let ((?x99 (+ ?x66 (/ 72112.0 3125.0))))
+ (or (and (< ?x58 ?x99) (< ?x99 (+ ?x62 ?x22))) (= ?x99 ?x58)))))))))
+(assert
+ (let ((?x22 (/ 1.0 2.0)))
+ (let ((?x55 (to_real s_e0_k1)))
+ (let ((?x76 (- ?x55 ?x22)))
+ (let ((?x37 (to_real c_k1)))
+ (let ((?x50 (/ 1.0 4.0)))
+ (let ((?x78 (* ?x50 ?x37)))
+ (let ((?x82 (+ ?x78 (/ 78102.0 3125.0))))
+ (or (and (< ?x76 ?x82) (< ?x82 (+ ?x55 ?x22))) (= ?x82 ?x76))))))))))
+(assert
+ (let ((?x22 (/ 1.0 2.0)))
+ (let ((?x68 (to_real s_e1_k0)))
+ (let ((?x69 (- ?x68 ?x22)))
+ (let ((?x96 (to_real c_k0)))
+ (let ((?x66 (* ?x22 ?x96)))
+ (or (and (< ?x69 ?x66) (< ?x66 (+ ?x68 ?x22))) (= ?x66 ?x69))))))))
+(assert
+ (let ((?x22 (/ 1.0 2.0)))
+ (let ((?x19 (to_real s_e1_k1)))
+ (let ((?x18 (- ?x19 ?x22)))
+ (let ((?x37 (to_real c_k1)))
+ (let ((?x50 (/ 1.0 4.0)))
+ (let ((?x78 (* ?x50 ?x37)))
+ (or (and (< ?x18 ?x78) (< ?x78 (+ ?x19 ?x22))) (= ?x78 ?x18)))))))))
+(assert
+ (let (($x39 (and (and (>= s_e1_k0 0) (<= s_e1_k0 40)) (and (>= s_e1_k1 0) (<= s_e1_k1 40)))))
+ (let (($x36 (and (and (>= s_e0_k0 0) (<= s_e0_k0 40)) (and (>= s_e0_k1 0) (<= s_e0_k1 40)))))
+ (and $x36 $x39))))
+(assert
+ (let ((?x178 (* 1.0 (+ (+ (/ 1.0 200.0) 0.0) (* (/ 1.0 2.0) eps)))))
+(let ((?x207 (+ ?x178 0.0)))
+(let ((?x50 (/ 1.0 4.0)))
+(let ((?x147 (* ?x50 xi1)))
+(let ((?x141 (* 1.0 (- (* (/ 1.0 100.0) (to_real s_e1_k1)) ?x147))))
+(let ((?x22 (/ 1.0 2.0)))
+(let ((?x318 (* ?x22 xi0)))
+(let ((?x125 (* 1.0 (- (* (/ 1.0 100.0) (to_real s_e1_k0)) ?x318))))
+(let (($x154 (and (and (<= ?x125 ?x207) (<= (- ?x125) ?x207)) (and (<= ?x141 ?x207) (<= (- ?x141) ?x207)))))
+(let (($x39 (and (and (>= s_e1_k0 0) (<= s_e1_k0 40)) (and (>= s_e1_k1 0) (<= s_e1_k1 40)))))
+(let ((?x202 (- (* (/ 1.0 100.0) (to_real s_e0_k1)) (+ ?x147 (/ 39051.0 156250.0)))))
+(let ((?x110 (* 1.0 ?x202)))
+(let ((?x232 (- (* (/ 1.0 100.0) (to_real s_e0_k0)) (+ ?x318 (/ 18028.0 78125.0)))))
+(let ((?x216 (* 1.0 ?x232)))
+(let (($x158 (and (and (<= ?x216 ?x207) (<= (- ?x216) ?x207)) (and (<= ?x110 ?x207) (<= (- ?x110) ?x207)))))
+(let (($x36 (and (and (>= s_e0_k0 0) (<= s_e0_k0 40)) (and (>= s_e0_k1 0) (<= s_e0_k1 40)))))
+(or (or (not $x36) (not $x158)) (or (not $x39) (not $x154))))))))))))))))))))
+(check-sat)
