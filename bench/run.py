@@ -441,6 +441,9 @@ def _pt(points, p):
     return next((x for x in points if x.get("p") == p), None)
 
 
+CLOSED_LOOP = ("ctrl.nonblocking", "thm2.observer", "thm3.bold-rc", "thm4.closed-loop")
+
+
 def targets(R) -> list[dict]:
     T = []
 
@@ -448,15 +451,21 @@ def targets(R) -> list[dict]:
         T.append({"id": tid, "target": text, "figure": figure, "met": met, "detail": detail})
 
     cer = R.get("certify", {}).get("mizoguchi-ushio-2016", {})
-    obs = cer.get("obligations")
+    allobs = cer.get("obligations")
+    # issue 3's obligations (the relations, the output condition, the side assumptions and
+    # the finite ones); the closed-loop ones have their own target (observer-paper, < 2 s)
+    obs = [o for o in allobs or [] if o["id"] not in CLOSED_LOOP]
     if obs:
         slow = [o for o in obs if o["median_s"] >= 0.05]
         worst = max(obs, key=lambda o: o["median_s"])
-        add("paper-obligations", "every obligation of the paper's example < 50 ms",
+        closed = "; ".join(f"{o['id']} {fmt_s(o['median_s'])}" for o in allobs if o["id"] in CLOSED_LOOP)
+        add("paper-obligations", "every relation obligation of the paper's example < 50 ms (in certify)",
             f"max {fmt_s(worst['median_s'])} ({worst['id']}); {len(slow)} of {len(obs)} at or over 50 ms",
-            not slow, "; ".join(f"{o['id']} {fmt_s(o['median_s'])}" for o in sorted(slow, key=lambda o: -o["median_s"])))
+            not slow, "; ".join(f"{o['id']} {fmt_s(o['median_s'])}" for o in sorted(slow, key=lambda o: -o["median_s"]))
+            + (f" (closed loop, under observer-paper: {closed})" if closed else ""))
     else:
-        add("paper-obligations", "every obligation of the paper's example < 50 ms", "not measured", None)
+        add("paper-obligations", "every relation obligation of the paper's example < 50 ms (in certify)",
+            "not measured", None)
     symP = R.get("engines", {}).get("symbolic", {}).get("P", {})
     a, b = _pt(symP.get("eta", []), 3), _pt(symP.get("eta", []), 9)
     if a and b and a.get("status") == "ok" and b.get("status") == "ok":
@@ -508,7 +517,8 @@ def targets(R) -> list[dict]:
             add("observer-paper", "observer + controller of the paper with their obligations < 2 s",
                 f"{fmt_s(obp['median_s'])} in one process (build {fmt_s(m.get('build_controller'))}, thm2 {fmt_s(m.get('thm2.observer'))}, "
                 f"thm3 {fmt_s(m.get('thm3.bold-rc'))}, thm4 {fmt_s(m.get('thm4.closed-loop'))})"
-                + (f"; {fmt_s(par['total_s'])} with {par['jobs']} workers for thm2/thm4" if par else ""), best < 2)
+                + (f"; {fmt_s(par['total_s'])} with {par['jobs']} workers (median of 3; thm2 overlapping the controller "
+                   f"build, thm4 in the workers)" if par else ""), best < 2)
         else:
             add("observer-paper", "observer + controller of the paper with their obligations < 2 s", fig(obp), False)
     ps = syn.get("paper")

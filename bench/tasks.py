@@ -196,68 +196,50 @@ def paper_synthesis(emit, repeat=10, budget=10.0):
 def observer(emit, o_eta, repeat=1, budget=60.0):
     """Observer + output-feedback controller of the paper's design with the o-grid η
     changed (κ' = η'), and their obligations (ctrl.nonblocking, thm2, thm3, thm4 in the
-    band).  Ŝ_C is synthesised first (untimed here)."""
-    from relcheck.controller import build_controller
-    from relcheck.obligations import closed_loop as cl
+    band), through relcheck.output_feedback as certify runs them.  Ŝ_C is synthesised
+    first (untimed here).  One process, then (repeat > 1) the CLI's default workers."""
     from relcheck.obligations import relation_checks as rc
     from relcheck.obligations.context import CheckContext, Options
+    from relcheck.output_feedback import output_feedback
     from relcheck.synthesis import build_sc, synthesize_spec
     from .designs import o_grid_design
     d = o_grid_design(F(o_eta))
-    rows = []
-    for i in range(max(1, repeat)):
+
+    def once(jobs):
         ctx = CheckContext(d, Options(timeout_s=600))
         cg = ctx.relation("c").grid
-        og = ctx.relation("o").grid
+        ctx.relation("o").grid.system
+        sc = build_sc(cg, synthesize_spec(cg, d.controller.specification))
+        t0 = time.perf_counter()
+        K, res = output_feedback(ctx, sc, jobs=jobs)
+        row = {"total": time.perf_counter() - t0, "build_controller": K.seconds}
+        row.update({k: r.seconds for k, r in res.items()})
+        return K, res, sc, row
+
+    rows = []
+    for i in range(max(1, repeat)):
         if i == 0:
+            ctx = CheckContext(d, Options(timeout_s=600))
+            og = ctx.relation("o").grid
             ostep = rc.acsr_step(ctx)
             emit({"o_states": og.system.n_states, "o_transitions": og.system.n_transitions,
                   "o_acsr_step": ostep.verdict, "o_acsr_step_s": ostep.seconds})
-        res = synthesize_spec(cg, d.controller.specification)
-        sc = build_sc(cg, res)
-        row = {}
-        t0 = time.perf_counter()
-        K = build_controller(ctx, sc)
-        row["build_controller"] = time.perf_counter() - t0
-        emit({"partial": "build_controller", "s": row["build_controller"]})
-        verdicts = {}
-        for name, fn in (("ctrl.nonblocking", lambda: cl.ctrl_nonblocking(ctx, K)),
-                         ("thm2.observer", lambda: cl.thm2_observer(ctx, K.observer)),
-                         ("thm3.bold-rc", lambda: cl.thm3_bold_rc(ctx, K)),
-                         ("thm4.closed-loop", lambda: cl.thm4_closed_loop(ctx, K))):
-            t0 = time.perf_counter()
-            r = fn()
-            row[name] = time.perf_counter() - t0
-            verdicts[name] = r.verdict
-            emit({"partial": name, "s": row[name], "verdict": r.verdict})
-        row["total"] = sum(row.values())
-        obs_used = sorted({b for _, b in K.states})
+        K, res, sc, row = once(1)
         rows.append(row)
-        emit({"run": i, **row, "verdicts": verdicts, "observer_states": len(obs_used),
+        obs_used = sorted({b for _, b in K.states})
+        emit({"run": i, **row, "verdicts": {k: r.verdict for k, r in res.items()},
+              "queries": {k: r.queries for k, r in res.items()}, "observer_states": len(obs_used),
               "observer_states_built": len(K.observer.beliefs), "controller_states": len(K.states),
               "sc_states": sc.n_states, "o_states": og.system.n_states})
         if sum(r["total"] for r in rows) > budget:
             break
     if repeat > 1:
-        # once more with the CLI's default workers for the closed-loop queries
-        from relcheck.executor import default_jobs, make_executor
+        # with the CLI's default workers: thm2 overlaps the controller build, thm4 in workers
+        from relcheck.executor import default_jobs
         jobs = default_jobs()
-        ex = make_executor(jobs)
-        ctx = CheckContext(d, Options(timeout_s=600))
-        cg = ctx.relation("c").grid
-        sc = build_sc(cg, synthesize_spec(cg, d.controller.specification))
-        t0 = time.perf_counter()
-        K = build_controller(ctx, sc)
-        par = {"build_controller": time.perf_counter() - t0}
-        for name, fn in (("ctrl.nonblocking", lambda: cl.ctrl_nonblocking(ctx, K)),
-                         ("thm2.observer", lambda: cl.thm2_observer(ctx, K.observer, executor=ex)),
-                         ("thm3.bold-rc", lambda: cl.thm3_bold_rc(ctx, K)),
-                         ("thm4.closed-loop", lambda: cl.thm4_closed_loop(ctx, K, executor=ex))):
-            t0 = time.perf_counter()
-            fn()
-            par[name] = time.perf_counter() - t0
-        par["total"] = sum(par.values())
-        emit({"parallel_jobs": jobs, "parallel_total_s": par["total"], "parallel": par})
+        par = sorted((once(jobs)[3] for _ in range(3)), key=lambda r: r["total"])
+        emit({"parallel_jobs": jobs, "parallel_total_s": par[1]["total"],      # the median run
+              "parallel_runs_s": [r["total"] for r in par], "parallel": par[1]})
     import statistics
     med = {k: statistics.median(r[k] for r in rows) for k in rows[0]}
     emit({"median": med, "n": len(rows), "median_s": med["total"], "peak_rss_mb": peak_rss_mb()})

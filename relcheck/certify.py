@@ -128,8 +128,8 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
 
 
 def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir=None) -> Certification:
-    from .controller import build_controller
     from .obligations import closed_loop as cl
+    from .output_feedback import output_feedback
     from .obligations.finite import check_restrictive_rc, check_spec_asr
     from .obligations.state_feedback import composed_reachable, thm1_state_feedback
     from .synthesis import build_sc, load_controller, synthesize_spec
@@ -193,20 +193,15 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         from .report_figures import FigureWorker
         cert.figure_worker = FigureWorker(cert, figures_dir)
         pending_out.append(cert.figure_worker)
-    K = build_controller(ctx, cert.sc)
-    cert.controller = K
-    thm1()
-    if cert.figure_worker is not None:
-        cert.figure_worker.send_beliefs(K, cert)
-    say("ctrl.nonblocking", stage="closed loop")
-    cert.results.append(cl.ctrl_nonblocking(ctx, K))
-    say("thm2.observer", stage="closed loop")
-    cert.results.append(cl.thm2_observer(ctx, K.observer, executor=ex))
-    say("thm3.bold-rc", stage="closed loop")
-    cert.results.append(cl.thm3_bold_rc(ctx, K))
-    say("thm4.closed-loop", stage="closed loop")
-    t4 = cl.thm4_closed_loop(ctx, K, executor=ex)
-    cert.results.append(t4)
+
+    def built(K):                  # the figure worker gets the relation results with K
+        cert.controller = K
+        thm1()
+        if cert.figure_worker is not None:
+            cert.figure_worker.send_beliefs(K, cert)
+    K, closed = output_feedback(ctx, cert.sc, jobs=jobs, say=say, on_controller=built)
+    cert.results += closed.values()
+    t4 = closed["thm4.closed-loop"]
     if t4.verdict == HOLDS:
         say("thm4 for every ε", stage="closed loop")
         t4all = cl.thm4_closed_loop(ctx, K, band=False, executor=ex)

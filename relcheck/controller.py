@@ -50,6 +50,7 @@ class OFController:
         self._sysc = sysc
         self._by_sid = {s: i for i, s in enumerate(self.sc.states)}
         self._lp_cache: dict = {}
+        self._lp_memo: dict = {}       # rows shared by the LPs of one (map, input, mode, measurement)
         self._balls: dict = {}
 
     @property
@@ -313,7 +314,7 @@ class OFController:
                 if key not in cache:
                     self.queries += 1
                     cache[key] = consistent_inf(plant, plant.maps[e.map], u, [self._ball(r) for r in xb],
-                                                [self._ball(r) for r in pb], m2, y)
+                                                [self._ball(r) for r in pb], m2, y, memo=self._lp_memo)
                 r = cache[key]
                 if r is None:
                     return None
@@ -469,12 +470,25 @@ def _num(v, p, parse, err):
         raise err(p, f"not an exact number: {e}", value=v) from None
 
 
-def build_controller(ctx, sc, cap=None) -> OFController:
+def _bands(ctx):
+    """The band tops (ε1*, ε2*) of R and Ř (READING.md, decision 8)."""
     c, o = ctx.relation("c"), ctx.relation("o")
     plant = ctx.design.plant
-    cap = cap or ctx.design.controller.observer_cap
     finite = plant.inputs.values if plant.inputs.kind == "finite" else None
     eps2 = band_top(o, max_d(o, finite, o.grid.inputs))
     eps1 = band_top(c, max_d(c, c.grid.inputs, finite) if finite is not None else c.rel.d.offset)
-    obs = Observer(o, eps2, cap)
+    return eps1, eps2
+
+
+def make_observer(ctx, cap=None) -> Observer:
+    """The symbolic observer S̃ of the design (Def. 5), nothing built yet."""
+    return Observer(ctx.relation("o"), _bands(ctx)[1], cap or ctx.design.controller.observer_cap)
+
+
+def build_controller(ctx, sc, cap=None, observer: Observer | None = None) -> OFController:
+    """bar-S_C on ``sc`` (reachable part), with a new observer or the given one."""
+    c, o = ctx.relation("c"), ctx.relation("o")
+    cap = cap or ctx.design.controller.observer_cap
+    eps1, eps2 = _bands(ctx)
+    obs = observer if observer is not None else Observer(o, eps2, cap)
     return OFController(c, o, sc, obs, eps1, eps2, cap).build()

@@ -42,7 +42,17 @@ def feasible(rows: list[Row], nvars: int) -> bool | None:
     (more than MAX_ROWS rows: the caller falls back to the SMT solver).  Rows are scaled
     to integers; each elimination step combines a positive and a negative row so that
     the variable cancels, and bounds with equal coefficients keep only the tightest."""
-    cur = _tighten([_integer_row(a, b, s) for a, b, s in rows])
+    return feasible_integer([_integer_row(a, b, s) for a, b, s in rows], nvars)
+
+
+def integer_rows(rows: list[Row]) -> list:
+    """Rows scaled to integer coefficients (for :func:`feasible_integer`)."""
+    return [_integer_row(a, b, s) for a, b, s in rows]
+
+
+def feasible_integer(rows: list, nvars: int) -> bool | None:
+    """:func:`feasible` of rows already scaled by :func:`integer_rows`."""
+    cur = _tighten(rows)
     for v in range(nvars - 1, -1, -1):
         pos, neg, new = [], [], []
         for r in cur:

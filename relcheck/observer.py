@@ -121,6 +121,8 @@ class Observer:
     def __post_init__(self):
         self.q = smt.Scratch("observer-filter", timeout_ms=60_000, expect=smt.SAT)
         self._cache = {}
+        self._lp_memo: dict = {}       # rows shared by the LPs of one (map, input, mode, measurement)
+        self._inputs_for: dict = {}
 
     @property
     def grid(self):
@@ -150,11 +152,14 @@ class Observer:
 
     def plant_inputs_for(self, j):
         """Plant inputs matched to the o-input j (finite list, or None for a box cell)."""
-        plant = self.rm.plant
-        uc = self.grid.inputs[j]
-        if plant.inputs.kind == "finite":
-            return [u for u in plant.inputs.values if tuple(uc) in map(tuple, self.rm.candidates(plant.modes[0], u, self.grid.inputs))]
-        return None
+        got = self._inputs_for.get(j, False)
+        if got is False:
+            plant = self.rm.plant
+            uc = self.grid.inputs[j]
+            got = self._inputs_for[j] = [u for u in plant.inputs.values if tuple(uc) in
+                                         map(tuple, self.rm.candidates(plant.modes[0], u, self.grid.inputs))] \
+                if plant.inputs.kind == "finite" else None
+        return got
 
     def _u_terms(self, q, j, tag):
         """Symbolic plant input matched to o-input j (box case) or None."""
@@ -192,7 +197,8 @@ class Observer:
                 dmax = rm.d(u, uc) if u is not None else max_d(rm, None, grid.inputs)
                 r_next = rm.radius(rm.rel.kappa + rm.rel.beta * self.eps_star + rm.rel.lam * dmax)
                 self.queries += 1
-                res = consistent_inf(plant, plant.maps[edge.map], u, [(w, xc, r_now)], [(w, xc2, r_next)], m2, y, cell)
+                res = consistent_inf(plant, plant.maps[edge.map], u, [(w, xc, r_now)], [(w, xc2, r_next)], m2, y, cell,
+                                     memo=self._lp_memo)
                 if res is None:        # elimination too large: decide by SMT below
                     decided = False
                     break

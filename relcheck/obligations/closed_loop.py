@@ -14,6 +14,7 @@ from .. import smt
 from ..errors import InternalError, LimitExceeded
 from ..numbers import fmt
 from ..relations import smt_round
+from . import bounds
 from .encoding import sym_plant_succ
 from .replay import plant_output
 from ..executor import shared
@@ -58,12 +59,25 @@ def thm2_observer(ctx, obs, *, band=True, executor=None) -> Result:
     (observer state, mode, u, edge): a related plant state whose successor is far from
     every candidate of the observer's successor for its own measurement (or whose
     measurement the observer has no successor for)."""
-    from ..executor import SerialExecutor, chunks
-    ex = executor or SerialExecutor()
     with Timer() as tm:
         obs.close()      # every successor computed here, before any fork
-        parts = ex.run(_thm2_states, chunks(len(obs.beliefs), ex.jobs), {"thm2": (ctx, obs, band)})
-    return _merged("thm2.observer", "Thm. 2 (eq. def_R'(epsilon))", parts, tm.seconds,
+        parts = thm2_parts(ctx, obs, range(len(obs.beliefs)), band=band, executor=executor)
+    return thm2_result(parts, tm.seconds, band)
+
+
+def thm2_parts(ctx, obs, bids, *, band=True, executor=None) -> list:
+    """thm2's queries for the observer states ``bids`` (their successors computed: see
+    :meth:`relcheck.observer.Observer.close`), in the executor's workers: a list of parts
+    for :func:`thm2_result`.  Parts of disjoint state ranges, concatenated in state order,
+    make the result of the union."""
+    from ..executor import SerialExecutor, chunks
+    ex = executor or SerialExecutor()
+    bids = list(bids)
+    return ex.run(_thm2_states, [[bids[i] for i in r] for r in chunks(len(bids), ex.jobs)], {"thm2": (ctx, obs, band)})
+
+
+def thm2_result(parts, seconds, band=True) -> Result:
+    return _merged("thm2.observer", "Thm. 2 (eq. def_R'(epsilon))", parts, seconds,
                    "SMT per (observer state, o-input, mode, edge)" + (", ε in the band" if band else ", every ε ≥ κ'"))
 
 
@@ -199,16 +213,18 @@ def _thm2_states_text(ctx, obs, band, bids):
                     if band:
                         T0.add(T0.cmp(eps, "<=", obs.eps_star))
                     T0.add(or_(*[ball(s_) for s_ in xs]))
-                    q.push()
-                    q.add_smtlib(T0.decls, T0.asserts)
-                    for ei, e in enumerate(plant.edges_from(mode)):
-                        queries += 1
-                        q.name = f"thm2.observer:b{b}:j{j}:{mode}:e{ei}"
-                        amap = plant.maps[e.map]
-                        T = Text()
-                        T.decls.update(T0.decls)
+                    # in the band ξ lies in the box of the candidates' balls at ε* (stated:
+                    # it helps the solver's bound propagation; relcheck.obligations.bounds)
+                    box = bounds.ball_hull(grid, rm, xs, rm.radius(obs.eps_star)) if band else None
+                    if box is not None:
+                        T0.add(*bounds.box_text(T0, xi, box))
+
+                    def build(T, item, mode=mode, u=u, j=j, succ=succ, dterm=dterm):
+                        """The failure along edge ``ei``: H(x') = y with x' far from every
+                        candidate of the observer's successor for y, or an unknown y."""
+                        ei, e = item
                         out = plant.outputs[e.target]
-                        xp, ws, ks = _succ_text(succ_cache, (mode, ei, u), T, amap, xi, u, out)
+                        xp, ws, ks = _succ_text(succ_cache, (mode, ei, u), T, plant.maps[e.map], xi, u, out, tag=ei)
                         rb = (eps * rel.beta + (rel.kappa + dterm)) * rel.scale + rel.offset
                         cases, known = [], []
                         for y, b2 in succ.items():
@@ -220,17 +236,23 @@ def _thm2_states_text(ctx, obs, band, bids):
                                 far = far_cache[key] = _far_from(T, w, xp, rb, [point(s_) for s_ in sorted(obs.beliefs[b2])
                                                                                 if grid.state_of(s_)[0] == e.target])
                             cases.append(and_(eq, *far))
-                        r = _check_cases(ctx, q, T0, T, cases, known, scripts, unknown)
-                        if r == smt.SAT:
-                            xiv = [q.value(q.real_named(f"xi{i}")) for i in range(n)]
-                            epsv = q.value(q.real_named("eps"))
-                            wv = [q.value(q.real_named(f"w{p}")) for p in range(len(ws))] if ws else None
-                            cex = _replay_thm2(obs, b, j, mode, e, xs, xiv, epsv, tuple(u), wv, band)
-                            if cex is None:
-                                raise InternalError(f"thm2.observer: model of {q.name} does not replay")
-                        q.pop()
-                        if cex:
-                            break
+                        return _failure(cases, known)
+
+                    def replay(item, b=b, j=j, mode=mode, xs=xs, u=u):
+                        ei, e = item
+                        nw = len(e_w(plant.maps[e.map]))
+                        xiv = [q.value(q.real_named(f"xi{i}")) for i in range(n)]
+                        epsv = q.value(q.real_named("eps"))
+                        wv = [q.value(q.real_named(f"w{ei}_{p}")) for p in range(nw)] if nw else None
+                        return _replay_thm2(obs, b, j, mode, e, xs, xiv, epsv, tuple(u), wv, band)
+
+                    q.push()
+                    q.add_smtlib(T0.decls, T0.asserts)
+                    # every edge of the mode in one query (measured faster than one per edge)
+                    nq, cex = _solve_edges(ctx, q, T0, list(enumerate(plant.edges_from(mode))), build, replay,
+                                           lambda its, b=b, j=j, mode=mode: f"thm2.observer:b{b}:j{j}:{mode}:" +
+                                           "+".join(f"e{ei}" for ei, _ in its), scripts, unknown)
+                    queries += nq
                     q.pop()
                     if cex:
                         return queries, unknown, cex, scripts
@@ -478,20 +500,50 @@ def _output_is_cached(cache, key, T, out, ks, y) -> str:
     return cache[k]
 
 
-def _check_cases(ctx, q, T0, T, cases, known, scripts, unknown) -> str:
-    """Push T (on top of T0, already asserted) with "one of ``cases``, or a measurement
-    none of ``known`` is", and check; the caller pops.  Keeps the script when asked and
-    records an unknown with the solver's reason."""
+def _failure(cases, known) -> str:
+    """One edge's failure: one of ``cases`` (a measurement and its bad condition), or a
+    measurement none of ``known`` is."""
     from ..smtlib import and_, not_, or_
-    T.add(or_(*cases, and_(*[not_(k_) for k_ in known])))
+    return or_(*cases, and_(*[not_(k_) for k_ in known]))
+
+
+def _solve_edges(ctx, q, T0, items, build, replay, name, scripts, unknown):
+    """Decide the failure along any of ``items`` (plant edges) in one query, on top of T0
+    (already asserted).  ``build(T, item)`` writes an item's failure formula into T with
+    variables of its own apart from T0's, so ∃ distributes over the disjunction and the
+    query is satisfiable iff some item's is (docs/semantics.md §6).  *unsat* decides every
+    item.  A model is replayed item by item (``replay(item)`` → counterexample or None);
+    one of them must replay.  *unknown* is retried item by item, so that the undecided
+    ones are named.  Returns (queries, counterexample)."""
+    from ..smtlib import Text, or_
+    T = Text()
+    T.decls.update(T0.decls)
+    T.add(or_(*[build(T, it) for it in items]))
+    q.name = name(items)
     q.push()
     q.add_smtlib(T.decls, T.asserts)
     if ctx.options.keep_smt2:
         scripts.append(_script(q.name, T0, T))
     r = q.check()
-    if r == smt.UNKNOWN:
-        unknown.append(f"{q.name}: {q.reason}")
-    return r
+    cex = None
+    if r == smt.SAT:
+        cex = next((c_ for c_ in map(replay, items) if c_ is not None), None)
+        if cex is None:
+            raise InternalError(f"{q.name}: the solver's model does not replay")
+    reason = q.reason
+    q.pop()
+    if r != smt.UNKNOWN:
+        return 1, cex
+    if len(items) == 1:
+        unknown.append(f"{q.name}: {reason}")
+        return 1, None
+    total = 1
+    for it in items:
+        n_, cex = _solve_edges(ctx, q, T0, [it], build, replay, name, scripts, unknown)
+        total += n_
+        if cex:
+            break
+    return total, cex
 
 
 def _script(name, T0, T) -> str:
@@ -595,12 +647,13 @@ def _box_initial_escape(K, s0):
     return None
 
 
-def _text_plant_succ(T, amap, xi, u):
-    """x' = A ξ + B u + c + E w as text terms, with w ∈ W declared and bounded in T."""
+def _text_plant_succ(T, amap, xi, u, tag=""):
+    """x' = A ξ + B u + c + E w as text terms, with w ∈ W declared (``w{tag}_p``) and
+    bounded in T."""
     from ..smtlib import Lin
     ws = []
     if amap.E is not None:
-        ws = [T.real(f"w{p}") for p in range(len(amap.E[0]))]
+        ws = [T.real(f"w{tag}_{p}") for p in range(len(amap.E[0]))]
         for p, wv in enumerate(ws):
             T.add(T.cmp(wv, ">=", amap.W.lo[p]), T.cmp(wv, "<=", amap.W.hi[p]))
     xp = []
@@ -616,19 +669,24 @@ def _text_plant_succ(T, amap, xi, u):
     return xp, ws
 
 
+def e_w(amap) -> list:
+    """The disturbance coordinates of a map (none without E)."""
+    return [] if amap.E is None else list(range(len(amap.E[0])))
+
+
 def _in_mode(g, sids, mode) -> tuple:
     """The states of ``sids`` (ids of grid ``g``) in channel mode ``mode``."""
     return tuple(x for x in sids if g.state_of(x)[0] == mode)
 
 
-def _succ_text(cache, key, T, amap, xi, u, out):
+def _succ_text(cache, key, T, amap, xi, u, out, tag=""):
     """:func:`_text_plant_succ` and :func:`_text_output` into T, built once per ``key``
     (mode, edge, plant input): the successor's terms do not depend on the state."""
     from ..smtlib import Text
     got = cache.get(key)
     if got is None:
         T1 = Text()
-        xp, ws = _text_plant_succ(T1, amap, xi, u)
+        xp, ws = _text_plant_succ(T1, amap, xi, u, tag)
         ks = _text_output(T1, out, xp)
         got = cache[key] = (xp, ws, ks, dict(T1.decls), set(T1.ints), list(T1.asserts))
     xp, ws, ks, decls, ints, asserts = got
@@ -795,25 +853,35 @@ def _thm4_states_text(ctx, K, band, qids):
                          for sh in xh]))
             T0.add(or_(*[ball("o", so, lambda: _inf_within(T0, wo, xi, point(o.grid, so), e2 * orl.scale + orl.offset))
                          for so in xc]))
-            q.push()
-            q.add_smtlib(T0.decls, T0.asserts)
-            for ei, e in enumerate(plant.edges_from(mode)):
+            edges = plant.edges_from(mode)
+            todo = []
+            for ei, e in enumerate(edges):
                 # controller states that agree on this mode's candidates, the input and the
                 # successors along e pose the same query: decide it once
                 key = (mode, ei, u, j, jo, tuple(xh), tuple(xc),
                        tuple((y, _in_mode(c.grid, [K.sc.states[i] for i in sorted(K.states[q2][0])], e.target),
                               _in_mode(o.grid, sorted(K.observer.beliefs[K.states[q2][1]]), e.target))
                              for y, q2 in K.trans[qid].items()))
-                if key in decided:
-                    continue
-                decided.add(key)
-                queries += 1
-                q.name = f"thm4.closed-loop:q{qid}:{mode}:e{ei}"
-                amap = plant.maps[e.map]
-                T = Text()
-                T.decls.update(T0.decls)
+                if key not in decided:
+                    decided.add(key)
+                    todo.append((ei, e))
+            if not todo:
+                continue
+            # in the band, ξ lies in the box of both candidate sets' balls at the band's top
+            # (relcheck.obligations.bounds); no ξ at all decides every edge
+            box = bounds.meet(bounds.ball_hull(c.grid, c, xh, c.radius(K.eps1)),
+                              bounds.ball_hull(o.grid, o, xc, o.radius(K.eps2))) if band else None
+            if band and box is None:
+                continue
+            if box is not None:
+                T0.add(*bounds.box_text(T0, xi, box))     # stated: it helps bound propagation
+
+            def build(T, item, qid=qid, mode=mode, u=u, dterm=dterm):
+                """The failure along edge ``ei``: H(x') = y with no pair of the successor's
+                candidates near x', or a measurement the controller has no successor for."""
+                ei, e = item
                 out = plant.outputs[e.target]
-                xp, ws, ks = _succ_text(succ_cache, (mode, ei, u), T, amap, xi, u, out)
+                xp, ws, ks = _succ_text(succ_cache, (mode, ei, u), T, plant.maps[e.map], xi, u, out, tag=ei)
                 B = (e1 + e2) * bmax + (cr.kappa + orl.kappa + dterm)
                 cases, known = [], []
                 for ci, (y, q2) in enumerate(K.trans[qid].items()):
@@ -822,28 +890,39 @@ def _thm4_states_text(ctx, K, band, qids):
                     c2, b2 = K.states[q2]
                     h2 = [K.sc.states[i] for i in sorted(c2) if c.grid.state_of(K.sc.states[i])[0] == e.target]
                     o2 = [s_ for s_ in sorted(K.observer.beliefs[b2]) if o.grid.state_of(s_)[0] == e.target]
-                    M1, M2 = T.real(f"M1_{ci}"), T.real(f"M2_{ci}")
-                    bad = [T.cmp(M1 + M2, ">", B)]
+                    M1, M2 = T.real(f"M1_{ei}_{ci}"), T.real(f"M2_{ei}_{ci}")
+                    skey = ("sum", ei, ci, dterm)
+                    if skey not in lb_cache:
+                        lb_cache[skey] = T.cmp(M1 + M2, ">", B)
+                    bad = [lb_cache[skey]]
                     # the atoms depend on the state only through (edge, input, successor
                     # points): many controller states share them
                     for role, rel, wts, M, g, pts, em in (("c", cr, wc, M1, c.grid, h2, K.eps1),
                                                           ("o", orl, wo, M2, o.grid, o2, K.eps2)):
-                        key = (role, ei, mode, u, tuple(pts), ci)
-                        got = lb_cache.get(key)
+                        lkey = (role, ei, mode, u, tuple(pts), ci)
+                        got = lb_cache.get(lkey)
                         if got is None:
-                            got = lb_cache[key] = lower_bounds(T, rel, wts, M, [point(g, x_) for x_ in pts], xp,
-                                                               em if band else None)
+                            got = lb_cache[lkey] = lower_bounds(T, rel, wts, M, [point(g, x_) for x_ in pts], xp,
+                                                                em if band else None)
                         bad += got
                     cases.append(and_(eq, *bad))
-                r = _check_cases(ctx, q, T0, T, cases, known, scripts, unknown)
-                if r == smt.SAT:
-                    vals = dict(xi=[q.value(q.real_named(f"xi{i}")) for i in range(n)],
-                                e1=q.value(q.real_named("eps1")), e2=q.value(q.real_named("eps2")),
-                                w=[q.value(q.real_named(f"w{p}")) for p in range(len(ws))] if ws else None)
-                    cex = _replay_thm4(K, qid, mode, e, xh, xc, u, dterm, band, **vals)
-                    if cex is None:
-                        raise InternalError(f"thm4.closed-loop: model of {q.name} does not replay")
-                q.pop()
+                return _failure(cases, known)
+
+            def replay(item, qid=qid, mode=mode, xh=xh, xc=xc, u=u, dterm=dterm):
+                ei, e = item
+                nw = len(e_w(plant.maps[e.map]))
+                vals = dict(xi=[q.value(q.real_named(f"xi{i}")) for i in range(n)],
+                            e1=q.value(q.real_named("eps1")), e2=q.value(q.real_named("eps2")),
+                            w=[q.value(q.real_named(f"w{ei}_{p}")) for p in range(nw)] if nw else None)
+                return _replay_thm4(K, qid, mode, e, xh, xc, u, dterm, band, **vals)
+
+            q.push()
+            q.add_smtlib(T0.decls, T0.asserts)
+            for group in [[t] for t in todo]:      # one query per edge (measured faster than merged)
+                nq, cex = _solve_edges(ctx, q, T0, group, build, replay,
+                                       lambda its, qid=qid, mode=mode: f"thm4.closed-loop:q{qid}:{mode}:" +
+                                       "+".join(f"e{ei}" for ei, _ in its), scripts, unknown)
+                queries += nq
                 if cex:
                     break
             q.pop()
