@@ -54,9 +54,22 @@ class _Run:
         self.unknown: list[str] = []
 
     def query(self, label: str, expect=smt.UNSAT, **kw) -> smt.Query:
+        """A query for one (mode, input) family.  Decision queries in text mode reuse one
+        solver, each family in a scope of its own (creating and dropping a solver costs
+        about as much as a small check); the optimiser gets a fresh one per family."""
         self.queries += 1
-        self._last = smt.Query(f"{self.oid}:{label}", timeout_ms=self.ctx.options.timeout_ms, expect=expect,
-                               share=getattr(self, "_last", None), text=TEXT, **kw)
+        last = getattr(self, "_last", None)
+        name = f"{self.oid}:{label}"
+        if TEXT and last is not None and last.text and not last.optimize and not kw.get("optimize") \
+                and not kw.get("logic"):
+            last.pop()                       # the previous family's scope
+            last.name, last.expect, last.comments = name, expect, []
+            last.set_timeout(self.ctx.options.timeout_ms)
+            last.push()
+            return last
+        self._last = smt.Query(name, timeout_ms=self.ctx.options.timeout_ms, expect=expect, share=last, text=TEXT, **kw)
+        if TEXT and not kw.get("optimize"):
+            self._last.push()
         return self._last
 
     def solve(self, q: smt.Query) -> str:
