@@ -399,6 +399,11 @@ def certify_cold(name: str, cap: float) -> dict:
 
 
 def bench_certify(cfg, R):
+    res = run_task({"task": "paper_obligations"}, cfg["cap"])
+    R["check_paper"] = final(res)
+    if R["check_paper"].get("obligations"):
+        worst = max(R["check_paper"]["obligations"], key=lambda o: o["median_s"])
+        say(f"relcheck check on the paper (warm, median of {worst['n']}): slowest {worst['id']} {fmt_s(worst['median_s'])}")
     cer = R.setdefault("certify", {})
     for name, reps in cfg["certify"].items():
         runs_ = []
@@ -466,6 +471,14 @@ def targets(R) -> list[dict]:
     else:
         add("paper-obligations", "every relation obligation of the paper's example < 50 ms (in certify)",
             "not measured", None)
+    chk = R.get("check_paper", {}).get("obligations")
+    if chk:
+        slow = [o for o in chk if o["median_s"] >= 0.05]
+        worst = max(chk, key=lambda o: o["median_s"])
+        add("paper-obligations-check", "every relation obligation of the paper's example < 50 ms (relcheck check)",
+            f"max {fmt_s(worst['median_s'])} ({worst['id']}), median of {worst['n']} warm runs; "
+            f"{len(slow)} of {len(chk)} at or over 50 ms", not slow,
+            "; ".join(f"{o['id']} {fmt_s(o['median_s'])}" for o in sorted(chk, key=lambda o: -o["median_s"])[:4]))
     symP = R.get("engines", {}).get("symbolic", {}).get("P", {})
     a, b = _pt(symP.get("eta", []), 3), _pt(symP.get("eta", []), 9)
     if a and b and a.get("status") == "ok" and b.get("status") == "ok":

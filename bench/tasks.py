@@ -192,6 +192,27 @@ def paper_synthesis(emit, repeat=10, budget=10.0):
           "winning": res.n_winning, "realisable": res.realisable, "build_sc": summary(wb, cb), "sc_states": sc.n_states})
 
 
+def paper_obligations(emit, repeat=7):
+    """The relation obligations of the paper's design as ``relcheck check`` runs them
+    (run_obligations, default options), in one warm process: each obligation's median."""
+    import statistics
+    from relcheck.obligations.catalogue import run_obligations
+    from relcheck.obligations.context import CheckContext
+    from .designs import paper
+    d = paper()
+    ctx = CheckContext(d)
+    ctx.grids
+    per: dict = {}
+    verdicts = {}
+    for _ in range(repeat + 1):          # the first run warms the imports and caches: dropped
+        res = run_obligations(ctx)
+        for r in res:
+            per.setdefault(r.id, []).append(r.seconds)
+            verdicts[r.id] = r.verdict
+    obs = [{"id": k, "verdict": verdicts[k], "median_s": statistics.median(v[1:]), "n": len(v) - 1} for k, v in per.items()]
+    emit({"obligations": obs, "median_s": max(o["median_s"] for o in obs)})    # the slowest one
+
+
 # ------------------------------------------------------------ observer and controller
 def observer(emit, o_eta, repeat=1, budget=60.0):
     """Observer + output-feedback controller of the paper's design with the o-grid η
@@ -246,4 +267,4 @@ def observer(emit, o_eta, repeat=1, budget=60.0):
 
 
 TASKS = {f.__name__: f for f in (lazy_check, sym_step, sym_tightest, explicit, abstraction, synthesis,
-                                 paper_synthesis, observer)}
+                                 paper_synthesis, paper_obligations, observer)}
