@@ -134,6 +134,8 @@ def test_engines_agree_many_bounded_epsilon(seed):
 @example(seed=2)
 @example(seed=6)
 @example(seed=26)
+@example(seed=103)         # holds over several (mode, input) families: the shared solver's scopes
+@example(seed=108)
 def test_encodings_agree(seed):
     """The step queries built as text or as z3 objects, split below (mode, input) or not
     (docs/semantics.md §2.5, §2.6): one verdict, the explicit engine's."""
@@ -153,7 +155,7 @@ def test_encodings_agree(seed):
         decided = {v for v in seen.values() if v != "unknown"}
         if e != "unknown":
             decided.add(e)
-        assert len(decided) <= 1, (seed, role, e, seen)
+        assert len(decided) == 1, (seed, role, e, seen)     # one verdict, and some run decided it
 
 
 def test_generator_is_reproducible_and_varied():

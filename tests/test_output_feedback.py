@@ -35,6 +35,7 @@ DESIGNS = {
     "o-kappa-tight": lambda: _o(_small(), kappa=F(1, 100)),  # thm2 and thm4 violated
     "two-edges": lambda: load_design(HERE / "pipeline" / "two-edges.toml"),
     "thm3-construction": lambda: load_design(HERE / "pipeline" / "thm3-construction.toml"),
+    "paper": lambda: load_design(None),                    # the controller adds observer states
 }
 
 
@@ -74,8 +75,25 @@ def test_overlapped_run_decides_as_the_plain_run(name):
             assert r.counterexample.replayed
     # the same verdicts as the obligations run one by one on a controller built the usual way
     # (observer ids differ: there the controller interns the observer states as it reaches them)
-    _, plain = _plain(d)
+    Kp, plain = _plain(d)
     assert {k: r.verdict for k, r in plain.items()} == {k: r.verdict for k, r in one.items()}
+    assert {b for b in Kp.observer.beliefs} == {b for b in K2.observer.beliefs}
+    if one["thm2.observer"].verdict == "holds":
+        # every observer state checked exactly once, the child's and the parent's together
+        # (the query count is per (state, o-input, plant input, mode))
+        assert one["thm2.observer"].queries == two["thm2.observer"].queries == plain["thm2.observer"].queries
+
+
+def test_the_paper_has_observer_states_that_only_the_controller_adds():
+    """So that the test above covers the part of thm2 run after the controller is built."""
+    from relcheck.controller import make_observer
+    d = load_design(None)
+    ctx = CheckContext(d, Options(timeout_s=60))
+    obs = make_observer(ctx)
+    obs.initial_beliefs()
+    first = obs.close()
+    K, _ = _run(d, 2)
+    assert len(K.observer.beliefs) > first
 
 
 def test_the_violated_case_is_violated():

@@ -21,7 +21,7 @@ from relcheck.loader import load_design
 from relcheck.obligations.context import CheckContext
 from relcheck.synthesis import build_sc, synthesize_spec
 
-H, V = "holds", "violated"
+H, V, U = "holds", "violated", "unknown"
 HERE = Path(__file__).parent / "designs"
 PIPELINE = ("spec.asr", "side.restrictive-rc", "thm1.state-feedback", "ctrl.nonblocking",
             "thm2.observer", "thm3.bold-rc", "thm4.closed-loop")
@@ -101,6 +101,9 @@ CASES = {
     "initial-box-uncovered": (lambda tmp: load_design(HERE / "pipeline" / "initial-box-uncovered.toml"),
                               "ξ0 ∈ [0, 0.02], c-initial states 0 and 0.01 only"),
     "two-edges": (lambda tmp: load_design(HERE / "pipeline" / "two-edges.toml"), "two edges from ok into ok"),
+    "o-radius-decreasing": (lambda tmp: load_design(HERE / "pipeline" / "o-radius-decreasing.toml"),
+                            "Ř's radius ρ(ε) = 0.02 − 0.5ε shrinks with ε: largest at κ', not at the band's top"),
+    "o-radius-scaled": (lambda tmp: _rel(_small(), "o", scale=F(2)), "Ř's radius ρ(ε) = 2ε"),
     "automaton-unchanged": (_automaton(unchanged), "the synthesised Ŝ_C given back as a file"),
     "automaton-missing-successor": (_automaton(drop_a_successor), "Ŝ_C misses a successor of Ŝ"),
     "automaton-foreign-initial": (_automaton(foreign_initial), "an initial state of Ŝ_C that Ŝ does not start from"),
@@ -152,6 +155,12 @@ TABLE = [
     ("initial-box-uncovered", "thm4.closed-loop", V, "ξ0 ∈ (0.015, 0.02] is related to no initial candidate"),
     ("two-edges", "thm2.observer", H, "every edge paired with every abstract successor of its target mode"),
     ("two-edges", "thm4.closed-loop", H, "the same for the controller"),
+    # the band's bounding box of ξ must use the largest radius of the band, wherever it is
+    ("o-radius-decreasing", "thm2.observer", V, "the plant leaves the observer's candidates at ε = κ'"),
+    ("o-radius-decreasing", "thm4.closed-loop", V, "the same in the closed loop"),
+    ("o-radius-scaled", "thm2.observer", H, "a non-unit radius"),
+    ("o-radius-scaled", "thm4.closed-loop", H, "a non-unit radius"),
+    ("o-radius-scaled", "thm3.bold-rc", U, "thm3 is decided for unit radii only: unknown, with the reason"),
 ]
 
 

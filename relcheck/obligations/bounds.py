@@ -1,8 +1,9 @@
 """Exact bounding boxes of the closed-loop queries' plant states (Thms. 2, 4).
 
 In the reachable band the plant state ξ of a query lies in the union of the candidates'
-balls at the band's top, so in their bounding box (for thm4: in the meet of the c- and
-o-candidates' boxes).  The box is implied by the query's own constraints, so stating it
+balls, at most as large as at one end of the band, so in their bounding box (for thm4: in
+the meet of the c- and o-candidates' boxes).  The box is implied by the query's own
+constraints, so stating it
 changes no verdict; it helps the solver's bound propagation (measured: z3's time on the
 paper's thm4 queries 0.92 → 0.49 s), and an empty meet decides a query without the
 solver.  ∞-norm only.
@@ -14,8 +15,13 @@ from fractions import Fraction
 Box = list  # [(lo, hi)] per coordinate, exact
 
 
-def ball_hull(grid, rm, sids, radius: Fraction) -> Box:
-    """The bounding box of the ∞-balls ‖W(ξ − p)‖∞ ≤ radius around the states ``sids``."""
+def ball_hull(grid, rm, sids, eps_lo: Fraction, eps_hi: Fraction) -> Box:
+    """The bounding box of the ∞-balls ‖W(ξ − p)‖∞ ≤ ρ(ε) around the states ``sids``, for
+    every ε in [eps_lo, eps_hi].  ρ(ε) = scale·ε + offset is affine, so its largest value
+    on the interval is at an end (whatever the sign of the scale: a design may give a
+    decreasing radius, which c/o.*.monotone then reports).  A negative radius gives an
+    empty box, as the balls are empty."""
+    radius = max(rm.radius(eps_lo), rm.radius(eps_hi))
     w = rm.weights
     pts = [grid.lattice.point(grid.state_of(s)[1]) for s in sids]
     return [(min(p[i] for p in pts) - radius / w[i], max(p[i] for p in pts) + radius / w[i]) for i in range(len(w))]

@@ -213,9 +213,9 @@ def _thm2_states_text(ctx, obs, band, bids):
                     if band:
                         T0.add(T0.cmp(eps, "<=", obs.eps_star))
                     T0.add(or_(*[ball(s_) for s_ in xs]))
-                    # in the band ξ lies in the box of the candidates' balls at ε* (stated:
-                    # it helps the solver's bound propagation; relcheck.obligations.bounds)
-                    box = bounds.ball_hull(grid, rm, xs, rm.radius(obs.eps_star)) if band else None
+                    # in the band ξ lies in the box of the candidates' balls at their largest radius
+                    # over [κ', ε*] (stated: it helps bound propagation; relcheck.obligations.bounds)
+                    box = bounds.ball_hull(grid, rm, xs, rel.kappa, obs.eps_star) if band else None
                     if box is not None:
                         T0.add(*bounds.box_text(T0, xi, box))
 
@@ -224,7 +224,7 @@ def _thm2_states_text(ctx, obs, band, bids):
                         candidate of the observer's successor for y, or an unknown y."""
                         ei, e = item
                         out = plant.outputs[e.target]
-                        xp, ws, ks = _succ_text(succ_cache, (mode, ei, u), T, plant.maps[e.map], xi, u, out, tag=ei)
+                        xp, ws, ks, w_in = _succ_text(succ_cache, (mode, ei, u), T, plant.maps[e.map], xi, u, out, tag=ei)
                         rb = (eps * rel.beta + (rel.kappa + dterm)) * rel.scale + rel.offset
                         cases, known = [], []
                         for y, b2 in succ.items():
@@ -236,7 +236,7 @@ def _thm2_states_text(ctx, obs, band, bids):
                                 far = far_cache[key] = _far_from(T, w, xp, rb, [point(s_) for s_ in sorted(obs.beliefs[b2])
                                                                                 if grid.state_of(s_)[0] == e.target])
                             cases.append(and_(eq, *far))
-                        return _failure(cases, known)
+                        return and_(*w_in, _failure(cases, known))
 
                     def replay(item, b=b, j=j, mode=mode, xs=xs, u=u):
                         ei, e = item
@@ -321,11 +321,11 @@ def thm3_bold_rc(ctx, K) -> Result:
     are exact and finite: D(q0) ≤ κ+κ' and D(q') ≤ κ+κ' + max β · max(D(q), κ+κ') +
     max λ · d̄(û, ǔ) along every reachable transition, with every bold successor non-empty."""
     c, o = K.c.rel, K.o.rel
+    if c.norm != o.norm or c.norm == "2" or (c.weights or None) != (o.weights or None) or \
+            (c.scale, c.offset, o.scale, o.offset) != (1, 0, 1, 0):
+        return Result("thm3.bold-rc", "Thm. 3", "", UNKNOWN, 0.0, 0, "exact", "",
+                      reason="thm3 needs equal ∞/1 norms and weights and unit radii for R and Ř")
     with Timer() as tm:
-        if c.norm != o.norm or c.norm == "2" or (c.weights or None) != (o.weights or None) or \
-                (c.scale, c.offset, o.scale, o.offset) != (1, 0, 1, 0):
-            return Result("thm3.bold-rc", "Thm. 3", "", UNKNOWN, tm.seconds, 0, "exact", "",
-                          reason="thm3 needs equal ∞/1 norms and weights and unit radii for R and Ř")
         k0 = c.kappa + o.kappa
         bmax, lmax = max(c.beta, o.beta), max(c.lam, o.lam)
         dbar = ctx.design.controller.dbar
@@ -681,7 +681,10 @@ def _in_mode(g, sids, mode) -> tuple:
 
 def _succ_text(cache, key, T, amap, xi, u, out, tag=""):
     """:func:`_text_plant_succ` and :func:`_text_output` into T, built once per ``key``
-    (mode, edge, plant input): the successor's terms do not depend on the state."""
+    (mode, edge, plant input): the successor's terms do not depend on the state.  Returns
+    (x' terms, w variables, output terms, the constraints w ∈ W): the caller puts the
+    last inside the edge's own formula, so that a merged query stays a plain disjunction
+    of the edges' queries (:func:`_solve_edges`)."""
     from ..smtlib import Text
     got = cache.get(key)
     if got is None:
@@ -692,8 +695,7 @@ def _succ_text(cache, key, T, amap, xi, u, out, tag=""):
     xp, ws, ks, decls, ints, asserts = got
     T.decls.update(decls)
     T.ints |= ints
-    T.asserts.extend(asserts)
-    return xp, ws, ks
+    return xp, ws, ks, asserts
 
 
 def _text_output(T, out, xp) -> list:
@@ -867,10 +869,10 @@ def _thm4_states_text(ctx, K, band, qids):
                     todo.append((ei, e))
             if not todo:
                 continue
-            # in the band, ξ lies in the box of both candidate sets' balls at the band's top
+            # in the band, ξ lies in the box of both candidate sets' balls at their largest radius
             # (relcheck.obligations.bounds); no ξ at all decides every edge
-            box = bounds.meet(bounds.ball_hull(c.grid, c, xh, c.radius(K.eps1)),
-                              bounds.ball_hull(o.grid, o, xc, o.radius(K.eps2))) if band else None
+            box = bounds.meet(bounds.ball_hull(c.grid, c, xh, cr.kappa, K.eps1),
+                              bounds.ball_hull(o.grid, o, xc, orl.kappa, K.eps2)) if band else None
             if band and box is None:
                 continue
             if box is not None:
@@ -881,7 +883,7 @@ def _thm4_states_text(ctx, K, band, qids):
                 candidates near x', or a measurement the controller has no successor for."""
                 ei, e = item
                 out = plant.outputs[e.target]
-                xp, ws, ks = _succ_text(succ_cache, (mode, ei, u), T, plant.maps[e.map], xi, u, out, tag=ei)
+                xp, ws, ks, w_in = _succ_text(succ_cache, (mode, ei, u), T, plant.maps[e.map], xi, u, out, tag=ei)
                 B = (e1 + e2) * bmax + (cr.kappa + orl.kappa + dterm)
                 cases, known = [], []
                 for ci, (y, q2) in enumerate(K.trans[qid].items()):
@@ -906,7 +908,7 @@ def _thm4_states_text(ctx, K, band, qids):
                                                                 em if band else None)
                         bad += got
                     cases.append(and_(eq, *bad))
-                return _failure(cases, known)
+                return and_(*w_in, _failure(cases, known))
 
             def replay(item, qid=qid, mode=mode, xh=xh, xc=xc, u=u, dterm=dterm):
                 ei, e = item
