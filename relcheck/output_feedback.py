@@ -30,6 +30,7 @@ def _thm2_job(key):
 
 
 ORDER = ("ctrl.nonblocking", "thm2.observer", "thm3.bold-rc", "thm4.closed-loop")
+FEW = 16          # added observer states checked without the worker pool
 
 
 def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None):
@@ -59,8 +60,10 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None):
         say("thm3.bold-rc", stage="closed loop")
         out["thm3.bold-rc"] = cl.thm3_bold_rc(ctx, K)
         with Timer() as t_rest:
-            obs.close()            # the states the controller's refinements added
-            rest = cl.thm2_parts(ctx, obs, range(len(first), len(obs.beliefs)), executor=ex)
+            obs.close()            # the states the controller's refinements added; a few are
+            # checked here at once (a worker pool would cost more than they do)
+            added = range(len(first), len(obs.beliefs))
+            rest = cl.thm2_parts(ctx, obs, added, executor=ex if len(added) > FEW else None)
         # thm4 does not wait for the child: its workers share the cores with it
         say("thm4.closed-loop", stage="closed loop")
         out["thm4.closed-loop"] = cl.thm4_closed_loop(ctx, K, executor=ex)

@@ -15,15 +15,14 @@ from fractions import Fraction
 Box = list  # [(lo, hi)] per coordinate, exact
 
 
-def ball_hull(grid, rm, sids, eps_lo: Fraction, eps_hi: Fraction) -> Box:
-    """The bounding box of the ∞-balls ‖W(ξ − p)‖∞ ≤ ρ(ε) around the states ``sids``, for
+def ball_hull(pts, rm, eps_lo: Fraction, eps_hi: Fraction) -> Box:
+    """The bounding box of the ∞-balls ‖W(ξ − p)‖∞ ≤ ρ(ε) around the lattice points ``pts``, for
     every ε in [eps_lo, eps_hi].  ρ(ε) = scale·ε + offset is affine, so its largest value
     on the interval is at an end (whatever the sign of the scale: a design may give a
     decreasing radius, which c/o.*.monotone then reports).  A negative radius gives an
     empty box, as the balls are empty."""
     radius = max(rm.radius(eps_lo), rm.radius(eps_hi))
     w = rm.weights
-    pts = [grid.lattice.point(grid.state_of(s)[1]) for s in sids]
     return [(min(p[i] for p in pts) - radius / w[i], max(p[i] for p in pts) + radius / w[i]) for i in range(len(w))]
 
 

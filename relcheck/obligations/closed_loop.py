@@ -183,8 +183,13 @@ def _thm2_states_text(ctx, obs, band, bids):
     far_cache: dict = {}
     succ_cache: dict = {}
 
+    points: dict = {}
+
     def point(sid):
-        return list(grid.lattice.point(grid.state_of(sid)[1]))
+        p = points.get(sid)
+        if p is None:
+            p = points[sid] = list(grid.lattice.point(grid.state_of(sid)[1]))
+        return p
 
     balls: dict = {}
 
@@ -215,7 +220,7 @@ def _thm2_states_text(ctx, obs, band, bids):
                     T0.add(or_(*[ball(s_) for s_ in xs]))
                     # in the band ξ lies in the box of the candidates' balls at their largest radius
                     # over [κ', ε*] (stated: it helps bound propagation; relcheck.obligations.bounds)
-                    box = bounds.ball_hull(grid, rm, xs, rel.kappa, obs.eps_star) if band else None
+                    box = bounds.ball_hull([point(s_) for s_ in xs], rm, rel.kappa, obs.eps_star) if band else None
                     if box is not None:
                         T0.add(*bounds.box_text(T0, xi, box))
 
@@ -799,8 +804,13 @@ def _thm4_states_text(ctx, K, band, qids):
             balls[(role, sid)] = make()
         return balls[(role, sid)]
 
+    points: dict = {}
+
     def point(g, sid):
-        return list(g.lattice.point(g.state_of(sid)[1]))
+        p = points.get((id(g), sid))
+        if p is None:
+            p = points[(id(g), sid)] = list(g.lattice.point(g.state_of(sid)[1]))
+        return p
 
     def lower_bounds(T, rel, wts, M, pts, xp, eps_max):
         """``M ≤ max(κ, e(p))`` (or e(p) beyond the band) for each lattice point p, where
@@ -871,8 +881,8 @@ def _thm4_states_text(ctx, K, band, qids):
                 continue
             # in the band, ξ lies in the box of both candidate sets' balls at their largest radius
             # (relcheck.obligations.bounds); no ξ at all decides every edge
-            box = bounds.meet(bounds.ball_hull(c.grid, c, xh, cr.kappa, K.eps1),
-                              bounds.ball_hull(o.grid, o, xc, orl.kappa, K.eps2)) if band else None
+            box = bounds.meet(bounds.ball_hull([point(c.grid, x_) for x_ in xh], c, cr.kappa, K.eps1),
+                              bounds.ball_hull([point(o.grid, x_) for x_ in xc], o, orl.kappa, K.eps2)) if band else None
             if band and box is None:
                 continue
             if box is not None:
