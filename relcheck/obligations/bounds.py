@@ -3,10 +3,9 @@
 In the reachable band the plant state ξ of a query lies in the union of the candidates'
 balls, at most as large as at one end of the band, so in their bounding box (for thm4: in
 the meet of the c- and o-candidates' boxes).  The box is implied by the query's own
-constraints, so stating it
-changes no verdict; it helps the solver's bound propagation (measured: z3's time on the
-paper's thm4 queries 0.92 → 0.49 s), and an empty meet decides a query without the
-solver.  ∞-norm only.
+constraints, so stating it changes no verdict; it helps the solver's bound propagation
+(measured: z3's time on the paper's thm4 queries 0.92 → 0.49 s), and an empty meet
+decides a query without the solver.  ∞-norm only.
 """
 from __future__ import annotations
 

@@ -516,7 +516,7 @@ def _solve_edges(ctx, q, T0, items, build, replay, name, scripts, unknown):
     """Decide the failure along any of ``items`` (plant edges) in one query, on top of T0
     (already asserted).  ``build(T, item)`` writes an item's failure formula into T with
     variables of its own apart from T0's, so ∃ distributes over the disjunction and the
-    query is satisfiable iff some item's is (docs/semantics.md §6).  *unsat* decides every
+    query is satisfiable iff some item's is (docs/semantics.md §5.2).  *unsat* decides every
     item.  A model is replayed item by item (``replay(item)`` → counterexample or None);
     one of them must replay.  *unknown* is retried item by item, so that the undecided
     ones are named.  Returns (queries, counterexample)."""
