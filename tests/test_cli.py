@@ -254,6 +254,10 @@ def _timed_out_are_never_holds(doc):
             # auto: the symbolic engine timed out and the exact per-cell engine decided;
             # the steps hold on both designs (tests/test_verdict_table.py, proofs/)
             assert o["engine"] == "explicit" and o["verdict"] == "holds", o["id"]
+        elif o["verdict"] == "violated":
+            # some piece timed out, another gave a counterexample: violated beats unknown,
+            # and only on a model replayed exactly (which piece finishes first is timing)
+            assert o["counterexample"] and o["counterexample"]["replayed"] is True, o["id"]
         else:
             assert o["verdict"] == "unknown", o["id"]
     return timed_out
