@@ -17,7 +17,7 @@ import math
 from fractions import Fraction as F
 
 from relcheck import load_design
-from relcheck.design import (AffineMap, Box, ControllerSpec, Design, Edge, GridAbstraction, InitialState,
+from relcheck.model.design import (AffineMap, Box, ControllerSpec, Design, Edge, GridAbstraction, InitialState,
                              InputSet, Output, Plant, Relation)
 
 ETA = F(1, 200)           # the paper's c-grid: 2η = 0.01

@@ -1,7 +1,7 @@
 """A grid system whose transition table is computed on demand, cell by cell.
 
 :class:`relcheck.obligations.context.CheckContext` builds every abstraction eagerly
-(:func:`relcheck.abstraction.build_abstraction`), which needs memory linear in the number
+(:func:`relcheck.systems.abstraction.build_abstraction`), which needs memory linear in the number
 of cells: beyond about 10⁷ cells on this machine it cannot be built at all.  The symbolic
 engine does not read the table (its queries encode the rounding); only the exact replay of a
 counterexample reads ``system.post`` / ``system.enabled`` of one cell.  For the large
@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from relcheck.abstraction import GridSystem, build_abstraction, successor_indices
-from relcheck.grid import Lattice
+from relcheck.systems.abstraction import GridSystem, build_abstraction, successor_indices
+from relcheck.systems.grid import Lattice
 from relcheck.obligations.context import CheckContext, Options
 
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from relcheck.systems import FiniteSystem
+from relcheck.systems.finite import FiniteSystem
 
 
 def _box_system(shape, n_inputs, base, width, rng_seed=0):

@@ -19,7 +19,7 @@ def _family(name):
 def _built(design, name):
     """build_abstraction with its transition table materialised (the library may build the
     table lazily on first use of ``.system``; the timing must include it)."""
-    from relcheck.abstraction import build_abstraction
+    from relcheck.systems.abstraction import build_abstraction
     g = build_abstraction(design, name)
     g.system, g.blocked_pairs          # force the table
     return g
@@ -52,7 +52,7 @@ def sym_step(emit, family, side, kappa, repeat=3, budget=30.0, timeout_s=600.0):
         return rc.acasr_step(ctx, kappa=k)
     extra = {}
     if side * side <= 10 ** 4:     # small lattices: how many (state, input) pairs are enabled at all
-        from relcheck.abstraction import build_abstraction
+        from relcheck.systems.abstraction import build_abstraction
         extra["enabled_pairs"] = int(build_abstraction(design, "c").system.enabled_matrix().sum())
     emit({"started": time.time()})
     w, c, r = runs(once, repeat, budget)
@@ -82,7 +82,7 @@ def explicit(emit, family, side, ops=("proof", "cex", "tightest_closed", "tighte
     """Build the c-abstraction once (timed), then run the explicit engine's checks on it.
     ``tightest_auto`` is the library's ``tightest_kappa`` (closed form + symbolic
     confirmation queries at κ* and κ* − 10⁻¹²)."""
-    from relcheck.abstraction import build_abstraction
+    from relcheck.systems.abstraction import build_abstraction
     from relcheck.obligations.context import CheckContext, Options
     from relcheck.obligations.explicit import explicit_acasr_step, explicit_tightest_kappa
     from relcheck.obligations.tightest import tightest_kappa
@@ -122,7 +122,7 @@ def explicit(emit, family, side, ops=("proof", "cex", "tightest_closed", "tighte
 def abstraction(emit, kind, side=None, shape=None, repeat=3, budget=30.0):
     """build_abstraction(design, 'c'): kind 'P' (the paper's 4-mode plant, side × side
     c-lattice) or 'dcdc' (one-mode affine plant on a shape[0] × shape[1] lattice, 2 inputs)."""
-    from relcheck.abstraction import build_abstraction
+    from relcheck.systems.abstraction import build_abstraction
     from .designs import diag_design, paper_scaled
     design = paper_scaled(side) if kind == "P" else diag_design(shape=tuple(shape))
     base = rss_mb()
@@ -142,8 +142,8 @@ def synthesis(emit, shape_kind, shape, repeat=5, budget=30.0):
     predecessor lists (Game) on a fresh system, the fixed point with the Game built
     (repeated), and the full call on a fresh system (Game + fixed point)."""
     import numpy as np
-    from relcheck.synthesis import Game, reach_avoid, safety
-    from relcheck.systems import FiniteSystem
+    from relcheck.synthesis.fixpoints import Game, reach_avoid, safety
+    from relcheck.systems.finite import FiniteSystem
     from .randsys import dcdc_like, vehicle_like
     t0 = time.perf_counter()
     if shape_kind == "dcdc":
@@ -178,8 +178,8 @@ def synthesis(emit, shape_kind, shape, repeat=5, budget=30.0):
 def paper_synthesis(emit, repeat=10, budget=10.0):
     """synthesize_spec on the paper's Ŝ (fresh system each time, so the Game is built),
     and build_sc."""
-    from relcheck.abstraction import build_abstraction
-    from relcheck.synthesis import build_sc, synthesize_spec
+    from relcheck.systems.abstraction import build_abstraction
+    from relcheck.synthesis.fixpoints import build_sc, synthesize_spec
     from .designs import paper
     d = paper()
     spec = d.controller.specification
@@ -217,12 +217,12 @@ def paper_obligations(emit, repeat=7):
 def observer(emit, o_eta, repeat=1, budget=60.0):
     """Observer + output-feedback controller of the paper's design with the o-grid η
     changed (κ' = η'), and their obligations (ctrl.nonblocking, thm2, thm3, thm4 in the
-    band), through relcheck.output_feedback as certify runs them.  Ŝ_C is synthesised
+    band), through relcheck.pipeline.output_feedback as certify runs them.  Ŝ_C is synthesised
     first (untimed here).  One process, then (repeat > 1) the CLI's default workers."""
     from relcheck.obligations import relation_checks as rc
     from relcheck.obligations.context import CheckContext, Options
-    from relcheck.output_feedback import output_feedback
-    from relcheck.synthesis import build_sc, synthesize_spec
+    from relcheck.pipeline.output_feedback import output_feedback
+    from relcheck.synthesis.fixpoints import build_sc, synthesize_spec
     from .designs import o_grid_design
     d = o_grid_design(F(o_eta))
 
@@ -256,7 +256,7 @@ def observer(emit, o_eta, repeat=1, budget=60.0):
             break
     if repeat > 1:
         # with the CLI's default workers: thm2 overlaps the controller build, thm4 in workers
-        from relcheck.executor import default_jobs
+        from relcheck.pipeline.executor import default_jobs
         jobs = default_jobs()
         par = sorted((once(jobs)[3] for _ in range(3)), key=lambda r: r["total"])
         emit({"parallel_jobs": jobs, "parallel_total_s": par[1]["total"],      # the median run

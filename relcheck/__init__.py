@@ -5,8 +5,8 @@ Public API (explicit, no star imports)::
 
     from relcheck import load_design, build_abstraction, CheckContext, run_obligations
 """
-from .abstraction import build_abstraction
-from .loader import load_design, parse_design
+from .systems.abstraction import build_abstraction
+from .io.loader import load_design, parse_design
 from .obligations.catalogue import CATALOGUE, run_obligations
 from .obligations.context import CheckContext, Options
 

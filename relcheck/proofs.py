@@ -16,10 +16,10 @@ DESIGNS = ("mizoguchi-ushio-2016", "quantized-inputs")
 
 
 def regenerate(name: str, root: Path, jobs: int = 1, progress=None):
-    from .certify import certify
-    from .loader import load_design
+    from .pipeline.certify import certify
+    from .io.loader import load_design
     from .obligations.context import Options
-    from .report import write_certification
+    from .io.report import write_certification
     out = root / name
     if out.exists():
         shutil.rmtree(out)
@@ -42,7 +42,7 @@ def main(argv=None) -> int:
     p.add_argument("--only", nargs="+", choices=DESIGNS)
     p.add_argument("--jobs", type=int, default=1)
     args = p.parse_args(argv)
-    from .progress import Progress
+    from .pipeline.progress import Progress
     root = Path(args.root)
     for name in args.only or DESIGNS:
         cert = regenerate(name, root, args.jobs, Progress(stage=name) if False else Progress())

@@ -8,19 +8,19 @@ DESIGNS = Path(__file__).parent / "designs"
 
 @pytest.fixture(scope="session")
 def small_loop_design():
-    from relcheck.loader import load_design
+    from relcheck.io.loader import load_design
     return load_design(str(DESIGNS / "small_loop.toml"))
 
 
 @pytest.fixture(scope="session")
 def small_loop_cert(small_loop_design):
-    from relcheck.certify import certify
+    from relcheck.pipeline.certify import certify
     return certify(small_loop_design, tightest=False)
 
 
 @pytest.fixture(scope="session")
 def paper_cert():
     """The embedded paper design, certified once (about a minute)."""
-    from relcheck.certify import certify
-    from relcheck.loader import load_design
+    from relcheck.pipeline.certify import certify
+    from relcheck.io.loader import load_design
     return certify(load_design(), tightest=True)

@@ -14,13 +14,13 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from relcheck import loader
-from relcheck.abstraction import build_abstraction
-from relcheck.design import TIE_RULES
-from relcheck.grid import Lattice
-from relcheck.loader import load_design, parse_design
+from relcheck.io import loader
+from relcheck.systems.abstraction import build_abstraction
+from relcheck.model.design import TIE_RULES
+from relcheck.systems.grid import Lattice
+from relcheck.io.loader import load_design, parse_design
 
-PAPER_TEXT = (Path(loader.__file__).parent / "designs" / "mizoguchi-ushio-2016.toml").read_text("utf-8")
+PAPER_TEXT = (Path(loader.__file__).parent.parent / "designs" / "mizoguchi-ushio-2016.toml").read_text("utf-8")
 U1, U2 = F(32, 1000), F(64, 1000)          # 0.032, 0.064
 
 

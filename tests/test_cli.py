@@ -206,7 +206,7 @@ def test_certify_force_keeps_foreign_files_and_marks_the_directory(certified):
     rc, out, err, d = certified
     assert (d / "notes.txt").read_text() == "mine"
     assert (d / ".relcheck").exists()
-    from relcheck.commands import _prepare_out
+    from relcheck.cli.commands import _prepare_out
     _prepare_out(d, force=False)   # a directory relcheck wrote into is reusable without --force
 
 
@@ -296,8 +296,8 @@ def test_certify_tiny_timeout_on_small_names_the_undecided_hypotheses(tmp_path):
 # --------------------------------------------------------------- atomic report.json
 @pytest.fixture(scope="module")
 def cert():
-    from relcheck.certify import certify
-    from relcheck.loader import load_design
+    from relcheck.pipeline.certify import certify
+    from relcheck.io.loader import load_design
     from relcheck.obligations.context import Options
     return certify(load_design(SMALL), Options(keep_smt2=True), tightest=False)
 
@@ -307,7 +307,7 @@ def _no_temp(d: Path):
 
 
 def test_crash_while_serialising_leaves_no_report(cert, tmp_path, monkeypatch):
-    from relcheck.report import write_certification
+    from relcheck.io.report import write_certification
     real = json.dumps
 
     def dumps(obj, *a, **k):
@@ -323,7 +323,7 @@ def test_crash_while_serialising_leaves_no_report(cert, tmp_path, monkeypatch):
 
 
 def test_crash_keeps_the_previous_report_intact(cert, tmp_path, monkeypatch):
-    from relcheck.report import write_certification
+    from relcheck.io.report import write_certification
     write_certification(cert, tmp_path)
     before = (tmp_path / "report.json").read_bytes()
     json.loads(before)
@@ -352,7 +352,7 @@ def _half_write(monkeypatch, exc):
 
 
 def test_crash_mid_write_never_exposes_a_partial_report(cert, tmp_path, monkeypatch):
-    from relcheck.report import write_certification
+    from relcheck.io.report import write_certification
     write_certification(cert, tmp_path)
     before = (tmp_path / "report.json").read_bytes()
     _half_write(monkeypatch, OSError(28, "No space left on device"))
@@ -362,7 +362,7 @@ def test_crash_mid_write_never_exposes_a_partial_report(cert, tmp_path, monkeypa
 
 
 def test_crash_mid_write_leaves_no_temp_file(cert, tmp_path, monkeypatch):
-    from relcheck.report import write_certification
+    from relcheck.io.report import write_certification
     _half_write(monkeypatch, KeyboardInterrupt())
     with pytest.raises(KeyboardInterrupt):
         write_certification(cert, tmp_path)

@@ -6,12 +6,12 @@ import json
 
 import pytest
 
-from relcheck.certify import certify
-from relcheck.controller import ControllerTable, build_controller
-from relcheck.errors import LimitExceeded
+from relcheck.pipeline.certify import certify
+from relcheck.systems.controller import ControllerTable, build_controller
+from relcheck.model.errors import LimitExceeded
 from relcheck.obligations.context import CheckContext
 from relcheck.obligations.replay import plant_output
-from relcheck.synthesis import build_sc, synthesize_spec
+from relcheck.synthesis.fixpoints import build_sc, synthesize_spec
 
 
 def _verdicts(cert):
@@ -119,7 +119,7 @@ def test_full_state_measurement_gives_small_beliefs(small_loop_design):
     """A sensor that measures ξ finely (step 1/1000, finer than the o-grid): every belief
     holds at most two adjacent o-cells (two only when the measured region touches a
     midpoint of the closed relation balls) and most are singletons."""
-    from relcheck.design import Output
+    from relcheck.model.design import Output
     d = small_loop_design
     fine = Output.quantized(((F(1),),), step=F(1, 1000))
     plant = replace(d.plant, outputs={"ok": fine, "lost": d.plant.outputs["lost"]})

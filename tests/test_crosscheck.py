@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from relcheck import crosscheck
-from relcheck.loader import load_design
+from relcheck.pipeline import crosscheck
+from relcheck.io.loader import load_design
 from relcheck.obligations.catalogue import run_obligations
 from relcheck.obligations.context import CheckContext, Options
 from relcheck.obligations.result import Result
@@ -93,7 +93,7 @@ def test_unreadable_script_is_undecided_not_agreement():
 
 @needs_cvc5
 def test_certification_without_kept_queries_is_regenerated():
-    from relcheck.certify import certify
+    from relcheck.pipeline.certify import certify
     cert = certify(load_design(CASES / "certify-small.toml"), Options(), tightest=False)
     assert not any(r.smt2 for r in cert.results)
     cc = crosscheck.cross_check(cert)

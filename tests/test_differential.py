@@ -166,7 +166,7 @@ def test_generator_is_reproducible_and_varied():
         d = random_design(seed)
         assert all(d.plant.edges_from(m) for m in d.plant.modes)
         for name, g in d.abstractions.items():
-            from relcheck.grid import Lattice
+            from relcheck.systems.grid import Lattice
             assert Lattice.of(g).size <= 400
         shapes.add((d.plant.n, d.relations["c"].norm, d.relations["c"].matching.kind,
                     d.abstractions["c"].out_of_domain))

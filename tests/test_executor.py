@@ -5,8 +5,8 @@ from pathlib import Path
 
 import pytest
 
-from relcheck.errors import LimitExceeded
-from relcheck.executor import Background, default_jobs, shared
+from relcheck.model.errors import LimitExceeded
+from relcheck.pipeline.executor import Background, default_jobs, shared
 
 needs_fork = pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
 
@@ -54,8 +54,8 @@ def test_default_jobs_is_bounded():
 def test_certify_with_workers_gives_the_serial_result(small_loop_design, small_loop_cert, tmp_path):
     """jobs = 2 (tightest κ in the background, the closed-loop queries in workers, the
     figures drawn by a forked worker) gives the same verdicts, parameters and sizes."""
-    from relcheck.certify import certify
-    from relcheck.report import write_certification
+    from relcheck.pipeline.certify import certify
+    from relcheck.io.report import write_certification
     par = certify(small_loop_design, tightest=True, jobs=2, figures_dir=tmp_path / "figures")
     ser = certify(small_loop_design, tightest=True, jobs=1)
     assert [(r.id, r.verdict) for r in par.results] == [(r.id, r.verdict) for r in ser.results]
@@ -71,9 +71,9 @@ def test_a_figure_worker_that_fails_early_is_reported_not_fatal(small_loop_desig
     parent's write meets a closed pipe; certify and the report go on, and report.json
     names the reason."""
     import json
-    import relcheck.report_figures as rf
-    from relcheck.certify import certify
-    from relcheck.report import write_certification
+    import relcheck.io.report_figures as rf
+    from relcheck.pipeline.certify import certify
+    from relcheck.io.report import write_certification
 
     def broken(cert, outdir):
         raise ImportError("no matplotlib here")
@@ -90,9 +90,9 @@ def test_figure_worker_draws_every_figure_of_a_2d_design(tmp_path):
     """With workers, the output condition's figure is drawn from the result delivered after
     the background relation obligations are joined (the worker's copy predates them)."""
     from pathlib import Path
-    from relcheck.certify import certify
-    from relcheck.loader import load_design
-    from relcheck.report import write_certification
+    from relcheck.pipeline.certify import certify
+    from relcheck.io.loader import load_design
+    from relcheck.io.report import write_certification
     d = load_design(Path(__file__).parent / "designs" / "cases" / "certify-small.toml")
     cert = certify(d, tightest=False, jobs=2, figures_dir=tmp_path / "figures")
     assert cert.result("o.output-consistency").verdict == "violated"
@@ -138,7 +138,7 @@ def test_ctrl_c_stops_certify_and_its_workers(tmp_path, after):
 def test_relcheck_errors_survive_pickling():
     """Errors raised in a forked worker are pickled back to the parent intact."""
     import pickle
-    from relcheck.errors import DesignError, DesignFileError, InternalError
+    from relcheck.model.errors import DesignError, DesignFileError, InternalError
     for e in (DesignError("plant.maps.f.A", "not square", value=[[1, 2]], expected="n × n", hint="fix it"),
               DesignFileError("x.toml", "cannot read"), LimitExceeded("cap 3"), InternalError("boom")):
         e2 = pickle.loads(pickle.dumps(e))
@@ -157,8 +157,8 @@ def test_ctrl_c_while_waiting_for_the_background_worker_kills_it(tmp_path):
     script = textwrap.dedent(f"""
         import os, signal, time, threading
         from pathlib import Path
-        import relcheck.certify as C
-        from relcheck.loader import load_design
+        import relcheck.pipeline.certify as C
+        from relcheck.io.loader import load_design
         d = load_design(Path({str(Path(__file__).parent / "designs" / "cases" / "certify-small.toml")!r}))
         real = C.run_obligations
         def slow(ctx, only=None, progress=None):

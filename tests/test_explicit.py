@@ -8,9 +8,9 @@ from pathlib import Path
 
 import pytest
 
-from relcheck.design import (AffineMap, Box, Design, Edge, GridAbstraction, InitialState, InputMatching,
+from relcheck.model.design import (AffineMap, Box, Design, Edge, GridAbstraction, InitialState, InputMatching,
                              InputSet, Output, Plant, Relation)
-from relcheck.loader import load_design
+from relcheck.io.loader import load_design
 from relcheck.obligations import explicit as ex
 from relcheck.obligations import relation_checks as rc
 from relcheck.obligations.context import CheckContext

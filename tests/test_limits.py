@@ -17,9 +17,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from relcheck import smt
-from relcheck.errors import LimitExceeded, RelcheckError
-from relcheck.loader import _embedded_text, load_design, parse_design
+from relcheck.smt import query as smt
+from relcheck.model.errors import LimitExceeded, RelcheckError
+from relcheck.io.loader import _embedded_text, load_design, parse_design
 from relcheck.obligations.catalogue import run_obligations
 from relcheck.obligations.context import CheckContext, Options
 
@@ -106,7 +106,7 @@ def _capped(cap):
 
 @pytest.mark.parametrize("cap", [1, 2])
 def test_observer_cap_is_a_clear_limit_error(cap):
-    from relcheck.certify import certify
+    from relcheck.pipeline.certify import certify
     t0 = time.perf_counter()
     with pytest.raises(LimitExceeded) as ei:
         certify(_capped(cap), Options(), tightest=False)

@@ -17,15 +17,15 @@ from pathlib import Path
 
 import pytest
 
-from relcheck import loader
-from relcheck.design import Edge
-from relcheck.errors import DesignError, DesignFileError
-from relcheck.loader import load_design, parse_design
+from relcheck.io import loader
+from relcheck.model.design import Edge
+from relcheck.model.errors import DesignError, DesignFileError
+from relcheck.io.loader import load_design, parse_design
 
 HERE = Path(__file__).parent
 MALFORMED = HERE / "designs" / "malformed"
 ROOT = HERE.parent
-PAPER_TEXT = (Path(loader.__file__).parent / "designs" / "mizoguchi-ushio-2016.toml").read_text("utf-8")
+PAPER_TEXT = (Path(loader.__file__).parent.parent / "designs" / "mizoguchi-ushio-2016.toml").read_text("utf-8")
 
 # (file, expected substring of the message, expected key path)
 CASES = [
@@ -166,8 +166,9 @@ def test_loader_source_has_no_evaluation():
     """Nothing in the loader or the number parser evaluates text as code: no call of
     eval/exec/compile/__import__ and no sympify/parse_expr/literal_eval in the code
     (docstrings and comments aside)."""
-    for mod in ("loader.py", "numbers.py", "design.py"):
-        path = Path(loader.__file__).parent / mod
+    root = Path(loader.__file__).parent.parent
+    for mod in ("io/loader.py", "model/numbers.py", "model/design.py"):
+        path = root / mod
         with path.open("rb") as fh:
             toks = [t for t in tokenize.tokenize(fh.readline)
                     if t.type not in (tokenize.COMMENT, tokenize.NL, tokenize.NEWLINE)]
@@ -312,7 +313,7 @@ def test_top_level_errors(text, path, message):
 
 # --------------------------------------------------------------------------- schema
 def _schema():
-    return json.loads((Path(loader.__file__).parent / "schemas" / "design.schema.json").read_text("utf-8"))
+    return json.loads((Path(loader.__file__).parent.parent / "schemas" / "design.schema.json").read_text("utf-8"))
 
 
 def test_schema_is_a_valid_2020_12_schema():

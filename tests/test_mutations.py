@@ -18,9 +18,9 @@ from functools import lru_cache
 
 import pytest
 
-from relcheck.abstraction import build_abstraction
-from relcheck.design import Box, Edge, InitialState, InputMatching, Output
-from relcheck.loader import _embedded_text, load_design, parse_design
+from relcheck.systems.abstraction import build_abstraction
+from relcheck.model.design import Box, Edge, InitialState, InputMatching, Output
+from relcheck.io.loader import _embedded_text, load_design, parse_design
 from relcheck.obligations.catalogue import BY_ID, run_obligations
 from relcheck.obligations.context import CheckContext, Options
 

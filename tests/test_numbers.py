@@ -1,4 +1,4 @@
-"""Exact numbers (relcheck.numbers) and rounding with tie rules (relcheck.grid).
+"""Exact numbers (relcheck.model.numbers) and rounding with tie rules (relcheck.systems.grid).
 
 Every datum of a design is a rational from parsing on (READING.md, decision 3), and the
 rounding rd of the abstractions needs a declared tie rule (decision 2).
@@ -15,14 +15,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from relcheck.design import TIE_RULES
-from relcheck.grid import quantize, round_int_array, round_ratio
-from relcheck import loader
-from relcheck.loader import load_design, parse_design
-from relcheck.numbers import fmt, parse_number, to_json_number, toml_float
+from relcheck.model.design import TIE_RULES
+from relcheck.systems.grid import quantize, round_int_array, round_ratio
+from relcheck.io import loader
+from relcheck.io.loader import load_design, parse_design
+from relcheck.model.numbers import fmt, parse_number, to_json_number, toml_float
 
 
-PAPER_TEXT = (Path(loader.__file__).parent / "designs" / "mizoguchi-ushio-2016.toml").read_text("utf-8")
+PAPER_TEXT = (Path(loader.__file__).parent.parent / "designs" / "mizoguchi-ushio-2016.toml").read_text("utf-8")
 
 
 # ----------------------------------------------------------------------------- parsing

@@ -10,13 +10,13 @@ from pathlib import Path
 
 import pytest
 
-from relcheck import smt
-from relcheck.controller import build_controller
-from relcheck.loader import load_design
+from relcheck.smt import query as smt
+from relcheck.systems.controller import build_controller
+from relcheck.io.loader import load_design
 from relcheck.obligations import closed_loop as cl
 from relcheck.obligations.context import CheckContext, Options
-from relcheck.output_feedback import ORDER, output_feedback
-from relcheck.synthesis import build_sc, synthesize_spec
+from relcheck.pipeline.output_feedback import ORDER, output_feedback
+from relcheck.synthesis.fixpoints import build_sc, synthesize_spec
 
 HERE = Path(__file__).parent / "designs"
 needs_fork = pytest.mark.skipif(not hasattr(__import__("os"), "fork"), reason="needs fork")
@@ -50,7 +50,7 @@ def _run(d, jobs):
 
 
 def _plain(d):
-    """The obligations one after the other, without relcheck.output_feedback."""
+    """The obligations one after the other, without relcheck.pipeline.output_feedback."""
     ctx = CheckContext(d, Options(timeout_s=60))
     K = build_controller(ctx, _sc(ctx))
     return K, {"ctrl.nonblocking": cl.ctrl_nonblocking(ctx, K), "thm2.observer": cl.thm2_observer(ctx, K.observer),
@@ -86,7 +86,7 @@ def test_overlapped_run_decides_as_the_plain_run(name):
 
 def test_the_paper_has_observer_states_that_only_the_controller_adds():
     """So that the test above covers the part of thm2 run after the controller is built."""
-    from relcheck.controller import make_observer
+    from relcheck.systems.controller import make_observer
     d = load_design(None)
     ctx = CheckContext(d, Options(timeout_s=60))
     obs = make_observer(ctx)

@@ -3,7 +3,7 @@ from fractions import Fraction as F
 
 import pytest
 
-from relcheck.loader import load_design
+from relcheck.io.loader import load_design
 from relcheck.obligations.catalogue import run_obligations
 from relcheck.obligations.context import CheckContext
 from relcheck.obligations import relation_checks as rc

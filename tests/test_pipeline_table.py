@@ -1,6 +1,6 @@
 """The pipeline obligations' verdict table: spec.asr, side.restrictive-rc, thm1, ctrl.nonblocking,
 thm2, thm3 and thm4, each with at least two satisfied and two violated cases, decided by
-`relcheck.certify.certify` on small designs (tests/designs/pipeline/ and variants of
+`relcheck.pipeline.certify.certify` on small designs (tests/designs/pipeline/ and variants of
 tests/designs/small_loop.toml).  The relation obligations have their own table
 (tests/test_verdict_table.py).
 
@@ -16,10 +16,10 @@ from pathlib import Path
 
 import pytest
 
-from relcheck.certify import certify
-from relcheck.loader import load_design
+from relcheck.pipeline.certify import certify
+from relcheck.io.loader import load_design
 from relcheck.obligations.context import CheckContext
-from relcheck.synthesis import build_sc, synthesize_spec
+from relcheck.synthesis.fixpoints import build_sc, synthesize_spec
 
 H, V, U = "holds", "violated", "unknown"
 HERE = Path(__file__).parent / "designs"
@@ -279,7 +279,7 @@ def test_initial_box_counterexample_is_uncovered(certs):
 
 
 def test_simulate_from_an_initial_box(certs):
-    from relcheck.simulate import simulate
+    from relcheck.pipeline.simulate import simulate
     cert = certs("initial-box")
     for seed in range(3):
         tr = simulate(cert.design, cert.controller, steps=20, seed=seed)
@@ -291,7 +291,7 @@ def test_simulate_from_an_initial_box(certs):
 def test_observer_pairs_each_edge_with_every_successor_of_its_target_mode(certs):
     """With two edges into one mode, an abstract successor is kept for y' when the plant's
     successor along *any* edge into its mode can be near it and measure y'."""
-    from relcheck.observer import output_range
+    from relcheck.systems.observer import output_range
     cert = certs("two-edges")
     obs = cert.controller.observer
     rm, grid, plant = obs.rm, obs.grid, obs.rm.plant

@@ -6,9 +6,9 @@ from dataclasses import replace
 from fractions import Fraction as F
 from pathlib import Path
 
-from relcheck.certify import certify
-from relcheck.loader import load_design, parse_design
-from relcheck.spec import band_region
+from relcheck.pipeline.certify import certify
+from relcheck.io.loader import load_design, parse_design
+from relcheck.systems.spec import band_region
 
 THM3 = (Path(__file__).parent / "designs" / "pipeline" / "thm3-construction.toml").read_text("utf-8")
 

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from relcheck.proofs import summary
-from relcheck.report import certification_json, write_certification
+from relcheck.io.report import certification_json, write_certification
 
 PROOFS = Path(__file__).resolve().parents[1] / "proofs"
 
@@ -43,7 +43,7 @@ def test_paper_certificate_content():
 
 
 def test_quantized_certificate_is_current(tmp_path):
-    from relcheck.certify import certify
-    from relcheck.loader import load_design
+    from relcheck.pipeline.certify import certify
+    from relcheck.io.loader import load_design
     cert = certify(load_design("quantized-inputs"))
     assert summary(certification_json(cert)) == summary(_committed("quantized-inputs"))

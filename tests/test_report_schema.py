@@ -14,10 +14,10 @@ import pytest
 
 jsonschema = pytest.importorskip("jsonschema")
 
-from relcheck.certify import certify  # noqa: E402
-from relcheck.loader import load_design  # noqa: E402
+from relcheck.pipeline.certify import certify  # noqa: E402
+from relcheck.io.loader import load_design  # noqa: E402
 from relcheck.obligations.context import Options  # noqa: E402
-from relcheck.report import SCHEMA, write_certification  # noqa: E402
+from relcheck.io.report import SCHEMA, write_certification  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMA_PATH = ROOT / "relcheck" / "schemas" / "report.schema.json"

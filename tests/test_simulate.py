@@ -10,9 +10,9 @@ from fractions import Fraction
 
 import pytest
 
-from relcheck.loader import load_design
+from relcheck.io.loader import load_design
 from relcheck.obligations.replay import plant_output
-from relcheck.simulate import (MonitorViolation, channel_labels, edge_weights, monitor, run_simulation, simulate,
+from relcheck.pipeline.simulate import (MonitorViolation, channel_labels, edge_weights, monitor, run_simulation, simulate,
                                write_outputs)
 
 STEPS, SEED, RATE = 40, 7, 0.2
@@ -26,7 +26,7 @@ def design():
 
 @pytest.fixture(scope="module")
 def cert(design):
-    from relcheck.certify import certify
+    from relcheck.pipeline.certify import certify
     c = certify(design, tightest=False)
     assert c.verdict == "certified", c.basis
     return c
@@ -146,8 +146,8 @@ def _args(tmp_path, **kw):
 
 
 def test_run_simulation(cert, tmp_path, monkeypatch, capsys):
-    import relcheck.certify
-    monkeypatch.setattr(relcheck.certify, "certify", lambda *a, **k: cert)     # certified once, in the fixture
+    import relcheck.pipeline.certify as certify
+    monkeypatch.setattr(certify, "certify", lambda *a, **k: cert)     # certified once, in the fixture
     assert run_simulation(_args(tmp_path)) == 0
     _check_outputs(tmp_path / "sim", STEPS)
     out = capsys.readouterr().out
@@ -156,16 +156,16 @@ def test_run_simulation(cert, tmp_path, monkeypatch, capsys):
 
 
 def test_run_simulation_refuses(cert, tmp_path, monkeypatch, capsys):
-    import relcheck.certify
-    from relcheck.errors import UsageError
+    import relcheck.pipeline.certify as certify
+    from relcheck.model.errors import UsageError
     (tmp_path / "busy").mkdir()
     (tmp_path / "busy" / "mine.txt").write_text("x")
-    monkeypatch.setattr(relcheck.certify, "certify", lambda *a, **k: cert)
+    monkeypatch.setattr(certify, "certify", lambda *a, **k: cert)
     with pytest.raises(UsageError, match="not empty"):
         run_simulation(_args(tmp_path, out=str(tmp_path / "busy")))
     bad = copy.copy(cert)
     bad.verdict, bad.basis = "violated", "thm4.closed-loop is violated"
-    monkeypatch.setattr(relcheck.certify, "certify", lambda *a, **k: bad)
+    monkeypatch.setattr(certify, "certify", lambda *a, **k: bad)
     assert run_simulation(_args(tmp_path)) == 1
     assert "not certified" in capsys.readouterr().out
     assert not (tmp_path / "sim" / "trace.csv").exists()
@@ -197,13 +197,13 @@ def test_monitor_catches_wrong_jump(design, cert):
 def test_run_simulation_monitor_fires(cert, tmp_path, monkeypatch, capsys):
     """The command with a broken controller: exit code 1 through the CLI's error path,
     and the steps before the violation in trace.csv."""
-    import relcheck.certify
-    from relcheck.cli import main
+    import relcheck.pipeline.certify as certify
+    from relcheck.cli.main import main
     K = cert.controller
     bad = copy.copy(cert)
     bad.controller = _broken(K)
     bad.controller.trans = {q: {y: K.initial[0] for y in d} for q, d in K.trans.items()}
-    monkeypatch.setattr(relcheck.certify, "certify", lambda *a, **k: bad)
+    monkeypatch.setattr(certify, "certify", lambda *a, **k: bad)
     assert main(["simulate", "--steps", str(STEPS), "--seed", str(SEED), "--out", str(tmp_path / "sim")]) == 1
     err = capsys.readouterr()
     assert "relcheck: error: step" in err.err and "outside the certified relation" in err.err
@@ -236,8 +236,8 @@ def test_monitor_catches_missing_transition(design, cert):
 def test_plot_grid_cells_and_errors(cert, tmp_path, monkeypatch):
     import sys
     import numpy as np
-    from relcheck import plots
-    from relcheck.errors import UsageError
+    from relcheck.io import plots
+    from relcheck.model.errors import UsageError
     g = cert.controller.c.grid
     cells = np.zeros(g.ncells, dtype=bool)
     cells[:50] = True

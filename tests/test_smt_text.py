@@ -11,7 +11,7 @@ from fractions import Fraction as F
 import pytest
 import z3
 
-from relcheck import smt
+from relcheck.smt import query as smt
 
 
 def rnum(r):

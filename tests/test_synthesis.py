@@ -1,4 +1,4 @@
-"""Synthesis (relcheck.synthesis), specification sets (relcheck.spec) and the finite
+"""Synthesis (relcheck.synthesis.fixpoints), specification sets (relcheck.systems.spec) and the finite
 obligations spec.asr / side.restrictive-rc (relcheck.obligations.finite).
 
 Winning sets are checked as truth tables on small hand-made games and against a naive
@@ -16,18 +16,18 @@ from fractions import Fraction as F
 import numpy as np
 import pytest
 
-from relcheck.abstraction import build_abstraction
-from relcheck.design import LinearConstraint, Region
-from relcheck.errors import DesignError
-from relcheck.loader import load_design
-from relcheck.numbers import to_json_number
+from relcheck.systems.abstraction import build_abstraction
+from relcheck.model.design import LinearConstraint, Region
+from relcheck.model.errors import DesignError
+from relcheck.io.loader import load_design
+from relcheck.model.numbers import to_json_number
 from relcheck.obligations.finite import check_restrictive_rc, check_spec_asr
 from relcheck.obligations.result import HOLDS, VIOLATED
-from relcheck.spec import band_candidates, band_region, region_mask
-from relcheck.synthesis import (KINDS, ControllerAutomaton, Game, build_sc, cpre, cpre_inputs,
+from relcheck.systems.spec import band_candidates, band_region, region_mask
+from relcheck.synthesis.fixpoints import (KINDS, ControllerAutomaton, Game, build_sc, cpre, cpre_inputs,
                                 load_controller, reach_avoid, reach_stay, reachability, recurrence,
                                 safety, synthesize, synthesize_spec, tightest_band)
-from relcheck.systems import FiniteSystem
+from relcheck.systems.finite import FiniteSystem
 
 
 def fs(n, U, edges, initial=(0,)):
@@ -589,7 +589,7 @@ def test_predecessor_lists_agree_between_numpy_and_scipy(monkeypatch):
     """Game's predecessor lists: the numpy stable sort (small games) and scipy's CSR → CSC
     counting sort (large ones) give the same arrays."""
     import sys as _sys
-    import relcheck.synthesis as syn
+    import relcheck.synthesis.fixpoints as syn
     rng = random.Random(5)
     S = random_system(rng, 40, 3)
     monkeypatch.setattr(syn, "_SCIPY_FROM", 10 ** 12)

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import pytest
 
-from relcheck.loader import load_design
+from relcheck.io.loader import load_design
 from relcheck.obligations.catalogue import CATALOGUE, run_obligations
 from relcheck.obligations.context import CheckContext
 
@@ -144,7 +144,7 @@ def test_verdict(name, oid, expected, what):
 
 # ======================================================= independent re-derivation
 def rnd(t: Fraction, ties: str) -> int:
-    """Nearest integer to t with the tie rule (written independently of relcheck.grid)."""
+    """Nearest integer to t with the tie rule (written independently of relcheck.systems.grid)."""
     fl = math.floor(t)
     fr = t - fl
     if fr != Fraction(1, 2):

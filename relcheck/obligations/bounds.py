@@ -32,7 +32,7 @@ def meet(a: Box, b: Box) -> Box | None:
 
 
 def box_text(T, xs, box: Box) -> list[str]:
-    """``lo ≤ x ≤ hi`` per coordinate as SMT-LIB2 text (relcheck.smtlib.Text ``T``)."""
+    """``lo ≤ x ≤ hi`` per coordinate as SMT-LIB2 text (relcheck.smt.text.Text ``T``)."""
     out = []
     for xv, (lo, hi) in zip(xs, box):
         out += [T.cmp(xv, ">=", lo), T.cmp(xv, "<=", hi)]

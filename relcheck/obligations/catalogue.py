@@ -4,14 +4,14 @@ Each row has a stable id, the paper reference, the statement with its quantifier
 (a template filled with the design's numbers) and its checker.  Adding an obligation is
 adding a row.  The state-feedback, observer and closed-loop obligations (spec.asr,
 side.restrictive-rc, thm1..thm4, ctrl.nonblocking) are rows of the certify pipeline
-(:mod:`relcheck.certify`) because they need the synthesised controller.
+(:mod:`relcheck.pipeline.certify`) because they need the synthesised controller.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 from typing import Callable
 
-from ..numbers import fmt
+from ..model.numbers import fmt
 from . import relation_checks as rc
 from . import side
 from .context import CheckContext

@@ -1,7 +1,7 @@
 """Obligations on the observer and the output-feedback controller (Thms. 2–4, Sec. 4).
 
 All are checked over the *reachable* implementable systems built by
-:mod:`relcheck.observer` and :mod:`relcheck.controller`, at least over the reachable band
+:mod:`relcheck.systems.observer` and :mod:`relcheck.systems.controller`, at least over the reachable band
 of the error bound (READING.md, decision 8): ε1 ∈ [κ, κ/(1−β)] for R and
 ε2 ∈ [κ', κ'/(1−β')] for Ř.  thm2 and thm4 are SMT queries over the continuous plant,
 one per (reachable state, mode, plant input, plant edge); thm3 is exact and finite.
@@ -10,14 +10,14 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from .. import smt
-from ..errors import InternalError, LimitExceeded
-from ..numbers import fmt
-from ..relations import smt_round
+from ..smt import query as smt
+from ..model.errors import InternalError, LimitExceeded
+from ..model.numbers import fmt
+from ..systems.relations import smt_round
 from . import bounds
-from .encoding import sym_plant_succ
+from ..encode.lattice import sym_plant_succ
 from .replay import plant_output
-from ..executor import shared
+from ..pipeline.executor import shared
 from .result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result, Timer
 
 
@@ -67,10 +67,10 @@ def thm2_observer(ctx, obs, *, band=True, executor=None) -> Result:
 
 def thm2_parts(ctx, obs, bids, *, band=True, executor=None) -> list:
     """thm2's queries for the observer states ``bids`` (their successors computed: see
-    :meth:`relcheck.observer.Observer.close`), in the executor's workers: a list of parts
+    :meth:`relcheck.systems.observer.Observer.close`), in the executor's workers: a list of parts
     for :func:`thm2_result`.  Parts of disjoint state ranges, concatenated in state order,
     make the result of the union."""
-    from ..executor import SerialExecutor, chunks
+    from ..pipeline.executor import SerialExecutor, chunks
     ex = executor or SerialExecutor()
     bids = list(bids)
     return ex.run(_thm2_states, [[bids[i] for i in r] for r in chunks(len(bids), ex.jobs)], {"thm2": (ctx, obs, band)})
@@ -172,7 +172,7 @@ def _thm2_states(bids):
 def _thm2_states_text(ctx, obs, band, bids):
     """thm2 per (observer state, o-input, plant input, mode, edge), formulas as SMT-LIB2
     text (∞-norm, finite plant inputs)."""
-    from ..smtlib import Text, and_, or_
+    from ..smt.text import Text, and_, or_
     rm, plant, grid = obs.rm, obs.rm.plant, obs.grid
     rel = rm.rel
     w = rm.weights
@@ -196,7 +196,7 @@ def _thm2_states_text(ctx, obs, band, bids):
     def ball(sid):
         """‖W(ξ − x̌)‖∞ ≤ ρ(ε) as text, shared by every observer state holding x̌."""
         if sid not in balls:
-            from ..smtlib import Text, Lin
+            from ..smt.text import Text, Lin
             T_ = Text()
             xi_ = [Lin.var(f"xi{i}") for i in range(n)]
             balls[sid] = _inf_within(T_, w, xi_, point(sid), Lin.var("eps") * rel.scale + rel.offset)
@@ -399,7 +399,7 @@ def thm4_closed_loop(ctx, K, *, band=True, executor=None) -> Result:
     ε1' + ε2' ≤ κ+κ' + max β (ε1+ε2) + max λ d̄, x̂' ∈ bold-x̂', x̌' ∈ x̃': (x̂', x') ∈ R_X(ε1'),
     (x', x̌') ∈ Ř_X(ε2').  (Without ``band``: ε1 ≥ κ, ε2 ≥ κ' unbounded and no upper limits
     on ε1', ε2'.)  The successors staying in the band makes the certificate inductive."""
-    from ..executor import SerialExecutor, chunks
+    from ..pipeline.executor import SerialExecutor, chunks
     if "2" in (K.c.rel.norm, K.o.rel.norm):
         return Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", UNKNOWN, 0, 0, "symbolic", "",
                       reason="thm4 is encoded for the ∞ and 1 norms; a 2-norm relation is not supported here")
@@ -508,7 +508,7 @@ def _output_is_cached(cache, key, T, out, ks, y) -> str:
 def _failure(cases, known) -> str:
     """One edge's failure: one of ``cases`` (a measurement and its bad condition), or a
     measurement none of ``known`` is."""
-    from ..smtlib import and_, not_, or_
+    from ..smt.text import and_, not_, or_
     return or_(*cases, and_(*[not_(k_) for k_ in known]))
 
 
@@ -520,7 +520,7 @@ def _solve_edges(ctx, q, T0, items, build, replay, name, scripts, unknown):
     item.  A model is replayed item by item (``replay(item)`` → counterexample or None);
     one of them must replay.  *unknown* is retried item by item, so that the undecided
     ones are named.  Returns (queries, counterexample)."""
-    from ..smtlib import Text, or_
+    from ..smt.text import Text, or_
     T = Text()
     T.decls.update(T0.decls)
     T.add(or_(*[build(T, it) for it in items]))
@@ -655,7 +655,7 @@ def _box_initial_escape(K, s0):
 def _text_plant_succ(T, amap, xi, u, tag=""):
     """x' = A ξ + B u + c + E w as text terms, with w ∈ W declared (``w{tag}_p``) and
     bounded in T."""
-    from ..smtlib import Lin
+    from ..smt.text import Lin
     ws = []
     if amap.E is not None:
         ws = [T.real(f"w{tag}_{p}") for p in range(len(amap.E[0]))]
@@ -690,7 +690,7 @@ def _succ_text(cache, key, T, amap, xi, u, out, tag=""):
     (x' terms, w variables, output terms, the constraints w ∈ W): the caller puts the
     last inside the edge's own formula, so that a merged query stays a plain disjunction
     of the edges' queries (:func:`_solve_edges`)."""
-    from ..smtlib import Text
+    from ..smt.text import Text
     got = cache.get(key)
     if got is None:
         T1 = Text()
@@ -706,7 +706,7 @@ def _succ_text(cache, key, T, amap, xi, u, out, tag=""):
 def _text_output(T, out, xp) -> list:
     """The terms t_r = (C x')_r / step of a quantized output (H(x') = step · round(t)),
     as linear terms; no variables are added, so the queries stay in linear real arithmetic."""
-    from ..smtlib import Lin
+    from ..smt.text import Lin
     ts = []
     if out.kind == "quantized":
         for row in out.C:
@@ -720,10 +720,10 @@ def _text_output(T, out, xp) -> list:
 def _text_output_is(T, out, ts, y) -> str:
     """Formula H(x') = y over the terms of :func:`_text_output`: each t_r lies in the
     interval of reals that round to y_r / step (the tie rule's strictness,
-    :func:`relcheck.lp.level_interval`).  These intervals partition ℝ, so the negation of
+    :func:`relcheck.smt.lp.level_interval`).  These intervals partition ℝ, so the negation of
     the known levels is exactly "some other measurement"."""
-    from ..lp import level_interval
-    from ..smtlib import and_
+    from ..smt.lp import level_interval
+    from ..smt.text import and_
     if out.kind == "constant":
         return "true" if tuple(out.value) == tuple(y) else "false"
     eqs = []
@@ -738,7 +738,7 @@ def _text_output_is(T, out, ts, y) -> str:
 
 def _inf_within(T, w, a, b, r):
     """``‖W(a − b)‖∞ ≤ r`` as text (a, b: lists of Lin or numbers; r: Lin)."""
-    from ..smtlib import and_
+    from ..smt.text import and_
     out = []
     for wi, x, y in zip(w, a, b):
         dv = (x - y) * wi if hasattr(x, "c") else (Lin_const(x) - y) * wi
@@ -747,7 +747,7 @@ def _inf_within(T, w, a, b, r):
 
 
 def Lin_const(x):
-    from ..smtlib import Lin
+    from ..smt.text import Lin
     return Lin.const(x)
 
 
@@ -755,7 +755,7 @@ def _far_from(T, w, xp, rb, pts) -> list[str]:
     """``‖W(x' − p)‖∞ > rb`` for each point p, rendered from precomputed parts: with
     x'_i = lin_i + k_i and rb = rl + rk, the atoms are W_i lin_i − rl > W_i(p_i − k_i) + rk
     and −W_i lin_i − rl > −W_i(p_i − k_i) + rk."""
-    from ..smtlib import Lin, num, or_
+    from ..smt.text import Lin, num, or_
     rl, rk = Lin(dict(rb.c)), rb.k
     pos = [(Lin(dict(x.c)) * wi - rl).render(T.ints) for x, wi in zip(xp, w)]
     neg = [(Lin(dict(x.c)) * -wi - rl).render(T.ints) for x, wi in zip(xp, w)]
@@ -771,7 +771,7 @@ def _far_from(T, w, xp, rb, pts) -> list[str]:
 
 
 def _inf_beyond(T, w, a, b, r):
-    from ..smtlib import or_
+    from ..smt.text import or_
     out = []
     for wi, x, y in zip(w, a, b):
         dv = (x - y) * wi if hasattr(x, "c") else (Lin_const(x) - y) * wi
@@ -781,7 +781,7 @@ def _inf_beyond(T, w, a, b, r):
 
 def _thm4_states_text(ctx, K, band, qids):
     """thm4 per (state, mode, edge) with the formulas built as SMT-LIB2 text (∞-norm)."""
-    from ..smtlib import Lin, Text, and_, or_
+    from ..smt.text import Lin, Text, and_, or_
     c, o = K.c, K.o
     plant = c.plant
     cr, orl = c.rel, o.rel
@@ -817,7 +817,7 @@ def _thm4_states_text(ctx, K, band, qids):
         e(p) is the level of ‖W(p − x')‖ (= ‖W(x' − p)‖ in the ∞-norm) — rendered
         straight to text from precomputed parts (the ∞-norm is symmetric, so only the
         atoms' constants depend on p)."""
-        from ..smtlib import num
+        from ..smt.text import num
         sc, off = rel.scale, rel.offset
         # x'_i = lin_i + k_i; W_i(p_i − x'_i) = W_i p_i − W_i k_i − W_i lin_i
         lin = [Lin(dict(x.c)) * wi for x, wi in zip(xp, wts)]

@@ -6,9 +6,9 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import cached_property
 
-from ..abstraction import GridSystem, build_abstraction
-from ..design import Design
-from ..relations import RelationModel
+from ..systems.abstraction import GridSystem, build_abstraction
+from ..model.design import Design
+from ..systems.relations import RelationModel
 
 
 @dataclass

@@ -3,7 +3,7 @@ Defs. 2 and 3 for affine plants and grid abstractions.
 
 It shares no encoding with the symbolic engine (:mod:`.relation_checks`): the abstract
 successors are read from the *built* finite system (``grid.system``: the transition table
-produced by the numpy rounding of :mod:`relcheck.abstraction`, so block/drop are whatever
+produced by the numpy rounding of :mod:`relcheck.systems.abstraction`, so block/drop are whatever
 the builder did), and the plant side is computed in closed form.  The quantifier order is
 the one of the definitions, with ρ(x) = scale·x + offset the radius of R_X(x)::
 
@@ -48,13 +48,13 @@ fail; a rational upper bound by the triangle inequality that already passes).
 avoid a union of balls) and **several matched inputs** (ξ is shared by all of them:
 ∃ξ ∀u fail_u(ξ), not a min over u of sups): a cell is cleared exactly when one successor
 (one input) covers alone; the rest is decided per distinct residual signature by a
-real-only query through :class:`relcheck.smt.Query` (variables δ, ε and w; no lattice, no
+real-only query through :class:`relcheck.smt.query.Query` (variables δ, ε and w; no lattice, no
 rounding): linear real arithmetic for the ∞- and 1-norms, nonlinear for the 2-norm.
 
 A model with algebraic numbers is moved to nearby rationals (δ scaled slightly inward, ε
 and w clamped) and only reported once it replays exactly.  Every violation is replayed by
 :func:`.replay.replay_acasr_step` / :func:`.replay.replay_acsr_step`; a closed-form or
-rational witness that does not replay is an :class:`~relcheck.errors.InternalError`.
+rational witness that does not replay is an :class:`~relcheck.model.errors.InternalError`.
 
 Not supported (verdict unknown with the reason): plant input boxes for Def. 2, nearest
 matching against a plant input box for Def. 3.
@@ -68,8 +68,8 @@ from fractions import Fraction
 
 import numpy as np
 
-from .. import smt
-from ..errors import InternalError, RelcheckError
+from ..smt import query as smt
+from ..model.errors import InternalError, RelcheckError
 from .context import CheckContext
 from .replay import replay_acasr_step, replay_acsr_step
 from .result import HOLDS, UNKNOWN, VIOLATED, Result, Timer

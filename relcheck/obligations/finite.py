@@ -4,10 +4,10 @@ Both are decided by enumeration of finite sets (vectorised with numpy); a violat
 re-derived by an independent direct computation before it is reported: the successors of
 Ŝ are recomputed from the plant's maps with exact rationals and the design's rounding rule
 (not read from the abstraction's arrays), and the controller's transitions are scanned in
-plain Python.  A disagreement is an :class:`~relcheck.errors.InternalError`, never a
+plain Python.  A disagreement is an :class:`~relcheck.model.errors.InternalError`, never a
 verdict.
 
-R̂_C is read from the :class:`~relcheck.synthesis.ControllerAutomaton`:
+R̂_C is read from the :class:`~relcheck.synthesis.fixpoints.ControllerAutomaton`:
 R̂_C = {(x̂_C, x̂, û_C, û) : x̂ = states[x̂_C] ∧ û = base_input(x̂_C, û_C)}, so
 R̂_CX = {(x̂_C, states[x̂_C])} (the identity of the paper's eq. RChat_ex when the input
 map is the identity).
@@ -18,9 +18,9 @@ import time
 
 import numpy as np
 
-from ..errors import InternalError
-from ..numbers import to_json_number
-from ..synthesis import ControllerAutomaton
+from ..model.errors import InternalError
+from ..model.numbers import to_json_number
+from ..synthesis.fixpoints import ControllerAutomaton
 from .result import HOLDS, VIOLATED, Counterexample, Result
 
 STATEMENT_ASR = (
@@ -84,7 +84,7 @@ def _system(grid):
 def check_spec_asr(sc: ControllerAutomaton, grid) -> Result:
     """spec.asr: R̂_C is an ASR from Ŝ_C to Ŝ (Thm. 1 hypothesis; Def. 3 with (0, 0, 0)).
 
-    ``grid`` is the :class:`~relcheck.abstraction.GridSystem` of Ŝ (a bare FiniteSystem is
+    ``grid`` is the :class:`~relcheck.systems.abstraction.GridSystem` of Ŝ (a bare FiniteSystem is
     accepted too; its replay is then a plain scan of its transitions)."""
     t0 = time.perf_counter()
     S = _system(grid)

@@ -21,13 +21,13 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from .. import smt
+from ..smt import query as smt
 from .context import CheckContext
-from .encoding import sym_cell, sym_enabled, sym_plant_succ, sym_successors
+from ..encode.lattice import sym_cell, sym_enabled, sym_plant_succ, sym_successors
 from .replay import (replay_acasr_step, replay_acsr_step, replay_init_acasr, replay_init_acsr,
                      replay_monotone, replay_output_consistency)
 from .result import HOLDS, UNKNOWN, VIOLATED, Result, Timer
-from ..errors import InternalError
+from ..model.errors import InternalError
 
 
 TEXT = True                 # build the queries as SMT-LIB2 text (docs/semantics.md §2.6)
@@ -553,7 +553,7 @@ def output_consistency(ctx: CheckContext, role: str = "o", oid: str = "o.output-
                     q.add(eps == q.const(rm.rel.kappa) if fixed else eps >= q.const(rm.rel.kappa))
                     rho = q.const(rm.rel.scale) * eps + q.const(rm.rel.offset)
                     q.add(rm.smt_within(q, x1, cell.point, rho), rm.smt_within(q, x2, cell.point, rho))
-                    from ..relations import smt_round
+                    from ..systems.relations import smt_round
                     y1, y2 = q.int("y1"), q.int("y2")
                     q.add(smt_round(q, y1, q.lin([c / out.step for c in out.C[row]], x1), out.ties))
                     q.add(smt_round(q, y2, q.lin([c / out.step for c in out.C[row]], x2), out.ties))

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from ..grid import quantize
-from ..numbers import fmt
-from ..relations import RelationModel
+from ..systems.grid import quantize
+from ..model.numbers import fmt
+from ..systems.relations import RelationModel
 from .result import Counterexample
 
 

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from .. import smt
-from ..numbers import fmt
+from ..smt import query as smt
+from ..model.numbers import fmt
 from .context import CheckContext
 from .result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result, Timer
 
@@ -48,7 +48,7 @@ def d_bar(ctx: CheckContext) -> Result:
                         u = tuple(q.values(uv))
                         lhs, rhs = dbar(uh, uc), c.d(uh, u) + o.d(u, uc)
                         if not lhs < rhs:
-                            from ..errors import InternalError
+                            from ..model.errors import InternalError
                             raise InternalError("side.d-bar: model does not replay")
                         cex = (uh, u, uc, lhs, rhs)
                     elif r == smt.UNKNOWN:

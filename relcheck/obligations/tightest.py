@@ -17,7 +17,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 
-from ..numbers import fmt, to_json_number
+from ..model.numbers import fmt, to_json_number
 from . import relation_checks as rc
 from .context import CheckContext
 from .result import HOLDS, VIOLATED

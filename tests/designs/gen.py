@@ -1,4 +1,4 @@
-"""Random small affine designs, built directly as :mod:`relcheck.design` dataclasses.
+"""Random small affine designs, built directly as :mod:`relcheck.model.design` dataclasses.
 
 Used by the differential tests (tests/test_differential.py: symbolic vs explicit engine)
 and usable by benchmarks::
@@ -21,7 +21,7 @@ import dataclasses
 import random
 from fractions import Fraction as F
 
-from relcheck.design import (TIE_RULES, AffineMap, Box, Design, DMap, Edge, GridAbstraction,
+from relcheck.model.design import (TIE_RULES, AffineMap, Box, Design, DMap, Edge, GridAbstraction,
                              InitialState, InputMatching, InputSet, Output, Plant, Relation)
 
 DENS = (2, 4, 5, 8, 10)

@@ -1,0 +1,741 @@
+"""Loading and validating design files (docs/design-format.md).
+
+Design files are untrusted data: TOML is parsed with floats kept exact
+(:func:`relcheck.model.numbers.toml_float`) and every value goes through the explicit
+validators below; nothing is evaluated.  Each error names the key path, the value,
+what was expected and a hint (:class:`relcheck.model.errors.DesignError`).
+"""
+from __future__ import annotations
+
+import math
+import tomllib
+from fractions import Fraction
+from importlib import resources
+from pathlib import Path
+
+from ..model.design import (DOMAIN_SEMANTICS, NORMS, SPEC_KINDS, TIE_RULES, AffineMap, Box,
+                     ControllerSpec, Design, DMap, Edge, GridAbstraction, InitialState,
+                     InputMatching, InputSet, LinearConstraint, Output, Plant, Region,
+                     Relation, Specification)
+from ..model.errors import DesignError, DesignFileError
+from ..model.numbers import fmt, parse_number, toml_float
+
+EMBEDDED = {"mizoguchi-ushio-2016": "mizoguchi-ushio-2016.toml",
+            "quantized-inputs": "quantized-inputs.toml"}
+DEFAULT_DESIGN = "mizoguchi-ushio-2016"
+FORMAT_VERSION = 1
+MAX_DIM = 16
+MAX_LIST = 100000
+MAX_CELLS = 10 ** 8          # lattice cells of one grid abstraction (per mode)
+MAX_FILE_BYTES = 64 * 2 ** 20
+
+
+def _plain(v):
+    """Value as shown in an error message: exact numbers as ``0.005`` (not
+    ``Fraction(1, 200)``), booleans as TOML spells them."""
+    if isinstance(v, bool):
+        return _Shown("true" if v else "false")
+    if isinstance(v, Fraction):
+        return _Shown(fmt(v))
+    if isinstance(v, list):
+        return [_plain(x) for x in v]
+    if isinstance(v, tuple):
+        return tuple(_plain(x) for x in v)
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
+    return v
+
+
+class _Shown(str):
+    """A value rendered for an error message: a ``str`` (JSON-friendly) whose repr has
+    no quotes, so the message reads ``(got [0.5, 0])``."""
+
+    def __repr__(self):
+        return str.__str__(self)
+
+
+class _BadFloat:
+    """A TOML float literal that has no exact finite value (``nan``, ``inf``, an
+    exponent beyond the documented range).  Parsing keeps it as this marker so that
+    the validator reports it with its key path instead of a bare TOML error."""
+
+    __slots__ = ("text", "reason")
+
+    def __init__(self, text: str, reason: str):
+        self.text, self.reason = text, reason
+
+    def __repr__(self):
+        return self.text
+
+
+def _parse_float(text: str):
+    try:
+        return toml_float(text)
+    except ValueError as e:
+        return _BadFloat(text, str(e))
+
+
+def _derr(path: str, message: str, *, value=None, source=None, **kw) -> DesignError:
+    return DesignError(path, message, value=_plain(value), source=source, **kw)
+
+
+class _Table:
+    """A TOML table being validated: tracks which keys were read, so that unknown
+    keys are reported with their path."""
+
+    def __init__(self, data, path: str, source: str):
+        if not isinstance(data, dict):
+            raise _derr(path, "must be a table", value=data, expected="a TOML table",
+                              source=source)
+        self.data, self.path, self.source, self.used = data, path, source, set()
+
+    def sub(self, key: str) -> str:
+        return f"{self.path}.{key}" if self.path else key
+
+    def err(self, key: str | None, msg: str, **kw) -> DesignError:
+        return _derr(self.sub(key) if key else self.path, msg, source=self.source, **kw)
+
+    def has(self, key: str) -> bool:
+        return key in self.data
+
+    def get(self, key: str, default=None, required: bool = False):
+        self.used.add(key)
+        if key not in self.data:
+            if required:
+                raise self.err(key, "missing required key", hint=f"add `{key} = ...` to [{self.path or 'top level'}]")
+            return default
+        return self.data[key]
+
+    def table(self, key: str, required: bool = False) -> "_Table | None":
+        v = self.get(key, None, required)
+        if v is None:
+            return None
+        return _Table(v, self.sub(key), self.source)
+
+    def number(self, key: str, default=None, required: bool = False) -> Fraction | None:
+        v = self.get(key, default, required)
+        if v is None:
+            return None
+        return _num(v, self.sub(key), self.source)
+
+    def string(self, key: str, default=None, required=False, choices=None) -> str | None:
+        v = self.get(key, default, required)
+        if v is None:
+            return None
+        if not isinstance(v, str):
+            raise self.err(key, "must be a string", value=v)
+        if choices is not None and v not in choices:
+            raise self.err(key, "unknown value", value=v, expected="one of " + ", ".join(map(repr, choices)))
+        return v
+
+    def finish(self):
+        unknown = sorted(set(self.data) - self.used)
+        if unknown:
+            raise self.err(unknown[0], "unknown key", value=self.data[unknown[0]],
+                           hint="check the spelling against docs/design-format.md")
+
+
+def _num(v, path, source) -> Fraction:
+    if isinstance(v, _BadFloat):
+        raise _derr(path, f"not an exact number: {v.reason}", value=v,
+                    expected="a finite integer, decimal or fraction", source=source)
+    if isinstance(v, str) and not set(v) <= _NUMBER_CHARS:
+        raise _derr(path, "not an exact number: text that is not a number literal (relcheck never "
+                    "evaluates expressions)", value=v,
+                    expected="an integer, a decimal (0.032) or a fraction string (\"1/3\")", source=source)
+    try:
+        return parse_number(v)
+    except ValueError as e:
+        why = str(e)
+        if why.startswith("not a number"):
+            why = why[len("not a number"):].lstrip(": ")
+        why = why if why.startswith("(") else ": " + why
+        raise _derr(path, f"not an exact number{' ' if why.startswith('(') else ''}{why}", value=v,
+                          expected="an integer, a decimal (0.032) or a fraction string (\"1/3\")",
+                          source=source) from None
+
+
+_NUMBER_CHARS = set("0123456789+-./eE_ \t\n\r\f\v")
+
+
+def _entries(k: int) -> str:
+    return f"{k} entry" if k == 1 else f"{k} entries"
+
+
+def _vector(v, path, source, n=None) -> tuple[Fraction, ...]:
+    if not isinstance(v, list):
+        raise _derr(path, "must be a list of numbers", value=v, source=source)
+    if n is not None and len(v) != n:
+        raise _derr(path, f"has length {len(v)}", value=v, expected=f"length {n}", source=source)
+    if len(v) > MAX_LIST:
+        raise _derr(path, "list too long", expected=f"at most {MAX_LIST} entries", source=source)
+    return tuple(_num(x, f"{path}[{i}]", source) for i, x in enumerate(v))
+
+
+def _vec_or_scalar(v, path, source, n=None) -> tuple[Fraction, ...]:
+    """A vector, or a bare number meaning a 1-vector (only allowed when ``n`` is 1 or
+    unknown)."""
+    if isinstance(v, list):
+        return _vector(v, path, source, n)
+    if n is not None and n != 1:
+        raise _derr(path, f"a single number is a 1-vector here, but vectors have {n} entries",
+                    value=v, expected=f"a list of {n} numbers", source=source)
+    return (_num(v, path, source),)
+
+
+def _matrix(v, path, source, rows=None, cols=None) -> tuple[tuple[Fraction, ...], ...]:
+    if not isinstance(v, list) or not v or not all(isinstance(r, list) for r in v):
+        raise _derr(path, "must be a non-empty list of rows", value=v,
+                          expected="a matrix such as [[1, 0], [0, 1]]", source=source)
+    if rows is not None and len(v) != rows:
+        raise _derr(path, f"has {len(v)} rows", value=v, expected=f"{rows} rows", source=source)
+    width = cols if cols is not None else len(v[0])
+    out = []
+    for i, r in enumerate(v):
+        if len(r) != width:
+            raise _derr(f"{path}[{i}]", f"row has {_entries(len(r))}", value=r,
+                        expected=f"{_entries(width)} (one per column)", source=source)
+        out.append(_vector(r, f"{path}[{i}]", source))
+    return tuple(out)
+
+
+def _box(t: _Table, n: int) -> Box:
+    lo = _vector(t.get("lo", required=True), t.sub("lo"), t.source, n)
+    hi = _vector(t.get("hi", required=True), t.sub("hi"), t.source, n)
+    for i, (a, b) in enumerate(zip(lo, hi)):
+        if a > b:
+            raise t.err("hi", f"hi[{i}] < lo[{i}]", value=[a, b], expected="lo ≤ hi")
+    t.finish()
+    return Box(lo, hi)
+
+
+def _point_or_box(t: _Table, n: int):
+    if t.has("point") == t.has("box"):
+        raise t.err(None, "give exactly one of `point` and `box`", value=sorted(t.data))
+    if t.has("point"):
+        return _vector(t.get("point"), t.sub("point"), t.source, n), None
+    return None, _box(t.table("box"), n)
+
+
+# ----------------------------------------------------------------------------- plant
+def _plant(t: _Table) -> Plant:
+    n = t.get("dimension", required=True)
+    if not isinstance(n, int) or isinstance(n, bool) or not 1 <= n <= MAX_DIM:
+        raise t.err("dimension", f"must be an integer between 1 and {MAX_DIM} (a TOML integer such as 2, not 2.0)"
+                    if not isinstance(n, int) or isinstance(n, bool) else f"must lie between 1 and {MAX_DIM}",
+                    value=n, expected=f"an integer 1 ≤ n ≤ {MAX_DIM}")
+    modes = t.get("modes", ["default"])
+    if (not isinstance(modes, list) or not modes or not all(isinstance(m, str) and m for m in modes)):
+        raise t.err("modes", "must be a non-empty list of names", value=modes)
+    if len(set(modes)) != len(modes):
+        raise t.err("modes", "mode names repeat", value=modes)
+    modes = tuple(modes)
+
+    inputs = _inputs(t.table("inputs", required=True))
+    m = inputs.dim
+
+    maps_t = t.table("maps", required=True)
+    maps = {}
+    for name in maps_t.data:
+        mt = maps_t.table(name)
+        A = _matrix(mt.get("A", required=True), mt.sub("A"), t.source)
+        if len(A) != n or any(len(r) != n for r in A):
+            raise mt.err("A", f"A must be square {n}×{n} (the state dimension)",
+                         value=[list(r) for r in A], hint="A maps ξ ∈ ℝⁿ to ℝⁿ")
+        B = _matrix(mt.get("B", required=True), mt.sub("B"), t.source, rows=n, cols=m)
+        c = _vector(mt.get("c"), mt.sub("c"), t.source, n) if mt.has("c") else None
+        E = W = None
+        if mt.has("E") or mt.has("W"):
+            E = _matrix(mt.get("E", required=True), mt.sub("E"), t.source, rows=n)
+            if not E[0]:
+                raise mt.err("E", "E needs at least one column (one per disturbance component)")
+            W = _box(mt.table("W", required=True), len(E[0]))
+        mt.finish()
+        maps[name] = AffineMap(A=A, B=B, c=c, E=E, W=W)
+    maps_t.finish()
+    if not maps:
+        raise maps_t.err(None, "at least one map is needed", hint="add [plant.maps.NAME] with A and B")
+
+    edges_v = t.get("edges")
+    if edges_v is None:
+        if len(modes) == 1 and len(maps) == 1:
+            edges = (Edge(modes[0], modes[0], next(iter(maps))),)
+        else:
+            raise t.err("edges", "missing required key",
+                        hint="list the mode transitions as [[plant.edges]] with from, to and map")
+    else:
+        if not isinstance(edges_v, list) or not edges_v:
+            raise t.err("edges", "must be a non-empty array of tables", value=edges_v)
+        edges = []
+        for i, ev in enumerate(edges_v):
+            et = _Table(ev, f"plant.edges[{i}]", t.source)
+            src = et.string("from", required=True)
+            to = et.get("to", required=True)
+            to = [to] if isinstance(to, str) else to
+            if not isinstance(to, list) or not to or not all(isinstance(x, str) for x in to):
+                raise et.err("to", "must be a mode name or a list of mode names", value=to)
+            mp = et.string("map", required=True)
+            et.finish()
+            for name, key in [(src, "from")] + [(x, "to") for x in to]:
+                if name not in modes:
+                    raise et.err(key, "names an unknown mode", value=name,
+                                 expected="one of " + ", ".join(modes), hint="declare it in plant.modes")
+            if mp not in maps:
+                raise et.err("map", "names an unknown map", value=mp,
+                             expected="one of " + ", ".join(sorted(maps)))
+            for tgt in to:
+                e = Edge(src, tgt, mp)
+                if e not in edges:
+                    edges.append(e)
+        edges = tuple(edges)
+    for mode in modes:
+        if not any(e.source == mode for e in edges):
+            raise t.err("edges", f"mode {mode!r} has no outgoing edge", value=mode,
+                        hint="every mode needs a successor: add an edge from it (the plant is non-blocking)")
+
+    outputs = _outputs(t, n, modes)
+
+    init_v = t.get("initial", required=True)
+    if not isinstance(init_v, list) or not init_v:
+        raise t.err("initial", "must be a non-empty array of tables", value=init_v,
+                    hint="add [[plant.initial]] with mode and point")
+    initial = []
+    for i, iv in enumerate(init_v):
+        it = _Table(iv, f"plant.initial[{i}]", t.source)
+        mode = it.string("mode", default=modes[0] if len(modes) == 1 else None, required=len(modes) > 1)
+        if mode not in modes:
+            raise it.err("mode", "names an unknown mode", value=mode, expected="one of " + ", ".join(modes))
+        p, b = _point_or_box(it, n)
+        it.finish()
+        initial.append(InitialState(mode, p, b))
+    domain = _box(t.table("domain"), n) if t.has("domain") else None
+    if domain is not None:
+        for i, s in enumerate(initial):
+            if s.point is not None and not domain.contains(s.point):
+                raise t.err(f"initial[{i}].point", "initial state outside plant.domain",
+                            value=list(s.point),
+                            expected=f"inside [{', '.join(map(fmt, domain.lo))}] × [{', '.join(map(fmt, domain.hi))}]")
+            if s.box is not None and not (domain.contains(s.box.lo) and domain.contains(s.box.hi)):
+                raise t.err(f"initial[{i}].box", "initial box not inside plant.domain",
+                            value=[list(s.box.lo), list(s.box.hi)],
+                            expected=f"inside [{', '.join(map(fmt, domain.lo))}] × [{', '.join(map(fmt, domain.hi))}]")
+    t.finish()
+    return Plant(n=n, modes=modes, maps=maps, edges=edges, inputs=inputs, outputs=outputs,
+                 initial=tuple(initial), domain=domain)
+
+
+def _inputs(t: _Table) -> InputSet:
+    kind = t.string("kind", default="finite", choices=("finite", "box"))
+    if kind == "finite":
+        vals = t.get("values", required=True)
+        if not isinstance(vals, list) or not vals:
+            raise t.err("values", "the input set is empty", value=vals,
+                        expected="a non-empty list", hint="give at least one input, e.g. values = [0.032]")
+        rows = []
+        for i, v in enumerate(vals):
+            rows.append(_vector(v, f"{t.sub('values')}[{i}]", t.source) if isinstance(v, list)
+                        else (_num(v, f"{t.sub('values')}[{i}]", t.source),))
+        if len({len(r) for r in rows}) != 1:
+            raise t.err("values", "inputs have different dimensions", value=vals)
+        if not rows[0]:
+            raise t.err("values", "an input vector is empty", value=vals, expected="at least one component")
+        if len(set(rows)) != len(rows):
+            raise t.err("values", "inputs repeat", value=vals)
+        t.finish()
+        return InputSet("finite", tuple(rows))
+    lo = t.get("lo", required=True)
+    hi = t.get("hi", required=True)
+    lo = _vector(lo if isinstance(lo, list) else [lo], t.sub("lo"), t.source)
+    hi = _vector(hi if isinstance(hi, list) else [hi], t.sub("hi"), t.source, len(lo))
+    if not lo:
+        raise t.err("lo", "the input box has no component", value=[], expected="at least one component")
+    if any(a > b for a, b in zip(lo, hi)):
+        raise t.err("hi", "the input box is empty", value=list(hi), expected="lo ≤ hi")
+    t.finish()
+    return InputSet("box", box=Box(lo, hi))
+
+
+def _outputs(t: _Table, n: int, modes) -> dict:
+    v = t.get("outputs", required=True)
+    if isinstance(v, dict):
+        v = [v]
+    if not isinstance(v, list) or not v:
+        raise t.err("outputs", "must be an array of tables", value=v)
+    outputs = {}
+    p = None
+    for i, ov in enumerate(v):
+        ot = _Table(ov, f"plant.outputs[{i}]", t.source)
+        ms = ot.get("modes", list(modes))
+        if not isinstance(ms, list) or not all(isinstance(x, str) for x in ms):
+            raise ot.err("modes", "must be a list of mode names", value=ms)
+        kind = ot.string("kind", required=True, choices=("quantized", "constant"))
+        if kind == "quantized":
+            C = _matrix(ot.get("C", required=True), ot.sub("C"), t.source, cols=n)
+            step = ot.number("step", default=1)
+            if step <= 0:
+                raise ot.err("step", "the quantization step must be positive", value=step)
+            ties = ot.string("ties", default="half-up", choices=TIE_RULES)
+            out = Output("quantized", C=C, step=step, ties=ties)
+            dim = len(C)
+        else:
+            val = ot.get("value", required=True)
+            val = _vector(val if isinstance(val, list) else [val], ot.sub("value"), t.source)
+            out = Output("constant", value=val)
+            dim = len(val)
+        ot.finish()
+        if p is None:
+            p = dim
+        elif p != dim:
+            raise ot.err(None, f"output dimension {dim} differs from {p}", hint="all modes share Y")
+        for mname in ms:
+            if mname not in modes:
+                raise ot.err("modes", "names an unknown mode", value=mname, expected="one of " + ", ".join(modes))
+            if mname in outputs:
+                raise ot.err("modes", "mode already has an output", value=mname)
+            outputs[mname] = out
+    missing = [m for m in modes if m not in outputs]
+    if missing:
+        raise t.err("outputs", "modes without an output map", value=missing,
+                    hint="every mode needs H: add it to some [[plant.outputs]] modes list")
+    return outputs
+
+
+# ----------------------------------------------------------------------- abstractions
+def _lattice_values(lo, hi, eta):
+    """Lattice points 2ηk in [lo, hi] for one axis."""
+    import math
+    k0 = math.ceil(lo / (2 * eta))
+    k1 = math.floor(hi / (2 * eta))
+    return k0, k1
+
+
+def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
+    n = plant.n
+    eta_v = t.get("eta", required=True)
+    eta = _vector(eta_v if isinstance(eta_v, list) else [eta_v] * n, t.sub("eta"), t.source, n)
+    for i, e in enumerate(eta):
+        if e <= 0:
+            raise t.err("eta", f"η must be positive on every axis (axis {i})", value=e,
+                        hint="the lattice spacing is 2η > 0")
+    lo = _vector(t.get("lo", required=True), t.sub("lo"), t.source, n)
+    hi = _vector(t.get("hi", required=True), t.sub("hi"), t.source, n)
+    cells = 1
+    for i in range(n):
+        if lo[i] > hi[i]:
+            raise t.err("hi", f"hi[{i}] < lo[{i}]", value=[lo[i], hi[i]], expected="lo ≤ hi")
+        k0, k1 = _lattice_values(lo[i], hi[i], eta[i])
+        cells *= max(k1 - k0 + 1, 0)
+        if k0 > k1:
+            raise t.err("hi", f"the domain holds no lattice point on axis {i}",
+                        value=[lo[i], hi[i]], hint="widen [lo, hi] or refine η")
+    if cells > MAX_CELLS:
+        raise t.err("eta", f"the lattice has {cells} cells per mode", value=list(eta),
+                    expected=f"at most {MAX_CELLS}", hint="coarsen η or shrink [lo, hi]")
+    ties = t.string("ties", default="half-up", choices=TIE_RULES)
+    ood = t.string("out_of_domain", default="block", choices=DOMAIN_SEMANTICS)
+    inp = t.get("inputs", "plant")
+    if inp == "plant":
+        if plant.inputs.kind != "finite":
+            raise t.err("inputs", "the plant's input set is a box; a finite abstract input set is needed",
+                        value=inp, hint='use inputs = { grid = [step...] } to quantize the box')
+        inputs = plant.inputs.values
+    elif isinstance(inp, dict):
+        it = _Table(inp, t.sub("inputs"), t.source)
+        if it.has("values"):
+            vals = it.get("values")
+            if not isinstance(vals, list) or not vals:
+                raise it.err("values", "the abstract input set is empty", value=vals)
+            inputs = tuple(_vec_or_scalar(v, f"{it.sub('values')}[{i}]", t.source, plant.m)
+                           for i, v in enumerate(vals))
+            if len(set(inputs)) != len(inputs):
+                raise it.err("values", "abstract inputs repeat", value=vals)
+        else:
+            if plant.inputs.kind != "box":
+                raise it.err("grid", "a grid of inputs needs a box input set in plant.inputs")
+            g = it.get("grid", required=True)
+            g = _vector(g if isinstance(g, list) else [g], it.sub("grid"), t.source, plant.m)
+            if any(x <= 0 for x in g):
+                raise it.err("grid", "grid steps must be positive", value=list(g))
+            count = 1
+            for lo_u, hi_u, s_u in zip(plant.inputs.box.lo, plant.inputs.box.hi, g):
+                count *= max(math.floor(hi_u / s_u) - math.ceil(lo_u / s_u) + 1, 0)
+            if count > MAX_LIST:
+                raise it.err("grid", f"the input grid has {count} points", value=list(g),
+                             expected=f"at most {MAX_LIST}", hint="use a coarser grid step")
+            inputs = _grid_points(plant.inputs.box, g)
+            if not inputs:
+                raise it.err("grid", "the grid has no point in the input box")
+        it.finish()
+    else:
+        raise t.err("inputs", 'must be "plant" or a table', value=inp)
+    init_v = t.get("initial")
+    initial = []
+    if init_v is None:
+        for s in plant.initial:
+            if s.point is None:
+                raise t.err("initial", "missing: a plant initial box needs explicit abstract initial states")
+            initial.append((s.mode, tuple(_round_to_lattice(x, e, ties) for x, e in zip(s.point, eta))))
+    else:
+        if not isinstance(init_v, list) or not init_v:
+            raise t.err("initial", "must be a non-empty list of {mode, point}", value=init_v)
+        for i, iv in enumerate(init_v):
+            it = _Table(iv, f"{t.sub('initial')}[{i}]", t.source)
+            mode = it.string("mode", required=True)
+            if mode not in plant.modes:
+                raise it.err("mode", "names an unknown mode", value=mode)
+            p = _vector(it.get("point", required=True), it.sub("point"), t.source, n)
+            it.finish()
+            for j, (x, e) in enumerate(zip(p, eta)):
+                if (x / (2 * e)).denominator != 1:
+                    raise it.err("point", f"coordinate {j} is not a lattice point 2ηk", value=x)
+            initial.append((mode, p))
+    box = Box(lo, hi)
+    for mode, p in initial:
+        if not box.contains(p):
+            raise t.err("initial", "an initial state lies outside the abstraction's domain",
+                        value=list(p), expected=f"inside [{', '.join(map(fmt, lo))}] × [{', '.join(map(fmt, hi))}]")
+    t.finish()
+    return GridAbstraction(name=name, eta=eta, domain=box, ties=ties, out_of_domain=ood,
+                           inputs=tuple(inputs), initial=tuple(initial))
+
+
+def _grid_points(box: Box, step):
+    import itertools
+    import math
+    axes = []
+    for lo, hi, s in zip(box.lo, box.hi, step):
+        k0, k1 = math.ceil(lo / s), math.floor(hi / s)
+        axes.append([s * k for k in range(k0, k1 + 1)])
+    return tuple(tuple(p) for p in itertools.product(*axes))
+
+
+def _round_to_lattice(x: Fraction, eta: Fraction, ties: str) -> Fraction:
+    from ..systems.grid import round_ratio
+    return 2 * eta * round_ratio(Fraction(x) / (2 * eta), ties)
+
+
+# -------------------------------------------------------------------------- relations
+def _dmap(v, path, source) -> DMap:
+    if v is None:
+        return DMap()
+    t = _Table(v, path, source)
+    scale = t.number("scale", default=0)
+    offset = t.number("offset", default=0)
+    norm = t.string("norm", default="inf", choices=("inf", "1"))
+    t.finish()
+    if scale < 0 or offset < 0:
+        raise t.err(None, "d maps into ℝ≥0: scale and offset must be ≥ 0", value=[scale, offset])
+    return DMap(scale, offset, norm)
+
+
+def _relation(name: str, t: _Table, design_abs: dict, plant: Plant) -> Relation:
+    absname = t.string("abstraction", required=True)
+    if absname not in design_abs:
+        raise t.err("abstraction", "names an unknown abstraction", value=absname,
+                    expected="one of " + ", ".join(sorted(design_abs)))
+    default_kind = {"c": "acASR", "o": "acSR"}.get(name)
+    kind = t.string("kind", default=default_kind, required=default_kind is None, choices=("acASR", "acSR"))
+    kappa = t.number("kappa", required=True)
+    beta = t.number("beta", required=True)
+    lam = t.number("lambda", default=0)
+    if kappa < 0:
+        raise t.err("kappa", "κ must be ≥ 0", value=kappa, hint="κ ∈ ℝ≥0 (Def. 2)")
+    if not 0 <= beta < 1:
+        raise t.err("beta", "β must lie in [0, 1)", value=beta, hint="β ∈ [0, 1[ (Def. 2)")
+    if lam < 0:
+        raise t.err("lambda", "λ must be ≥ 0", value=lam)
+    norm = t.string("norm", default="inf", choices=NORMS)
+    w = t.get("weights")
+    weights = None
+    if w is not None:
+        weights = _vector(w, t.sub("weights"), t.source, plant.n)
+        if any(x <= 0 for x in weights):
+            raise t.err("weights", "weights must be positive", value=list(weights))
+    scale = t.number("scale", default=1)
+    offset = t.number("offset", default=0)
+    if offset < 0:
+        raise t.err("offset", "the radius offset must be ≥ 0", value=offset)
+    inp = t.get("inputs", "identity")
+    if inp in ("identity", "nearest"):
+        matching = InputMatching(inp)
+    elif isinstance(inp, dict):
+        it = _Table(inp, t.sub("inputs"), t.source)
+        pairs = _pairs(it.get("pairs"), it.sub("pairs"), t.source, plant.m) if it.has("pairs") else ()
+        by_mode = {}
+        bm = it.table("by_mode")
+        if bm is not None:
+            for mode in bm.data:
+                if mode not in plant.modes:
+                    raise bm.err(mode, "names an unknown mode", value=mode)
+                by_mode[mode] = _pairs(bm.get(mode), bm.sub(mode), t.source, plant.m)
+            bm.finish()
+        it.finish()
+        if not pairs and not by_mode:
+            raise it.err(None, "an input matching needs pairs or by_mode")
+        matching = InputMatching("pairs", pairs, by_mode)
+    else:
+        raise t.err("inputs", "unknown input matching", value=inp,
+                    expected='"identity", "nearest" or a table with pairs')
+    d = _dmap(t.get("d"), t.sub("d"), t.source)
+    t.finish()
+    return Relation(name=name, abstraction=absname, kind=kind, kappa=kappa, beta=beta, lam=lam,
+                    norm=norm, weights=weights, scale=scale, offset=offset, matching=matching, d=d)
+
+
+def _pairs(v, path, source, m):
+    if not isinstance(v, list) or not v:
+        raise _derr(path, "must be a non-empty list of [first, second] input pairs", value=v, source=source)
+    out = []
+    for i, pr in enumerate(v):
+        if not isinstance(pr, list) or len(pr) != 2:
+            raise _derr(f"{path}[{i}]", "must be a pair [first, second]", value=pr, source=source)
+        a, b = (_vec_or_scalar(x, f"{path}[{i}][{j}]", source, m) for j, x in enumerate(pr))
+        out.append((a, b))
+    return tuple(out)
+
+
+# --------------------------------------------------------------------------- controller
+def _region(v, path, source, plant: Plant) -> Region:
+    t = _Table(v, path, source)
+    cons = []
+    cv = t.get("constraints", [])
+    if not isinstance(cv, list):
+        raise t.err("constraints", "must be a list of {a, lo, hi}", value=cv)
+    for i, c in enumerate(cv):
+        ct = _Table(c, f"{t.sub('constraints')}[{i}]", source)
+        a = _vector(ct.get("a", required=True), ct.sub("a"), source, plant.n)
+        lo, hi = ct.number("lo"), ct.number("hi")
+        if lo is None and hi is None:
+            raise ct.err(None, "a constraint needs lo or hi")
+        ct.finish()
+        cons.append(LinearConstraint(a, lo, hi))
+    if t.has("box"):
+        b = _box(t.table("box"), plant.n)
+        for i in range(plant.n):
+            cons.append(LinearConstraint(tuple(Fraction(int(j == i)) for j in range(plant.n)), b.lo[i], b.hi[i]))
+    modes = t.get("modes")
+    if modes is not None:
+        if not isinstance(modes, list) or not all(isinstance(x, str) and x in plant.modes for x in modes):
+            raise t.err("modes", "must list known mode names", value=modes)
+        modes = tuple(modes)
+    t.finish()
+    return Region(tuple(cons), modes)
+
+
+def _controller(t: _Table | None, plant: Plant) -> ControllerSpec:
+    if t is None:
+        return ControllerSpec()
+    dbar = _dmap(t.get("dbar"), t.sub("dbar"), t.source)
+    spec = None
+    st = t.table("specification")
+    if st is not None:
+        kind = st.string("kind", required=True, choices=SPEC_KINDS)
+        safe = _region(st.get("safe"), st.sub("safe"), t.source, plant) if st.has("safe") else None
+        target = _region(st.get("target"), st.sub("target"), t.source, plant) if st.has("target") else None
+        note = st.string("note", default="")
+        st.finish()
+        if kind != "safety" and target is None:
+            raise st.err("target", f"a {kind} specification needs a target region")
+        if kind == "safety" and safe is None:
+            raise st.err("safe", "a safety specification needs a safe region")
+        spec = Specification(kind, safe, target, note)
+    automaton = t.string("automaton")
+    cap = t.get("observer_cap", 100000)
+    if not isinstance(cap, int) or isinstance(cap, bool) or cap < 1:
+        raise t.err("observer_cap", "must be a positive integer", value=cap)
+    t.finish()
+    return ControllerSpec(dbar=dbar, specification=spec, automaton=automaton, observer_cap=cap)
+
+
+# ------------------------------------------------------------------------------ entry
+def parse_design(text: str, source: str = "<string>") -> Design:
+    """Parse and validate a design from TOML text."""
+    try:
+        data = tomllib.loads(text, parse_float=_parse_float)
+    except tomllib.TOMLDecodeError as e:
+        raise DesignFileError("", f"malformed TOML: {e}", source=source,
+                              hint="fix the syntax at the line and column given") from None
+    except ValueError as e:
+        raise DesignFileError("", f"malformed TOML number: {e}", source=source) from None
+    top = _Table(data, "", source)
+    version = top.get("format", FORMAT_VERSION)
+    if type(version) is not int or version != FORMAT_VERSION:
+        raise top.err("format", "unsupported format version", value=version, expected=f"the integer {FORMAT_VERSION}")
+    title = top.string("title", default="untitled design")
+    reference = top.string("reference", default="")
+    plant = _plant(top.table("plant", required=True))
+    abs_t = top.table("abstractions", required=True)
+    abstractions = {name: _abstraction(name, abs_t.table(name), plant) for name in abs_t.data}
+    abs_t.finish()
+    if not abstractions:
+        raise abs_t.err(None, "at least one abstraction is needed")
+    rel_t = top.table("relations", required=True)
+    relations = {}
+    for name in rel_t.data:
+        relations[name] = _relation(name, rel_t.table(name), abstractions, plant)
+    rel_t.finish()
+    for role, kind in (("c", "acASR"), ("o", "acSR")):
+        if role not in relations:
+            raise rel_t.err(role, "missing required relation",
+                            hint=f"relations.{role} is the {'c' if role == 'c' else 'o'}-relation ({kind})")
+        if relations[role].kind != kind:
+            raise rel_t.err(f"{role}.kind", f"relations.{role} must be an {kind}", value=relations[role].kind)
+    controller = _controller(top.table("controller"), plant)
+    top.finish()
+    return Design(title=title, plant=plant, abstractions=abstractions, relations=relations,
+                  controller=controller, reference=reference, source=source)
+
+
+def _embedded_text(name: str) -> str:
+    """Text of an embedded design.  Read next to this module first (works for editable
+    and regular installs, even while ``relcheck`` is a namespace package, where
+    ``importlib.resources.files`` fails on editable path hooks); fall back to
+    :mod:`importlib.resources` for zipped installs."""
+    fname = EMBEDDED[name]
+    here = Path(__file__).resolve().parent.parent / "designs" / fname
+    try:
+        if here.is_file():
+            return here.read_text("utf-8")
+        return resources.files("relcheck").joinpath("designs").joinpath(fname).read_text("utf-8")
+    except (OSError, ValueError, TypeError) as e:
+        raise DesignFileError("", f"embedded design {name!r} is not available ({fname})", source=name,
+                              hint="reinstall relcheck; embedded designs ship in relcheck/designs/") from e
+
+
+def load_design(spec: str | Path | None = None) -> Design:
+    """Load a design by embedded name (``mizoguchi-ushio-2016``) or file path.
+
+    ``None`` gives the embedded paper design."""
+    if spec is None:
+        spec = DEFAULT_DESIGN
+    name = str(spec)
+    if name in EMBEDDED:
+        return parse_design(_embedded_text(name), source=name)
+    path = Path(name)
+    if not path.exists():
+        raise DesignFileError("", f"design file not found: {name}", source=None,
+                              hint="give a path to a .toml design or an embedded name: " + ", ".join(EMBEDDED))
+    if path.is_dir():
+        raise DesignFileError("", f"{name} is a directory, not a design file", source=None)
+    try:
+        size = path.stat().st_size
+    except OSError as e:
+        raise DesignFileError("", f"cannot read {name}: {e.strerror}", source=None) from None
+    if size > MAX_FILE_BYTES:
+        raise DesignFileError("", f"{name} is too large for a design file ({size} bytes)", source=name,
+                              expected=f"at most {MAX_FILE_BYTES} bytes")
+    try:
+        raw = path.read_bytes()
+    except OSError as e:
+        raise DesignFileError("", f"cannot read {name}: {e.strerror}", source=None) from None
+    if b"\x00" in raw:
+        raise DesignFileError("", "not a text file (it contains NUL bytes)", source=name,
+                              hint="a design file is UTF-8 TOML text")
+    try:
+        text = raw.decode("utf-8-sig")  # a leading BOM is tolerated
+    except UnicodeDecodeError as e:
+        line = raw.count(b"\n", 0, e.start) + 1
+        col = e.start - (raw.rfind(b"\n", 0, e.start) + 1) + 1
+        raise DesignFileError("", f"not UTF-8 text (byte {e.start}, line {line}, column {col})", source=name,
+                              hint="a design file is UTF-8 TOML text") from None
+    return parse_design(text, source=name)

@@ -1,0 +1,210 @@
+"""Reports: the terminal table, SMT-LIB2 files, report.json and report.md."""
+from __future__ import annotations
+
+import os
+import re
+from pathlib import Path
+
+
+
+def results_table(results) -> str:
+    rows = [("obligation", "verdict", "queries", "time", "note")]
+    for r in results:
+        note = r.counterexample.summary if r.counterexample else (r.reason or r.route)
+        if len(note) > 90:
+            note = note[:87] + "..."
+        rows.append((r.id, r.verdict, str(r.queries), f"{r.seconds * 1000:.0f} ms", note))
+    w = [max(len(row[i]) for row in rows) for i in range(4)]
+    out = []
+    for n, row in enumerate(rows):
+        out.append("  ".join(c.ljust(w[i]) for i, c in enumerate(row[:4])) + "  " + row[4])
+        if n == 0:
+            out.append("  ".join("-" * x for x in w) + "  " + "-" * 4)
+    return "\n".join(out)
+
+
+def _safe(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name)
+
+
+def write_smt2(directory, results) -> list[str]:
+    """Write every kept query of ``results`` as ``DIR/<obligation>/<n>.smt2``."""
+    d = Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    written = []
+    for r in results:
+        if not r.smt2:
+            continue
+        for p, text in zip(smt2_paths(r), _smt2_bodies(r)):
+            (d / p).parent.mkdir(parents=True, exist_ok=True)
+            (d / p).write_text(text, encoding="utf-8")
+            written.append(str(d / p))
+    return written
+
+
+BUNDLE = 64   # obligations with more queries write one script with (reset) between queries
+
+
+def smt2_paths(r) -> list[str]:
+    if len(r.smt2) > BUNDLE:
+        return [f"{_safe(r.id)}/all.smt2"]
+    return [f"{_safe(r.id)}/{i:04d}.smt2" for i in range(len(r.smt2))]
+
+
+def _smt2_bodies(r) -> list[str]:
+    if len(r.smt2) > BUNDLE:
+        return ["\n(reset)\n".join(r.smt2) + "\n"]
+    return list(r.smt2)
+
+
+def parameters_text(params: dict) -> str:
+    lines = ["", "parameters:"]
+    for role, p in params.items():
+        lines.append(f"  {role}: claimed κ = {p['claimed_kappa']}, tightest κ = {p['tightest_kappa_text']}"
+                     f" (β = {p['beta']}); smallest β that can hold: {p['smallest_beta_text']}")
+    return "\n".join(lines)
+
+
+def atomic_write(path, text: str):
+    """Write ``text`` to ``path`` atomically (temp file + rename)."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    try:
+        tmp.write_text(text, encoding="utf-8")
+        os.replace(tmp, path)
+    except BaseException:          # disk full, Ctrl-C: no half-written file stays behind
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+SCHEMA = "relcheck.report/1"
+DECISIONS = [
+    ("norm", "the relations' norm is named per relation; the paper's |·| is read as the ∞-norm (κ = η for rounding to a 2η grid holds in the ∞-norm only)"),
+    ("ties", "rd_2, rd_1 and rd_Z use the tie rule declared in the design (the paper's example: half-up); the abstraction builder, the SMT encoder and the replay use the same rule"),
+    ("exactness", "every datum is an exact rational from parsing on; no binary float decides a verdict (floats only in plots)"),
+    ("domain exit", "an abstract successor outside the domain disables the input (block) or is removed (drop), as declared per abstraction"),
+    ("all ε", "ε is a real variable with ε ≥ κ in every step query: one query covers every ε"),
+    ("output condition", "the output condition is checked and reported; the observer filters candidates by the measurement (proof of Thm. 2), so it does not rely on it"),
+    ("implementable systems", "the observer and the controller have exactly one successor per measured output (Def. 5 and Def. 6 read with the measurement)"),
+    ("ε band", "the observer, the controller and thm2/thm4 use the reachable band ε1 ∈ [κ, (κ + λ·d_max)/(1−β)], ε2 ∈ [κ', (κ' + λ'·ď_max)/(1−β')] (d_max: the largest d over matched inputs; the band is [κ, κ/(1−β)] when λ = 0); whether thm2/thm4 also hold for every ε is reported"),
+    ("ď's type", "ď is read as U × Ǔ → ℝ≥0"),
+    ("Ŝ_C", "Ŝ_C is synthesised from the specification (the permissive controller of docs/specifications.md: maximal for safety, rank-respecting for the liveness kinds), R̂_C the identity, unless an explicit automaton is given"),
+]
+
+
+def _is_paper(d) -> bool:
+    return d.source == "mizoguchi-ushio-2016"
+
+
+def certification_json(cert) -> dict:
+    from ..smt import query as smt
+    d = cert.design
+    res = []
+    for r in cert.results:
+        j = r.to_json()
+        j["smt2"] = [f"smt2/{p}" for p in smt2_paths(r)]
+        res.append(j)
+    return {
+        "schema": SCHEMA,
+        "design": {"title": d.title, "reference": d.reference, "source": d.source},
+        "verdict": cert.verdict,
+        "basis": cert.basis,
+        "solver": smt.solver_name(),
+        "seconds": round(cert.seconds, 3),
+        "obligations": res,
+        "parameters": {"claimed": {role: {"kappa": str(r.kappa), "beta": str(r.beta), "lambda": str(r.lam), "norm": r.norm}
+                                   for role, r in d.relations.items()},
+                       "tightest": cert.parameters},
+        "sizes": cert.sizes,
+        "paper": ({"observer_states": 10, "controller_states": 27, "c_abstraction_states": 6724, "o_abstraction_states": 100,
+                   "claims": {"c": "(0.005, 0.5, 0)-acASR", "o": "(0.05, 0.5, 0)-acSR", "closed_loop": "(0.055, 0.5, 0)-acASR"}}
+                  if _is_paper(d) else {}),
+        "decisions": [{"topic": t, "choice": c} for t, c in DECISIONS],
+        "extra": cert.extra,
+    }
+
+
+def _md_cex(ce) -> str:
+    import json as _json
+    body = _json.dumps(ce.to_json(), indent=1, ensure_ascii=False)
+    if len(body) > 4000:
+        body = body[:4000] + "\n…"
+    return f"**Counterexample** (replayed exactly: {'yes' if ce.replayed else 'no'}): {ce.summary}\n\n```json\n{body}\n```\n"
+
+
+def certification_markdown(cert, figures=()) -> str:
+    from ..smt import query as smt
+    d = cert.design
+    L = ["# relcheck proof-obligation report", "", f"**Design:** {d.title}  ", f"**Reference:** {d.reference}  ",
+         f"**Verdict:** **{cert.verdict}** — {cert.basis}  ", f"**Solver:** {smt.solver_name()}; total time {cert.seconds:.2f} s", "",
+         "## Summary", "", "| obligation | paper | verdict | queries | time |", "|---|---|---|---|---|"]
+    for r in cert.results:
+        L.append(f"| `{r.id}` | {r.reference} | **{r.verdict}** | {r.queries} | {r.seconds * 1000:.0f} ms |")
+    s = cert.sizes
+    if s:
+        paper = _is_paper(d)
+        pc = (lambda v: f" | {v} |") if paper else (lambda v: " |")
+        L += ["", "## Sizes", "", "| object | relcheck" + (" | paper |" if paper else " |"), "|---|---|" + ("---|" if paper else ""),
+              f"| c-abstraction Ŝ | {s['c_abstraction_states']} states, {s['c_abstraction_transitions']} transitions" + pc("41·41·4 = 6724"),
+              f"| o-abstraction Š | {s['o_abstraction_states']} states" + pc("5·5·4 = 100"),
+              f"| Ŝ_C (reachable) | {s['spec_states']} states, {s['spec_transitions']} transitions" + pc("Fig. 2 (not in the source)"),
+              f"| S_C = Ŝ_C ×_R̂C Ŝ (reachable) | {s.get('composed_states', '?')} states" + pc("—"),
+              f"| observer S̃ (reachable in the closed loop) | {s['observer_states']} states, at most {s['max_observer_candidates']} candidates" + pc("10"),
+              f"| output-feedback controller bar-S_C | {s['controller_states']} states, at most {s['max_controller_candidates']} candidates" + pc("27"), ""]
+        if paper:
+            L.append("The sizes differ from the paper's because Fig. 2 (the paper's Ŝ_C) is not available: relcheck synthesises a "
+                     "maximally permissive Ŝ_C from the documented specification (recurrence of |y_c − 1| ≤ δ, docs/specifications.md), "
+                     "and the observer and controller are the implementable, measurement-filtered systems of READING.md decisions 6–7 "
+                     "(reachable part only, with the input chosen by the non-blocking belief game).")
+    if cert.parameters:
+        L += ["", "## Parameters", "", "| relation | claimed κ | tightest κ (claimed β) | smallest β that can hold | route |", "|---|---|---|---|---|"]
+        for role, p in cert.parameters.items():
+            L.append(f"| {role} | {p['claimed_kappa']} | {p['tightest_kappa_text']} | {p['smallest_beta_text']} | {p.get('route', '')} |")
+    ex = cert.extra
+    if "thm4_every_epsilon" in ex:
+        L += ["", "## Beyond the band", "",
+              f"thm4.closed-loop for every ε1 ≥ κ, ε2 ≥ κ' (not only the reachable band): **{ex['thm4_every_epsilon']['verdict']}**.  ",
+              f"thm2.observer for every ε ≥ κ': **{ex.get('thm2_every_epsilon', {}).get('verdict', 'not run')}**."]
+        ce = ex["thm4_every_epsilon"].get("counterexample")
+        if ce:
+            L.append(f"\nOutside the band: {ce['summary']}")
+    L += ["", "## Obligations", ""]
+    for r in cert.results:
+        L += [f"### `{r.id}` — {r.verdict}", "", f"*{r.reference}*", ""]
+        if r.statement:
+            L += [f"Statement: {r.statement}", ""]
+        L += [f"Evidence: engine {r.engine or '—'}; route: {r.route or '—'}; {r.queries} queries; {r.seconds * 1000:.1f} ms.", ""]
+        if r.reason:
+            L += [f"Note: {r.reason}", ""]
+        if r.counterexample:
+            L.append(_md_cex(r.counterexample))
+    if figures:
+        L += ["## Figures", ""] + [f"![{Path(f).stem}](figures/{Path(f).name})" for f in figures] + [""]
+    L += ["## Decisions relied on", ""] + [f"- **{t}**: {c}" for t, c in DECISIONS] + [""]
+    return "\n".join(L)
+
+
+def write_certification(cert, out) -> None:
+    """report.json, report.md, smt2/, controller.json, sc.json and figures/ in ``out``."""
+    import json as _json
+    out = Path(out)
+    write_smt2(out / "smt2", cert.results)
+    if cert.controller is not None:
+        atomic_write(out / "controller.json", _json.dumps(cert.controller.to_json(), indent=1))
+    if cert.sc is not None and getattr(cert.sc, "labels", None) is not None:
+        atomic_write(out / "sc.json", _json.dumps(cert.sc.to_json(), indent=1))
+    figures = []
+    worker = getattr(cert, "figure_worker", None)
+    if worker is not None and Path(worker.outdir).resolve() == (out / "figures").resolve():
+        figures, err = worker.result()         # drawn while certify ran
+        if err:
+            cert.extra["figures_error"] = err
+    else:
+        try:
+            from .report_figures import certification_figures
+            (out / "figures").mkdir(exist_ok=True)
+            figures = certification_figures(cert, out / "figures")
+        except Exception as e:  # figures are optional; the verdict never depends on them
+            cert.extra["figures_error"] = str(e)
+    atomic_write(out / "report.json", _json.dumps(certification_json(cert), indent=1, ensure_ascii=False))
+    atomic_write(out / "report.md", certification_markdown(cert, figures))

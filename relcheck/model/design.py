@@ -1,0 +1,303 @@
+"""The design: what a user describes, in the paper's notation.
+
+A :class:`Design` holds a plant with outputs ``(S, Y, H)`` (Sec. 3), the grid
+abstractions (the c-abstraction Ŝ and the o-abstraction Š of Sec. 6), the relations with
+their claimed parameters (κ, β, λ) (Defs. 2 and 3), and the specification from which
+Ŝ_C is synthesised.  Every number is a :class:`fractions.Fraction`.
+
+The same objects are built by :mod:`relcheck.io.loader` from a TOML design file
+(docs/design-format.md) or directly in Python::
+
+    from fractions import Fraction as F
+    from relcheck.model.design import AffineMap, Edge, Plant, InputSet, Output, InitialState
+    plant = Plant(n=1, modes=("m",), maps={"f": AffineMap(A=((F(1, 2),),), B=((F(1),),))},
+                  edges=(Edge("m", "m", "f"),), inputs=InputSet.finite([(F(1, 10),)]),
+                  outputs={"m": Output.quantized(C=((F(1),),), step=F(1))},
+                  initial=(InitialState("m", point=(F(0),)),))
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+from typing import Mapping
+
+from .numbers import parse_number
+
+Vec = tuple[Fraction, ...]
+Mat = tuple[Vec, ...]
+
+TIE_RULES = ("half-up", "half-down", "half-even", "half-away", "half-toward-zero")
+NORMS = ("inf", "1", "2")
+DOMAIN_SEMANTICS = ("block", "drop")
+SPEC_KINDS = ("safety", "reach", "reach-avoid", "reach-stay", "recurrence")
+
+
+@dataclass(frozen=True)
+class Box:
+    """Axis-aligned box ``{x : lo ≤ x ≤ hi}``."""
+
+    lo: Vec
+    hi: Vec
+
+    def contains(self, x) -> bool:
+        return all(l <= v <= h for l, v, h in zip(self.lo, x, self.hi))
+
+
+@dataclass(frozen=True)
+class AffineMap:
+    """One mode edge's dynamics ``ξ' = A ξ + B u + c + E w`` with ``w ∈ W`` (a box)."""
+
+    A: Mat
+    B: Mat
+    c: Vec | None = None
+    E: Mat | None = None
+    W: Box | None = None
+
+    def __post_init__(self):
+        n = len(self.A)
+        if self.c is None:
+            object.__setattr__(self, "c", tuple(Fraction(0) for _ in range(n)))
+
+    def apply(self, xi, u, w=None) -> Vec:
+        """Exact successor of ``ξ`` under input ``u`` (and disturbance ``w``)."""
+        out = []
+        for i, row in enumerate(self.A):
+            v = sum((a * x for a, x in zip(row, xi)), Fraction(0))
+            v += sum((b * uu for b, uu in zip(self.B[i], u)), Fraction(0))
+            v += self.c[i]
+            if self.E is not None and w is not None:
+                v += sum((e * ww for e, ww in zip(self.E[i], w)), Fraction(0))
+            out.append(v)
+        return tuple(out)
+
+
+@dataclass(frozen=True)
+class Edge:
+    """A channel/mode transition ``source → target`` labelled by the map ``map``."""
+
+    source: str
+    target: str
+    map: str
+
+
+@dataclass(frozen=True)
+class InputSet:
+    """The input set U: a finite list of vectors (the paper) or a box."""
+
+    kind: str  # "finite" | "box"
+    values: tuple[Vec, ...] = ()
+    box: Box | None = None
+
+    @staticmethod
+    def finite(values) -> "InputSet":
+        return InputSet("finite", tuple(tuple(parse_number(x) for x in v) for v in values))
+
+    @property
+    def dim(self) -> int:
+        return len(self.values[0]) if self.kind == "finite" else len(self.box.lo)
+
+
+@dataclass(frozen=True)
+class Output:
+    """The output map H on one mode: ``y = q(C ξ)`` quantized to multiples of ``step``
+    with a tie rule, or a constant ``value`` (the paper's ξ4 = 1 case)."""
+
+    kind: str  # "quantized" | "constant"
+    C: Mat | None = None
+    step: Fraction | None = None
+    ties: str = "half-up"
+    value: Vec | None = None
+
+    @staticmethod
+    def quantized(C, step=Fraction(1), ties="half-up") -> "Output":
+        return Output("quantized", C=tuple(tuple(parse_number(x) for x in r) for r in C), step=parse_number(step), ties=ties)
+
+    @staticmethod
+    def constant(value) -> "Output":
+        return Output("constant", value=tuple(parse_number(v) for v in value))
+
+
+@dataclass(frozen=True)
+class InitialState:
+    """An initial state: a mode and a point or a box of continuous states."""
+
+    mode: str
+    point: Vec | None = None
+    box: Box | None = None
+
+
+@dataclass(frozen=True)
+class Plant:
+    """The plant with outputs ``(S, Y, H)``: ``X = ℝⁿ × modes``, ``X0`` given by
+    ``initial``, ``U`` by ``inputs``, ``r`` by the mode ``edges`` (each an affine map),
+    ``H`` by ``outputs`` (per mode)."""
+
+    n: int
+    modes: tuple[str, ...]
+    maps: Mapping[str, AffineMap]
+    edges: tuple[Edge, ...]
+    inputs: InputSet
+    outputs: Mapping[str, Output]
+    initial: tuple[InitialState, ...]
+    domain: Box | None = None
+
+    @property
+    def m(self) -> int:
+        return self.inputs.dim
+
+    def edges_from(self, mode: str) -> tuple[Edge, ...]:
+        return tuple(e for e in self.edges if e.source == mode)
+
+
+@dataclass(frozen=True)
+class GridAbstraction:
+    """A grid abstraction on the lattice ``[A]_η = {x ∈ A : x = 2kη}`` (Sec. 6).
+
+    ``eta`` is η per axis (lattice spacing 2η), the domain is the box ``[lo, hi]``,
+    successors are rounded to the nearest lattice point with ``ties``, and a successor
+    outside the domain either disables the input (``block``) or is removed (``drop``).
+    ``inputs`` is the finite abstract input set; ``initial`` the abstract initial
+    states as (mode, lattice point)."""
+
+    name: str
+    eta: Vec
+    domain: Box
+    ties: str = "half-up"
+    out_of_domain: str = "block"
+    inputs: tuple[Vec, ...] = ()
+    initial: tuple[tuple[str, Vec], ...] = ()
+
+
+@dataclass(frozen=True)
+class DMap:
+    """A map d: U1 × U2 → ℝ≥0, ``d(a, b) = scale · ‖a − b‖_norm + offset``."""
+
+    scale: Fraction = Fraction(0)
+    offset: Fraction = Fraction(0)
+    norm: str = "inf"
+
+    def __call__(self, a, b) -> Fraction:
+        if self.scale == 0:
+            return self.offset
+        diff = [Fraction(x) - Fraction(y) for x, y in zip(a, b)]
+        if self.norm == "inf":
+            v = max((abs(t) for t in diff), default=Fraction(0))
+        elif self.norm == "1":
+            v = sum((abs(t) for t in diff), Fraction(0))
+        else:
+            raise ValueError("exact d maps support the inf and 1 norms")
+        return self.scale * v + self.offset
+
+
+@dataclass(frozen=True)
+class InputMatching:
+    """How inputs are matched in a relation: ``identity`` (u1 = u2), ``nearest``
+    (u2 is the lattice-nearest abstract input of u1, for acSR), or explicit ``pairs``
+    (optionally per mode)."""
+
+    kind: str = "identity"  # identity | nearest | pairs
+    pairs: tuple[tuple[Vec, Vec], ...] = ()
+    by_mode: Mapping[str, tuple[tuple[Vec, Vec], ...]] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Relation:
+    """A parametric grid relation R(ε) with its claim (Defs. 2, 3; eqs. R(epsilon)_ex and
+    checkR(epsilon)_ex): states related iff the modes are equal and
+    ``‖W (ξ − x̂)‖ ≤ scale·ε + offset``; inputs related by ``matching``.
+
+    ``kind`` is ``acASR`` (from the abstraction to the plant: the c-relation R) or
+    ``acSR`` (from the plant to the abstraction: the o-relation Ř)."""
+
+    name: str
+    abstraction: str
+    kind: str  # "acASR" | "acSR"
+    kappa: Fraction
+    beta: Fraction
+    lam: Fraction = Fraction(0)
+    norm: str = "inf"
+    weights: Vec | None = None
+    scale: Fraction = Fraction(1)
+    offset: Fraction = Fraction(0)
+    matching: InputMatching = field(default_factory=InputMatching)
+    d: DMap = field(default_factory=DMap)
+
+
+@dataclass(frozen=True)
+class LinearConstraint:
+    """``lo ≤ a · ξ ≤ hi`` (either bound optional)."""
+
+    a: Vec
+    lo: Fraction | None = None
+    hi: Fraction | None = None
+
+    def holds(self, x) -> bool:
+        v = sum((c * t for c, t in zip(self.a, x)), Fraction(0))
+        return (self.lo is None or v >= self.lo) and (self.hi is None or v <= self.hi)
+
+
+@dataclass(frozen=True)
+class Region:
+    """A set of states: the conjunction of linear constraints, optionally restricted
+    to some modes.  An abstract state belongs to it when its lattice point does."""
+
+    constraints: tuple[LinearConstraint, ...] = ()
+    modes: tuple[str, ...] | None = None
+
+    def contains(self, mode: str, x) -> bool:
+        if self.modes is not None and mode not in self.modes:
+            return False
+        return all(c.holds(x) for c in self.constraints)
+
+
+@dataclass(frozen=True)
+class Specification:
+    """The specification on the c-abstraction from which Ŝ_C is synthesised.
+
+    kinds: ``safety`` (□ safe), ``reach`` (◇ target), ``reach-avoid`` (safe U target),
+    ``reach-stay`` (□ safe ∧ ◇□ target), ``recurrence`` (□ safe ∧ □◇ target)."""
+
+    kind: str
+    safe: Region | None = None
+    target: Region | None = None
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    """The composition data of Sec. 4: d̄ (eq. assum_map), R̂_C (identity unless an
+    explicit Ŝ_C is given) and the synthesis specification."""
+
+    dbar: DMap = field(default_factory=DMap)
+    specification: Specification | None = None
+    automaton: str | None = None  # path of an explicit Ŝ_C (controller JSON)
+    observer_cap: int = 100000
+
+
+@dataclass(frozen=True)
+class Design:
+    """A complete design: plant, abstractions, relations and controller data."""
+
+    title: str
+    plant: Plant
+    abstractions: Mapping[str, GridAbstraction]
+    relations: Mapping[str, Relation]
+    controller: ControllerSpec = field(default_factory=ControllerSpec)
+    reference: str = ""
+    source: str = ""
+
+    @property
+    def c_relation(self) -> Relation:
+        return self.relations["c"]
+
+    @property
+    def o_relation(self) -> Relation:
+        return self.relations["o"]
+
+    @property
+    def c_abstraction(self) -> GridAbstraction:
+        return self.abstractions[self.relations["c"].abstraction]
+
+    @property
+    def o_abstraction(self) -> GridAbstraction:
+        return self.abstractions[self.relations["o"].abstraction]

@@ -1,0 +1,241 @@
+"""The certify pipeline: from a design to a certified (or refuted) output-feedback
+controller, with every obligation's verdict and evidence.
+
+Stages: abstractions → relation obligations (Defs. 2, 3, Sec. 3, side assumptions) →
+synthesis of Ŝ_C → spec.asr, side.restrictive-rc, thm1 → observer → controller →
+ctrl.nonblocking, thm2, thm3, thm4.  The overall verdict is that of thm4.closed-loop,
+established by the theorem when every hypothesis holds, or directly (as for the paper,
+whose output condition fails: READING.md, decision 6); the report says which.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+from ..obligations.catalogue import run_obligations
+from ..obligations.context import CheckContext, Options
+from ..obligations.result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result
+
+HYPOTHESES = ("c.acasr.monotone", "c.acasr.init", "c.acasr.step", "o.acsr.monotone", "o.acsr.init", "o.acsr.step",
+              "o.output-consistency", "side.d-bar", "side.uniform-input-r", "side.uniform-input-rcheck",
+              "spec.asr", "side.restrictive-rc")
+
+PAPER = {"observer_states": 10, "controller_states": 27,
+         "claims": {"c": "(0.005, 0.5, 0)-acASR", "o": "(0.05, 0.5, 0)-acSR", "closed_loop": "(0.055, 0.5, 0)-acASR"}}
+
+
+@dataclass
+class Certification:
+    design: object
+    ctx: CheckContext
+    results: list = field(default_factory=list)
+    synthesis: object = None
+    sc: object = None
+    controller: object = None
+    verdict: str = UNKNOWN
+    basis: str = ""
+    sizes: dict = field(default_factory=dict)
+    parameters: dict = field(default_factory=dict)
+    extra: dict = field(default_factory=dict)
+    seconds: float = 0.0
+    figure_worker: object = field(default=None, repr=False)   # report_figures.FigureWorker, when started
+
+    def result(self, oid):
+        return next((r for r in self.results if r.id == oid), None)
+
+
+STATEMENTS = {
+    "spec.asr": "R̂_C = {{(x̂_C, x̂, û_C, û) : x̂_C = x̂ ∧ û_C = û}} is an ASR from Ŝ_C to Ŝ: ∀(x̂_C, x̂) ∈ R̂_CX "
+                "∀û_C ∈ Û_C(x̂_C) ∃û ∈ Û(x̂): (x̂_C, x̂, û_C, û) ∈ R̂_C ∧ ∀x̂' ∈ r̂(x̂, û) ∃x̂'_C ∈ r̂_C(x̂_C, û_C): (x̂'_C, x̂') ∈ R̂_CX",
+    "side.restrictive-rc": "∀û_C ∈ Û_C ∃û ∈ Û ∀(x̂_C, x̂) ∈ R̂_CX: û_C ∈ Û_C(x̂_C) ⇒ (x̂_C, x̂, û_C, û) ∈ R̂_C",
+    "thm1.state-feedback": "R_C(ε) = {{((x̂_C, x̂), x, (û_C, û), u) : (x̂, x, û, u) ∈ R(ε) ∧ (x̂_C, x̂) ∈ R̂_CX}} is a "
+                           "({c_kappa}, {c_beta}, {c_lambda})-acASR from S_C = Ŝ_C ×_R̂C Ŝ to S",
+    "ctrl.nonblocking": "every reachable controller state (bold-x̂_C, x̃) has û_C with r̂_C(x̂_C, û_C) ≠ ∅ for all x̂_C ∈ bold-x̂_C",
+    "thm2.observer": "R'(ε) = {{(x, x̃, u, ǔ) : ∃x̌ ∈ x̃: (x, x̌, u, ǔ) ∈ Ř(ε)}} is a ({o_kappa}, {o_beta}, {o_lambda})-acSR "
+                     "from (S, Y, H) to the reachable observer S̃, for ε ∈ [{o_kappa}, {eps2}]",
+    "thm3.bold-rc": "bold-R_C(ε) is a ({k_sum}, {b_max}, {l_max})-acASR from bold-S_C to S̃ on the reachable controller",
+    "thm4.closed-loop": "bar-R_C(ε) is a ({k_sum}, {b_max}, {l_max})-acASR from bar-S_C to (S, Y, H) on the reachable "
+                        "controller, for ε1 ∈ [{c_kappa}, {eps1}], ε2 ∈ [{o_kappa}, {eps2}] (successors in the band)",
+}
+
+
+def _fill_statements(cert):
+    from ..model.numbers import fmt
+    c, o = cert.ctx.relation("c").rel, cert.ctx.relation("o").rel
+    K = cert.controller
+    vals = {"c_kappa": fmt(c.kappa), "c_beta": fmt(c.beta), "c_lambda": fmt(c.lam), "o_kappa": fmt(o.kappa),
+            "o_beta": fmt(o.beta), "o_lambda": fmt(o.lam), "k_sum": fmt(c.kappa + o.kappa),
+            "b_max": fmt(max(c.beta, o.beta)), "l_max": fmt(max(c.lam, o.lam)),
+            "eps1": fmt(K.eps1) if K else "?", "eps2": fmt(K.eps2) if K else "?"}
+    for r in cert.results:
+        if not r.statement and r.id in STATEMENTS:
+            r.statement = STATEMENTS[r.id].format(**vals)
+
+
+def _relations_job(key):
+    """The relation obligations (the catalogue) and, when asked, the tightest κ."""
+    from .executor import shared
+    from ..obligations.tightest import tightest_parameters
+    ctx, tightest, progress = shared(key)
+    results = run_obligations(ctx, progress=progress)
+    return results, (tightest_parameters(ctx) if tightest else {})
+
+
+class _Relations:
+    """The relation obligations and the tightest κ: nothing later in the pipeline needs
+    them until thm1 (the synthesis, the observer and the controller do not), so with
+    workers they run in a forked child meanwhile (:class:`relcheck.pipeline.executor.Background`)
+    and :meth:`join` puts their results first in ``cert.results``."""
+
+    def __init__(self, cert, tightest, jobs, say):
+        from .executor import Background
+        self.cert, self.done = cert, False
+        # in a child too: its lines (stage "obligations", the same clock) interleave with ours
+        progress = (lambda i: say(i, stage="obligations"))
+        self.bg = Background(_relations_job, "relations", (cert.ctx, tightest, progress), jobs)
+        if jobs > 1:
+            say("relation obligations and tightest κ (in the background)", stage="obligations")
+
+    def cancel(self):
+        if not self.done:
+            self.done = True
+            self.bg.cancel()
+
+    def join(self):
+        if not self.done:
+            results, params = self.bg.result()      # (if interrupted here, cancel() still kills the child)
+            self.done = True
+            self.cert.results[:0] = results
+            self.cert.parameters = params
+
+
+def certify(design, options: Options | None = None, progress=None, tightest: bool = True, jobs: int = 1,
+            figures_dir=None) -> Certification:
+    """The whole pipeline (see the module docstring); ``jobs`` worker processes for the
+    independent work (the tightest κ in the background, the closed-loop queries, and with
+    ``figures_dir`` the report's figures, drawn there by a forked worker)."""
+    pending: list = []           # forked helpers: the relation obligations, the figure worker
+    try:
+        cert = _certify(design, options, progress, tightest, jobs, pending, figures_dir)
+    except BaseException:        # an error or Ctrl-C: stop the helpers, do not wait for them
+        for helper in pending:
+            helper.cancel()
+        raise
+    for helper in pending:
+        if isinstance(helper, _Relations):
+            helper.join()        # the relation results go first in cert.results
+    return cert
+
+
+def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir=None) -> Certification:
+    from ..obligations import closed_loop as cl
+    from .output_feedback import output_feedback
+    from ..obligations.finite import check_restrictive_rc, check_spec_asr
+    from ..obligations.thm1 import composed_reachable, thm1_state_feedback
+    from ..synthesis.fixpoints import build_sc, load_controller, synthesize_spec
+    from .executor import make_executor
+    ex = make_executor(jobs)
+    t0 = time.perf_counter()
+    say = progress or (lambda *a, **k: None)
+    ctx = CheckContext(design, options or Options())
+    cert = Certification(design, ctx)
+    say("building abstractions", stage="abstractions")
+    ctx.grids   # build the abstractions now (progress reports the stage)
+    cg = ctx.relation("c").grid
+    say("relation obligations", stage="obligations")
+    # o.acsr.init decides whether the observer has an initial state: needed now
+    init_o = run_obligations(ctx, only=["o.acsr.init"])[0]
+    rel = _Relations(cert, tightest, jobs, say)
+    pending_out.append(rel)
+    if jobs <= 1:
+        rel.join()
+    say("Ŝ_C", stage="synthesis")
+    spec = design.controller.specification
+    if design.controller.automaton:
+        cert.sc = load_controller(design.controller.automaton, cg)
+        cert.extra["sc_source"] = design.controller.automaton
+    elif spec is not None:
+        cert.synthesis = synthesize_spec(cg, spec)
+        cert.sc = build_sc(cg, cert.synthesis)
+        cert.extra["sc_source"] = f"synthesised ({spec.kind})"
+    if cert.sc is None or cert.sc.n_states == 0:
+        why = "no specification or automaton" if cert.sc is None else \
+            f"the specification is unrealisable from the initial states (losing: {cert.synthesis.losing_initial.tolist()})"
+        cert.results.append(Result("spec.asr", "Thm. 1 hyp.", "", UNKNOWN, 0, 0, "finite", "", reason=why))
+        cert.verdict, cert.basis = UNKNOWN, why
+        cert.seconds = time.perf_counter() - t0
+        return cert
+    for f in (check_spec_asr, check_restrictive_rc):
+        say(f.__name__, stage="synthesis")
+        cert.results.append(f(cert.sc, cg))
+
+    def thm1():                    # after the relation obligations are in (it uses c.acasr.*)
+        tw = time.perf_counter()
+        rel.join()
+        if time.perf_counter() - tw > 0.2:
+            say(f"relation obligations: waited {time.perf_counter() - tw:.1f} s for the background worker",
+                stage="obligations")
+        i = next(k for k, r in enumerate(cert.results) if r.id == "side.restrictive-rc")
+        cert.results.insert(i + 1, thm1_state_feedback(ctx, cert))
+    say("observer and controller", stage="output feedback")
+    if init_o.verdict == VIOLATED:
+        thm1()
+        # no o-abstract initial state is related to a plant initial state: the observer has
+        # no initial state, so bar-R_C's initial condition (Def. 3, cond. 1) fails
+        cert.results.append(Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", VIOLATED, 0, 0, "exact",
+                                   "initial condition", Counterexample(init_o.counterexample.data,
+                                   "no initial controller state: " + init_o.counterexample.summary, replayed=True)))
+        cert.verdict, cert.basis = VIOLATED, "the initial condition of thm4.closed-loop fails (o.acsr.init)"
+        _fill_statements(cert)
+        cert.seconds = time.perf_counter() - t0
+        return cert
+    if figures_dir is not None and jobs > 1:
+        from ..io.report_figures import FigureWorker
+        cert.figure_worker = FigureWorker(cert, figures_dir)
+        pending_out.append(cert.figure_worker)
+
+    def built(K):                  # the figure worker gets the relation results with K
+        cert.controller = K
+        thm1()
+        if cert.figure_worker is not None:
+            cert.figure_worker.send_beliefs(K, cert)
+    K, closed = output_feedback(ctx, cert.sc, jobs=jobs, say=say, on_controller=built)
+    cert.results += closed.values()
+    t4 = closed["thm4.closed-loop"]
+    if t4.verdict == HOLDS:
+        say("thm4 for every ε", stage="closed loop")
+        t4all = cl.thm4_closed_loop(ctx, K, band=False, executor=ex)
+        cert.extra["thm4_every_epsilon"] = {"verdict": t4all.verdict,
+                                            "counterexample": t4all.counterexample.to_json() if t4all.counterexample else None,
+                                            "reason": t4all.reason}
+        t2all = cl.thm2_observer(ctx, K.observer, band=False, executor=ex)
+        cert.extra["thm2_every_epsilon"] = {"verdict": t2all.verdict,
+                                            "counterexample": t2all.counterexample.to_json() if t2all.counterexample else None}
+    nb = cert.result("ctrl.nonblocking")
+    _fill_statements(cert)
+    failing = [r.id for r in cert.results if r.id != "thm4.closed-loop" and r.verdict != HOLDS]
+    if t4.verdict == HOLDS and nb.verdict == HOLDS:
+        cert.verdict = "certified"
+        cert.basis = ("by Thm. 4: every hypothesis and intermediate theorem instance holds, and the conclusion was also "
+                      "checked directly" if not failing else
+                      "directly: thm4.closed-loop was checked on the reachable controller because these do not hold: "
+                      + ", ".join(f"{i} ({cert.result(i).verdict})" for i in failing))
+    elif t4.verdict == VIOLATED or nb.verdict == VIOLATED:
+        cert.verdict = VIOLATED
+        cert.basis = "thm4.closed-loop is violated" if t4.verdict == VIOLATED else "the controller blocks (ctrl.nonblocking)"
+    else:
+        cert.verdict, cert.basis = UNKNOWN, t4.reason or "thm4.closed-loop could not be decided"
+    obs_used = sorted({b for _, b in K.states})
+    cert.sizes = {
+        "c_abstraction_states": cg.system.n_states, "c_abstraction_transitions": cg.system.n_transitions,
+        "o_abstraction_states": ctx.relation("o").grid.system.n_states,
+        "spec_states": cert.sc.n_states, "spec_transitions": cert.sc.n_transitions,
+        "composed_states": composed_reachable(cert.sc, cg)[2],
+        "winning_states": cert.synthesis.n_winning if cert.synthesis is not None else None,
+        "observer_states": len(obs_used), "observer_states_all_inputs": None,
+        "controller_states": len(K.states),
+        "max_observer_candidates": max(len(K.observer.beliefs[b]) for b in obs_used),
+        "max_controller_candidates": max(len(c) for c, _ in K.states),
+    }
+    cert.seconds = time.perf_counter() - t0
+    return cert

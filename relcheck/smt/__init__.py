@@ -1,0 +1,1 @@
+"""relcheck.smt"""

@@ -1,0 +1,134 @@
+"""Exact feasibility of small systems of linear inequalities (Fourier–Motzkin elimination
+over the rationals, strict inequalities included).
+
+Used by the observer and the controller for their ∞-norm consistency tests, which are
+tiny LPs (a few variables): exact, independent of the SMT solver, and much faster than a
+solver round trip.  A row is ``(a, b, strict)`` meaning ``a·x < b`` (strict) or ``a·x ≤ b``.
+"""
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+Row = tuple[tuple[Fraction, ...], Fraction, bool]
+MAX_ROWS = 4000
+
+
+def _integer_row(a, b, s):
+    a = [x if isinstance(x, Fraction) else Fraction(x) for x in a]
+    b = b if isinstance(b, Fraction) else Fraction(b)
+    den = math.lcm(*(x.denominator for x in a), b.denominator)
+    ia = [x.numerator * (den // x.denominator) for x in a]
+    ib = b.numerator * (den // b.denominator)
+    g = math.gcd(*ia, ib)
+    if g > 1:
+        ia = [x // g for x in ia]
+        ib //= g
+    return tuple(ia), ib, bool(s)
+
+
+def _tighten(rows):
+    """Keep, for each coefficient vector, only the tightest bound."""
+    best = {}
+    for a, b, s in rows:
+        old = best.get(a)
+        if old is None or b < old[0] or (b == old[0] and s and not old[1]):
+            best[a] = (b, s)
+    return [(a, b, s) for a, (b, s) in best.items()]
+
+
+def feasible(rows: list[Row], nvars: int) -> bool | None:
+    """True/False for the exact feasibility of the system; None if elimination blew up
+    (more than MAX_ROWS rows: the caller falls back to the SMT solver).  Rows are scaled
+    to integers; each elimination step combines a positive and a negative row so that
+    the variable cancels, and bounds with equal coefficients keep only the tightest."""
+    return feasible_integer([_integer_row(a, b, s) for a, b, s in rows], nvars)
+
+
+def integer_rows(rows: list[Row]) -> list:
+    """Rows scaled to integer coefficients (for :func:`feasible_integer`)."""
+    return [_integer_row(a, b, s) for a, b, s in rows]
+
+
+def feasible_integer(rows: list, nvars: int) -> bool | None:
+    """:func:`feasible` of rows already scaled by :func:`integer_rows`."""
+    cur = _tighten(rows)
+    for v in range(nvars - 1, -1, -1):
+        pos, neg, new = [], [], []
+        for r in cur:
+            c = r[0][v]
+            (pos if c > 0 else neg if c < 0 else new).append(r)
+        for ap, bp, sp in pos:
+            cp = ap[v]
+            for an, bn, sn in neg:
+                cn = -an[v]
+                a = tuple(cn * x + cp * y for x, y in zip(ap, an))
+                bb = cn * bp + cp * bn
+                g = math.gcd(*a, bb)
+                if g > 1:
+                    a = tuple(x // g for x in a)
+                    bb //= g
+                new.append((a, bb, sp or sn))
+        cur = []
+        for a, bb, s in new:
+            if not any(a):
+                if (s and not 0 < bb) or (not s and not 0 <= bb):
+                    return False
+                continue
+            cur.append((a, bb, s))
+        cur = _tighten(cur)
+        if len(cur) > MAX_ROWS:
+            return None
+    return True
+
+
+def box_rows(coef_rows, const, lo, hi) -> list[Row]:
+    """Rows for ``lo_i ≤ coef_i·x + const_i ≤ hi_i``."""
+    out = []
+    for a, c, l, h in zip(coef_rows, const, lo, hi):
+        out.append((tuple(a), h - c, False))
+        out.append((tuple(-x for x in a), c - l, False))
+    return out
+
+
+def level_interval(k: int, ties: str) -> tuple[Fraction, bool, Fraction, bool]:
+    """The reals t with ``round(t) = k`` under the tie rule (:func:`relcheck.systems.grid.round_ratio`):
+    ``(lo, lo_strict, hi, hi_strict)`` with lo = k − ½, hi = k + ½.  The intervals of all
+    integers k partition ℝ."""
+    lo, hi = Fraction(2 * k - 1, 2), Fraction(2 * k + 1, 2)
+    if ties == "half-up":
+        lo_strict, hi_strict = False, True
+    elif ties == "half-down":
+        lo_strict, hi_strict = True, False
+    elif ties == "half-even":
+        lo_strict = hi_strict = (k % 2 != 0)
+    elif ties == "half-away":
+        if k > 0:
+            lo_strict, hi_strict = False, True
+        elif k < 0:
+            lo_strict, hi_strict = True, False
+        else:
+            lo_strict, hi_strict = True, True
+    elif ties == "half-toward-zero":
+        if k > 0:
+            lo_strict, hi_strict = True, False
+        elif k < 0:
+            lo_strict, hi_strict = False, True
+        else:
+            lo_strict, hi_strict = False, False
+    else:
+        raise ValueError(ties)
+    return lo, lo_strict, hi, hi_strict
+
+
+def output_rows(row_coef, const, y: Fraction, step: Fraction, ties: str) -> list[Row]:
+    """Rows for ``round((row·x + const)/step) = y/step`` with the tie rule (see
+    :func:`relcheck.systems.grid.round_ratio`)."""
+    k = y / step
+    if k.denominator != 1:
+        return [((Fraction(0),) * len(row_coef), Fraction(-1), False)]   # infeasible
+    a = tuple(Fraction(x) / step for x in row_coef)
+    c = Fraction(const) / step
+    # t = a·x + c must lie in the level interval of k
+    lo, lo_strict, hi, hi_strict = level_interval(int(k), ties)
+    return [(a, hi - c, hi_strict), (tuple(-x for x in a), c - lo, lo_strict)]

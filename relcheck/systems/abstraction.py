@@ -1,0 +1,198 @@
+"""Exact grid abstractions Ŝ and Š of an affine plant (Sec. 6).
+
+``r̂(x̂, û)`` holds, for every mode edge ``m → m'`` with map ``(A, B, c)``, the state
+``(rd(A x̂ + B û + c), m')``.  The rounding is exact integer arithmetic on the lattice
+indices (``x̂ = 2ηk``), vectorised with numpy.  A successor outside the domain box
+disables ``û`` at ``x̂`` (``block``) or is removed (``drop``) (READING.md, decision 4).
+
+Disturbances ``E w`` are not part of the abstraction: it is built from the nominal map
+(``w = 0``) and the relation obligations quantify over every ``w ∈ W``, so κ has to
+absorb the disturbance.
+"""
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import numpy as np
+
+from ..model.design import AffineMap, Design, GridAbstraction, Plant
+from .grid import Lattice, round_int_array
+from .finite import FiniteSystem
+
+_INT64_SAFE = 2 ** 62
+
+
+class GridSystem:
+    """A grid abstraction together with its finite system and the design data.
+
+    The transition table (``system``, ``blocked_pairs``, ``dead_pairs_drop``) is built on
+    first use: the symbolic engine never needs it (its queries encode the rounding), so a
+    lattice of 10⁹ or more cells can be checked without materialising it.  Single cells are
+    available exactly through :meth:`cell_successors` (Fraction arithmetic, independent of
+    the vectorised builder), which the replay of counterexamples uses."""
+
+    def __init__(self, spec: GridAbstraction, plant: Plant, lattice: Lattice, system: FiniteSystem | None = None,
+                 blocked_pairs: int | None = None, dead_pairs_drop: int | None = None, design: Design | None = None):
+        self.spec, self.plant, self.lattice = spec, plant, lattice
+        self._system, self._blocked, self._dead = system, blocked_pairs, dead_pairs_drop
+        self._design = design
+        self._state_cache: dict = {}
+
+    def _build(self):
+        if self._system is None:
+            built = _build_table(self._design, self.spec.name)
+            self._system, self._blocked, self._dead = built
+        return self._system
+
+    @property
+    def system(self) -> FiniteSystem:
+        return self._build()
+
+    @property
+    def blocked_pairs(self) -> int:
+        """(state, input) pairs with some successor outside the domain."""
+        self._build()
+        return self._blocked
+
+    @property
+    def dead_pairs_drop(self) -> int:
+        """Pairs with every successor outside the domain (disabled under drop too)."""
+        self._build()
+        return self._dead
+
+    def cell_successors(self, sid: int, j: int) -> list[int]:
+        """r̂(x̂, û_j) of one state, exactly (empty when û_j is disabled at x̂)."""
+        mode, k = self.state_of(sid)
+        lat = self.lattice
+        out, leaves = set(), False
+        for e in self.plant.edges_from(mode):
+            kp = lat.round_point(self.plant.maps[e.map].apply(lat.point(k), self.spec.inputs[j]))
+            if lat.contains_k(kp):
+                out.add(self.state_id(e.target, kp))
+            else:
+                leaves = True
+        if leaves and self.spec.out_of_domain == "block":
+            return []
+        return sorted(out)
+
+    def cell_enabled(self, sid: int) -> list[int]:
+        """Û(x̂) of one state, exactly."""
+        return [j for j in range(len(self.spec.inputs)) if self.cell_successors(sid, j)]
+
+    @property
+    def modes(self) -> tuple[str, ...]:
+        return self.plant.modes
+
+    @property
+    def ncells(self) -> int:
+        return self.lattice.size
+
+    def state_id(self, mode: str, k) -> int:
+        return self.plant.modes.index(mode) * self.ncells + self.lattice.index_of(k)
+
+    def state_of(self, sid: int) -> tuple[str, tuple[int, ...]]:
+        got = self._state_cache.get(sid)
+        if got is None:
+            m, c = divmod(int(sid), self.ncells)
+            got = self._state_cache[sid] = (self.plant.modes[m], self.lattice.k_of(c))
+        return got
+
+    def describe_state(self, sid: int) -> dict:
+        mode, k = self.state_of(sid)
+        return {"mode": mode, "index": list(k), "point": [str(x) for x in self.lattice.point(k)]}
+
+    @property
+    def inputs(self) -> tuple[tuple[Fraction, ...], ...]:
+        return self.spec.inputs
+
+
+def _row_integer_form(Amap: AffineMap, u, lat: Lattice, i: int):
+    """``t_i = (A x̂ + B u + c)_i / (2η_i) = (Σ_j a_j k_j + b) / D`` with integers."""
+    eta = lat.eta
+    coef = [Amap.A[i][j] * eta[j] / eta[i] for j in range(lat.n)]
+    const = (sum((Amap.B[i][q] * u[q] for q in range(len(u))), Fraction(0)) + Amap.c[i]) / (2 * eta[i])
+    D = math.lcm(*(c.denominator for c in coef), const.denominator)
+    return [int(c * D) for c in coef], int(const * D), D
+
+
+def successor_indices(Amap: AffineMap, u, lat: Lattice, kgrid, ties: str) -> list[np.ndarray]:
+    """Lattice indices of ``rd(A x̂ + B u + c)`` for every cell (exact)."""
+    out = []
+    for i in range(lat.n):
+        a, b, D = _row_integer_form(Amap, u, lat, i)
+        bound = sum(abs(aj) * max(abs(lo), abs(hi)) for aj, lo, hi in zip(a, lat.k_lo, lat.k_hi)) + abs(b)
+        if 2 * bound + D < _INT64_SAFE and 2 * D < _INT64_SAFE and all(abs(aj) < _INT64_SAFE for aj in a) and abs(b) < _INT64_SAFE:
+            T = np.full(kgrid[0].shape, b, dtype=np.int64)
+            for aj, kj in zip(a, kgrid):
+                if aj:
+                    T += aj * kj
+            out.append(round_int_array(T, D, ties))
+        else:  # exact big integers (object arrays): slow but never wrong
+            T = np.full(kgrid[0].shape, b, dtype=object)
+            for aj, kj in zip(a, kgrid):
+                if aj:
+                    T = T + aj * kj.astype(object)
+            out.append(round_int_array(T, D, ties).astype(np.int64))
+    return out
+
+
+def build_abstraction(design: Design, name: str) -> GridSystem:
+    """The grid abstraction ``name``; its finite system is built exactly on first use."""
+    spec = design.abstractions[name]
+    return GridSystem(spec, design.plant, Lattice.of(spec), design=design)
+
+
+def _build_table(design: Design, name: str):
+    """Build the finite system of the grid abstraction ``name`` exactly (vectorised)."""
+    spec = design.abstractions[name]
+    plant = design.plant
+    lat = Lattice.of(spec)
+    kgrid = lat.k_grid()
+    ncells = lat.size
+    nU = len(spec.inputs)
+    cell_ids = np.arange(ncells, dtype=np.int64)
+    src_parts, inp_parts, dst_parts = [], [], []
+    blocked = dead = 0
+    strides = np.cumprod((1,) + lat.shape[::-1])[:-1][::-1]
+    for mi, mode in enumerate(plant.modes):
+        edges = plant.edges_from(mode)
+        for j, u in enumerate(spec.inputs):
+            succ, oks = [], []
+            for e in edges:
+                kp = successor_indices(plant.maps[e.map], u, lat, kgrid, spec.ties)
+                ok = np.ones(ncells, dtype=bool)
+                flat = np.zeros(ncells, dtype=np.int64)
+                for i in range(lat.n):
+                    ok &= (kp[i] >= lat.k_lo[i]) & (kp[i] <= lat.k_hi[i])
+                    flat += (kp[i] - lat.k_lo[i]) * strides[i]
+                tgt = plant.modes.index(e.target)
+                succ.append(tgt * ncells + flat)
+                oks.append(ok)
+            all_ok = np.logical_and.reduce(oks)
+            any_ok = np.logical_or.reduce(oks)
+            blocked += int(np.count_nonzero(~all_ok))
+            dead += int(np.count_nonzero(~any_ok))
+            for s, ok in zip(succ, oks):
+                keep = all_ok if spec.out_of_domain == "block" else ok
+                src_parts.append(mi * ncells + cell_ids[keep])
+                inp_parts.append(np.full(int(np.count_nonzero(keep)), j, dtype=np.int64))
+                dst_parts.append(s[keep])
+    src = np.concatenate(src_parts)
+    inp = np.concatenate(inp_parts)
+    dst = np.concatenate(dst_parts)
+    # remove duplicate transitions (two edges may round to the same state)
+    key = (src * nU + inp) * (len(plant.modes) * ncells) + dst
+    key, first = np.unique(key, return_index=True)
+    src, inp, dst = src[first], inp[first], dst[first]
+    init = np.array(sorted({plant.modes.index(m) * ncells + lat.index_of(lat.round_point(p))
+                            for m, p in spec.initial}), dtype=np.int64)
+    nstates = len(plant.modes) * ncells
+
+    def state_label(sid, _lat=lat, _n=ncells, _modes=plant.modes):
+        m, c = divmod(int(sid), _n)
+        return (_modes[m], _lat.point(_lat.k_of(c)))
+
+    system = FiniteSystem(nstates, nU, init, src, inp, dst, state_label=state_label,
+                          input_label=lambda j, _u=spec.inputs: _u[j], name=name)
+    return system, blocked, dead
