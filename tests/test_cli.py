@@ -206,7 +206,7 @@ def test_certify_force_keeps_foreign_files_and_marks_the_directory(certified):
     rc, out, err, d = certified
     assert (d / "notes.txt").read_text() == "mine"
     assert (d / ".relcheck").exists()
-    from relcheck.cli.commands import _prepare_out
+    from relcheck.io.outdir import prepare_out as _prepare_out
     _prepare_out(d, force=False)   # a directory relcheck wrote into is reusable without --force
 
 

@@ -13,7 +13,7 @@ import pytest
 from relcheck.smt import query as smt
 from relcheck.systems.controller import build_controller
 from relcheck.io.loader import load_design
-from relcheck.obligations import closed_loop as cl
+from relcheck.obligations import closed_loop as cl, nonblocking, thm3
 from relcheck.obligations.context import CheckContext, Options
 from relcheck.pipeline.output_feedback import ORDER, output_feedback
 from relcheck.synthesis.fixpoints import build_sc, synthesize_spec
@@ -53,8 +53,8 @@ def _plain(d):
     """The obligations one after the other, without relcheck.pipeline.output_feedback."""
     ctx = CheckContext(d, Options(timeout_s=60))
     K = build_controller(ctx, _sc(ctx))
-    return K, {"ctrl.nonblocking": cl.ctrl_nonblocking(ctx, K), "thm2.observer": cl.thm2_observer(ctx, K.observer),
-               "thm3.bold-rc": cl.thm3_bold_rc(ctx, K), "thm4.closed-loop": cl.thm4_closed_loop(ctx, K)}
+    return K, {"ctrl.nonblocking": nonblocking.ctrl_nonblocking(ctx, K), "thm2.observer": cl.thm2_observer(ctx, K.observer),
+               "thm3.bold-rc": thm3.thm3_bold_rc(ctx, K), "thm4.closed-loop": cl.thm4_closed_loop(ctx, K)}
 
 
 def _summary(res):

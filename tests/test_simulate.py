@@ -12,7 +12,8 @@ import pytest
 
 from relcheck.io.loader import load_design
 from relcheck.obligations.replay import plant_output
-from relcheck.pipeline.simulate import (MonitorViolation, channel_labels, edge_weights, monitor, run_simulation, simulate,
+from relcheck.cli.simulate import run as run_simulation
+from relcheck.pipeline.simulate import (MonitorViolation, channel_labels, edge_weights, monitor, simulate,
                                write_outputs)
 
 STEPS, SEED, RATE = 40, 7, 0.2

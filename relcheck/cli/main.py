@@ -6,13 +6,10 @@ message, no traceback), 4 internal error (a solver model that does not replay).
 from __future__ import annotations
 
 import argparse
-import json
+import importlib
 import sys
 
 from ..model.errors import InternalError, RelcheckError
-from ..pipeline.progress import Progress
-
-EXIT = {"holds": 0, "certified": 0, "violated": 1, "unknown": 3}
 
 
 class _Parser(argparse.ArgumentParser):
@@ -38,6 +35,8 @@ def _positive(s):
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The argument parser; each command's handler lives in its own module (``COMMANDS``),
+    imported only when that command runs (``relcheck show`` never loads the solver)."""
     p = _Parser(prog="relcheck", description=__doc__.splitlines()[0])
     p.add_argument("--version", action="version", version="relcheck 0.1.0")
     sub = p.add_subparsers(dest="cmd", parser_class=_Parser)
@@ -55,54 +54,37 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--engine", choices=("auto", "symbolic", "explicit"), default="auto")
     c.add_argument("--tightest", action="store_true", help="also compute the tightest κ for the claimed β")
     c.add_argument("--quiet", action="store_true", help="no progress on stderr")
-    from .commands import add_parsers
-    add_parsers(sub, _design_arg, _positive)
+
+    s = sub.add_parser("synthesize", help="synthesise Ŝ_C from the specification and certify the state feedback")
+    _design_arg(s)
+    s.add_argument("--json", action="store_true")
+    s.add_argument("--out", metavar="FILE", help="write the controller automaton Ŝ_C as JSON")
+    s.add_argument("--tightest-band", action="store_true",
+                   help="also find the smallest δ of the target band |a·ξ − c| ≤ δ that is realisable")
+
+    c = sub.add_parser("certify", help="the whole pipeline: obligations, synthesis, observer, controller, reports")
+    _design_arg(c)
+    c.add_argument("--out", metavar="DIR", help="write report.json, report.md, smt2/, controller.json, figures/")
+    c.add_argument("--force", action="store_true", help="write into a non-empty --out directory")
+    c.add_argument("--timeout", type=_positive, default=60.0, metavar="S", help="per-query timeout in seconds")
+    c.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="worker processes for the closed-loop queries (default: the usable cores, at most 4; "
+                        "1: all in this process)")
+    c.add_argument("--strict", action="store_true", help="exit 1 on any violated hypothesis too")
+    c.add_argument("--cross-check", choices=("cvc5",), help="re-solve the written queries with cvc5")
+    c.add_argument("--quiet", action="store_true")
+
+    m = sub.add_parser("simulate", help="simulate the certified closed loop with random dropouts")
+    _design_arg(m)
+    m.add_argument("--steps", type=int, default=60)
+    m.add_argument("--seed", type=int, default=0)
+    m.add_argument("--dropout-rate", type=float, default=0.2, metavar="P")
+    m.add_argument("--out", metavar="DIR", default=None)
+    m.add_argument("--force", action="store_true")
     return p
 
 
-def _cmd_show(args) -> int:
-    from ..io.loader import load_design
-    from ..io.summary import design_summary, format_summary
-    d = load_design(args.design)
-    summ = design_summary(d)
-    print(json.dumps(summ, indent=2) if args.json else format_summary(summ))
-    return 0
-
-
-def _cmd_check(args) -> int:
-    from ..io.loader import load_design
-    from ..obligations.catalogue import BY_ID, run_obligations
-    from ..obligations.context import CheckContext, Options
-    from ..obligations.result import combine
-    from ..io.report import results_table, write_smt2
-    d = load_design(args.design)
-    if args.only:
-        bad = [i for i in args.only if i not in BY_ID]
-        if bad:
-            raise RelcheckError(f"--only: unknown obligation id {bad[0]!r}; known: {', '.join(BY_ID)}")
-    ctx = CheckContext(d, Options(timeout_s=args.timeout, engine=args.engine, keep_smt2=bool(args.smt2)))
-    prog = Progress(not args.quiet and not args.json)
-    prog("building abstractions", stage="check")
-    ctx.grids
-    results = run_obligations(ctx, args.only, progress=lambda i: prog(i))
-    params = {}
-    if args.tightest:
-        from ..obligations.tightest import tightest_parameters
-        prog("tightest parameters")
-        params = tightest_parameters(ctx)
-    verdict = combine(r.verdict for r in results)
-    if args.smt2:
-        write_smt2(args.smt2, results)
-    if args.json:
-        print(json.dumps({"design": d.title, "verdict": verdict,
-                          "obligations": [r.to_json() for r in results], "parameters": params}, indent=2))
-    else:
-        print(results_table(results))
-        if params:
-            from ..io.report import parameters_text
-            print(parameters_text(params))
-        print(f"\noverall: {verdict}")
-    return EXIT[verdict]
+COMMANDS = {name: f"relcheck.cli.{name}" for name in ("show", "check", "synthesize", "certify", "simulate")}
 
 
 def main(argv=None) -> int:
@@ -111,11 +93,8 @@ def main(argv=None) -> int:
     if not args.cmd:
         parser.print_help()
         return 2
-    handler = {"show": _cmd_show, "check": _cmd_check}
-    extra = _extra_commands()
-    handler.update(extra)
     try:
-        return handler[args.cmd](args)
+        return importlib.import_module(COMMANDS[args.cmd]).run(args)
     except InternalError as e:
         print(f"relcheck: INTERNAL ERROR (please report): {e}", file=sys.stderr)
         return e.exit_code
@@ -132,17 +111,6 @@ def main(argv=None) -> int:
         print(f"relcheck: INTERNAL ERROR (please report; RELCHECK_DEBUG=1 shows the traceback): "
               f"{type(e).__name__}: {e}", file=sys.stderr)
         return 4
-
-
-def _extra_commands():
-    """Commands registered by later pipeline stages (synthesize, certify, simulate)."""
-    out = {}
-    try:
-        from .commands import COMMANDS
-        out.update(COMMANDS)
-    except ImportError:
-        pass
-    return out
 
 
 if __name__ == "__main__":

@@ -40,6 +40,7 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None):
     from ..systems.controller import build_controller, make_observer
     from .executor import Background, make_executor
     from ..obligations import closed_loop as cl
+    from ..obligations import nonblocking, thm3
     say = say or (lambda *a, **k: None)
     ex = make_executor(jobs)
     obs = make_observer(ctx)
@@ -56,9 +57,9 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None):
             on_controller(K)
         out = {}
         say("ctrl.nonblocking", stage="closed loop")
-        out["ctrl.nonblocking"] = cl.ctrl_nonblocking(ctx, K)
+        out["ctrl.nonblocking"] = nonblocking.ctrl_nonblocking(ctx, K)
         say("thm3.bold-rc", stage="closed loop")
-        out["thm3.bold-rc"] = cl.thm3_bold_rc(ctx, K)
+        out["thm3.bold-rc"] = thm3.thm3_bold_rc(ctx, K)
         with Timer() as t_rest:
             obs.close()            # the states the controller's refinements added; a few are
             # checked here at once (a worker pool would cost more than they do)

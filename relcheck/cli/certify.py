@@ -1,0 +1,55 @@
+"""``relcheck certify``: the whole pipeline and its reports."""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from ..model.errors import UsageError
+from ..io.outdir import prepare_out
+from .exits import EXIT
+from ..pipeline.progress import Progress
+from ..io.loader import load_design
+from ..io.report import write_certification, results_table
+from ..obligations.context import Options
+from ..pipeline.certify import certify
+
+
+def run(args) -> int:
+    d = load_design(args.design)
+    out = prepare_out(args.out, args.force) if args.out else None
+    prog = Progress(not args.quiet)
+    if args.jobs is None:
+        from ..pipeline.executor import default_jobs
+        args.jobs = default_jobs()
+    if args.jobs < 1:
+        raise UsageError(f"--jobs must be ≥ 1 (got {args.jobs})")
+    cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=out is not None), progress=prog, jobs=args.jobs,
+                   figures_dir=None if out is None else Path(out) / "figures")
+    if args.cross_check:
+        from ..pipeline.crosscheck import cross_check
+        prog("cvc5", stage="cross-check")
+        cert.extra["cross_check"] = cross_check(cert)
+    if out is not None:
+        prog(f"writing {out}", stage="report")
+        write_certification(cert, out)
+    print(results_table(cert.results))
+    s = cert.sizes
+    if s:
+        paper = d.source == "mizoguchi-ushio-2016"
+        print(f"\nsizes: Ŝ {s['c_abstraction_states']} states, Š {s['o_abstraction_states']}, Ŝ_C {s['spec_states']}, "
+              f"observer {s['observer_states']}{' (paper: 10)' if paper else ''}, "
+              f"controller {s['controller_states']}{' (paper: 27)' if paper else ''}")
+    print(f"verdict: {cert.verdict} — {cert.basis}")
+    code = EXIT[cert.verdict]
+    if args.strict and code == 0 and any(r.verdict == "violated" for r in cert.results):
+        code = 1
+    cc = cert.extra.get("cross_check")
+    if cc and cc.get("disagreements"):
+        print(f"relcheck: INTERNAL ERROR: cvc5 disagrees with z3 on {len(cc['disagreements'])} quer(ies); "
+              "see extra.cross_check in report.json", file=sys.stderr)
+        return 4
+    if cc and cc.get("agree"):
+        print(f"cross-check: cvc5 agrees on every query ({cc.get('queries', '?')} re-solved)")
+    elif cc:
+        print("cross-check: cvc5 could not decide every query (see extra.cross_check); the verdict is z3's")
+    return code
