@@ -460,6 +460,40 @@ def check_smt2(text: str, timeout_ms: int = DEFAULT_TIMEOUT_MS) -> str:
     return SAT if r == z3.sat else UNSAT if r == z3.unsat else UNKNOWN
 
 
+def solve_script(script: str, read=(), timeout_ms: int = DEFAULT_TIMEOUT_MS, logic: str | None = None):
+    """Decide a self-contained SMT-LIB2 script (declarations and assertions; a
+    ``(check-sat)`` in it is ignored) in a fresh context: ``(status, values, reason)`` with
+    ``values`` the exact model values of the constants named in ``read`` (rationals as
+    ``"p/q"`` strings, only when sat; an irrational algebraic value is reported as
+    unknown) and ``reason`` the solver's reason for unknown.  Pure: it can run in any
+    process or on any machine (the executor's shards)."""
+    ctx = z3.Context()
+    s = z3.SolverFor(logic, ctx=ctx) if logic else z3.Solver(ctx=ctx)
+    s.set("timeout", int(timeout_ms))
+    try:
+        s.from_string(script)
+        r = s.check()
+    except z3.Z3Exception as e:
+        return UNKNOWN, {}, f"solver error: {e}"
+    if r == z3.unsat:
+        return UNSAT, {}, ""
+    if r != z3.sat:
+        return UNKNOWN, {}, s.reason_unknown() or "unknown"
+    m = s.model()
+    decls = {d.name(): d for d in m.decls()}
+    values = {}
+    for name in read:
+        d = decls.get(name)
+        if d is None:
+            values[name] = "0"          # unconstrained in the model
+            continue
+        v = m[d]
+        if not (z3.is_int_value(v) or z3.is_rational_value(v)):
+            return UNKNOWN, {}, f"the model gives {name} an irrational value"
+        values[name] = str(_frac(v))
+    return SAT, values, ""
+
+
 class Scratch(Query):
     """A reusable query for many small feasibility checks (push/pop), e.g. the observer's
     candidate filter: one context, one solver."""
