@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 from relcheck.io import loader
 from relcheck.systems.abstraction import build_abstraction
 from relcheck.model.design import TIE_RULES
-from relcheck.systems.grid import Lattice
+from relcheck.model.lattice import Lattice
 from relcheck.io.loader import load_design, parse_design
 
 PAPER_TEXT = (Path(loader.__file__).parent.parent / "designs" / "mizoguchi-ushio-2016.toml").read_text("utf-8")

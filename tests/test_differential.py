@@ -137,21 +137,16 @@ def test_engines_agree_many_bounded_epsilon(seed):
 @example(seed=103)         # holds over several (mode, input) families: the shared solver's scopes
 @example(seed=108)
 def test_encodings_agree(seed):
-    """The step queries built as text or as z3 objects, split below (mode, input) or not
-    (docs/semantics.md §2.5, §2.6): one verdict, the explicit engine's."""
+    """The step queries split below (mode, input) or not (docs/semantics.md §2.5): one
+    verdict, the explicit engine's."""
     design = random_design(seed, norms=DEFAULT_NORMS, max_cells=300)
     for role, (sym, exp) in ENGINES.items():
         e = exp(CheckContext(design, Options(timeout_s=3.0)), role).verdict
         seen = {}
-        for text in (True, False):
-            for split in ("auto", True, False):
-                saved, rc.TEXT = rc.TEXT, text
-                try:
-                    r = sym(CheckContext(design, Options(timeout_s=3.0, decompose=split)), role)
-                finally:
-                    rc.TEXT = saved
-                _replayed(r)
-                seen[(text, split)] = r.verdict
+        for split in ("auto", True, False):
+            r = sym(CheckContext(design, Options(timeout_s=3.0, decompose=split)), role)
+            _replayed(r)
+            seen[split] = r.verdict
         decided = {v for v in seen.values() if v != "unknown"}
         if e != "unknown":
             decided.add(e)
@@ -166,7 +161,7 @@ def test_generator_is_reproducible_and_varied():
         d = random_design(seed)
         assert all(d.plant.edges_from(m) for m in d.plant.modes)
         for name, g in d.abstractions.items():
-            from relcheck.systems.grid import Lattice
+            from relcheck.model.lattice import Lattice
             assert Lattice.of(g).size <= 400
         shapes.add((d.plant.n, d.relations["c"].norm, d.relations["c"].matching.kind,
                     d.abstractions["c"].out_of_domain))

@@ -48,16 +48,14 @@ def test_query_timeout_is_unknown():
 def test_tiny_real_timeout_never_changes_a_verdict(name):
     """Options(timeout_s=1e-6) (1 ms per query): every obligation is either unknown (with
     the timeout as its reason) or has its normal verdict; never a holds it does not have.
-    output-aligned's output condition (unsat, tens of ms) is always cut short."""
+    (Whether a given query finishes within 1 ms depends on the machine: the deterministic
+    unknown is test_every_solver_unknown_becomes_unknown's forced one.)"""
     res = run_obligations(CheckContext(load_design(name), Options(timeout_s=1e-6)))
     for r in res:
         assert r.verdict in ("unknown", normal(name)[r.id]), (r.id, r.verdict)
         if r.verdict == "unknown":
             assert "timeout" in r.reason or "canceled" in r.reason, r.reason
             assert r.counterexample is None
-    if name.endswith("output-aligned.toml"):
-        by = {r.id: r.verdict for r in res}
-        assert normal(name)["o.output-consistency"] == "holds" and by["o.output-consistency"] == "unknown"
 
 
 @pytest.fixture

@@ -1,4 +1,4 @@
-"""Exact numbers (relcheck.model.numbers) and rounding with tie rules (relcheck.systems.grid).
+"""Exact numbers (relcheck.model.numbers) and rounding with tie rules (relcheck.model.lattice).
 
 Every datum of a design is a rational from parsing on (READING.md, decision 3), and the
 rounding rd of the abstractions needs a declared tie rule (decision 2).
@@ -16,7 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from relcheck.model.design import TIE_RULES
-from relcheck.systems.grid import quantize, round_int_array, round_ratio
+from relcheck.model.lattice import quantize, round_int_array, round_ratio
 from relcheck.io import loader
 from relcheck.io.loader import load_design, parse_design
 from relcheck.model.numbers import fmt, parse_number, to_json_number, toml_float

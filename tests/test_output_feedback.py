@@ -13,7 +13,7 @@ import pytest
 from relcheck.smt import query as smt
 from relcheck.systems.controller import build_controller
 from relcheck.io.loader import load_design
-from relcheck.obligations import closed_loop as cl, nonblocking, thm3
+from relcheck.obligations import nonblocking, thm2, thm3, thm4
 from relcheck.obligations.context import CheckContext, Options
 from relcheck.pipeline.output_feedback import ORDER, output_feedback
 from relcheck.synthesis.fixpoints import build_sc, synthesize_spec
@@ -53,8 +53,8 @@ def _plain(d):
     """The obligations one after the other, without relcheck.pipeline.output_feedback."""
     ctx = CheckContext(d, Options(timeout_s=60))
     K = build_controller(ctx, _sc(ctx))
-    return K, {"ctrl.nonblocking": nonblocking.ctrl_nonblocking(ctx, K), "thm2.observer": cl.thm2_observer(ctx, K.observer),
-               "thm3.bold-rc": thm3.thm3_bold_rc(ctx, K), "thm4.closed-loop": cl.thm4_closed_loop(ctx, K)}
+    return K, {"ctrl.nonblocking": nonblocking.ctrl_nonblocking(ctx, K), "thm2.observer": thm2.thm2_observer(ctx, K.observer),
+               "thm3.bold-rc": thm3.thm3_bold_rc(ctx, K), "thm4.closed-loop": thm4.thm4_closed_loop(ctx, K)}
 
 
 def _summary(res):
@@ -109,7 +109,7 @@ def test_merged_thm2_query_undecided_is_retried_edge_by_edge(monkeypatch):
     d = load_design(None)                           # the paper: modes with two and four edges
     ctx = CheckContext(d, Options(timeout_s=60))
     K = build_controller(ctx, _sc(ctx))
-    ref = cl.thm2_observer(ctx, K.observer)
+    ref = thm2.thm2_observer(ctx, K.observer)
     real = smt.Query.check
     asked = []
 
@@ -120,7 +120,7 @@ def test_merged_thm2_query_undecided_is_retried_edge_by_edge(monkeypatch):
             return smt.UNKNOWN
         return real(self)
     monkeypatch.setattr(smt.Query, "check", check)
-    res = cl.thm2_observer(ctx, K.observer)
+    res = thm2.thm2_observer(ctx, K.observer)
     assert res.verdict == ref.verdict == "holds"
     merged = [n for n in asked if "+" in n.rsplit(":", 1)[-1]]
     assert merged, "the paper has modes with several edges"
@@ -133,6 +133,6 @@ def test_merged_thm2_query_undecided_is_retried_edge_by_edge(monkeypatch):
             return smt.UNKNOWN
         return real(self)
     monkeypatch.setattr(smt.Query, "check", check2)
-    res2 = cl.thm2_observer(ctx, K.observer)
+    res2 = thm2.thm2_observer(ctx, K.observer)
     assert res2.verdict == "unknown"
     assert ":e1: forced for the test" in res2.reason

@@ -1,15 +1,15 @@
-"""smt.Query's text mode (smt.Term: Python operators that write SMT-LIB2 text) against
-its z3-object mode: random formulas built through the same calls in both modes must be
-equivalent (z3 proves ``object ≠ text`` unsat).  Covers +, −, ·, unary −, the reflected
-operators, comparisons both ways, ==, !=, mod, ite, abs, lin, to_real, Int/Real mixing,
-negative literals and Python bools inside And/Or."""
+"""The SMT-LIB2 text terms (relcheck.smt.text.Term, built through relcheck.smt.query.Query's
+Python operators) against exact arithmetic: random formulas are built twice through the
+same calls, once as text and once over Python Fractions at a random point; z3 must find
+the text formula true at that point exactly when the exact evaluation is.  Covers +, −,
+·, unary −, the reflected operators, comparisons both ways, ==, !=, mod, ite, abs, lin,
+to_real, Int/Real mixing, negative literals and Python bools inside And/Or."""
 from __future__ import annotations
 
 import random
 from fractions import Fraction as F
 
 import pytest
-import z3
 
 from relcheck.smt import query as smt
 
@@ -52,7 +52,7 @@ def build(q, r, vars_, depth):
     return a
 
 def is_int(q, v):
-    return v.sort == "Int" if q.text else z3.is_int(v)
+    return isinstance(v, int) if isinstance(q, Exact) else v.sort == "Int"
 
 def formula(q, r, vars_, depth):
     c = r.random()
@@ -80,39 +80,78 @@ def make(q):
     return [q.real("x"), q.real("y"), q.int("i"), q.int("j")]
 
 
+class Exact:
+    """Query's formula-building interface over exact values at one point."""
 
-def _equivalent(seed) -> bool | None:
-    qo = smt.Query("o")
-    qt = smt.Query("t", text=True, share=qo)
+    def __init__(self, point):
+        self.point = point
+
+    def real(self, name):
+        return self.point[name]
+
+    int = real
+
+    @staticmethod
+    def const(c):
+        return F(c)
+
+    @staticmethod
+    def to_real(e):
+        return e
+
+    @staticmethod
+    def lin(coeffs, terms, const=0):
+        return sum((F(c) * t for c, t in zip(coeffs, terms)), F(const))
+
+    @staticmethod
+    def If(c, a, b):
+        return a if c else b
+
+    @staticmethod
+    def abs(e):
+        return abs(e)
+
+    @staticmethod
+    def And(*fs):
+        return all(fs)
+
+    @staticmethod
+    def Or(*fs):
+        return any(fs)
+
+    @staticmethod
+    def Not(f):
+        return not f
+
+
+def _agrees(seed) -> bool | None:
+    r = random.Random(seed ^ 0x5EED)
+    point = {"x": F(r.randint(-9, 9), r.randint(1, 3)), "y": F(r.randint(-9, 9), r.randint(1, 3)),
+             "i": r.randint(-6, 6), "j": r.randint(-6, 6)}
+    q = smt.Query("t")
     try:
-        fo = formula(qo, random.Random(seed), make(qo), 3)
-    except (z3.Z3Exception, TypeError, AttributeError):
-        return None                       # not a formula the object mode builds either
-    ft = formula(qt, random.Random(seed), make(qt), 3)
-    if ft is True or ft is False:
-        ftz = z3.BoolVal(ft, qo.ctx)
-    else:
-        decl = "(declare-const x Real)(declare-const y Real)(declare-const i Int)(declare-const j Int)"
-        ftz = z3.parse_smt2_string(decl + f"(assert {ft})", ctx=qo.ctx)[0]
-    if fo is True or fo is False:
-        fo = z3.BoolVal(fo, qo.ctx)
-    s = z3.Solver(ctx=qo.ctx)
-    s.set("timeout", 5000)
-    s.add(fo != ftz)
-    return s.check() == z3.unsat
+        exact = formula(Exact(point), random.Random(seed), make(Exact(point)), 3)
+    except (TypeError, ZeroDivisionError):
+        return None
+    text = formula(q, random.Random(seed), make(q), 3)
+    x, y, i, j = (q.var(n) for n in "xyij")
+    q.add(x == point["x"], y == point["y"], i == point["i"], j == point["j"])
+    q.add(text if isinstance(text, str) else ("true" if text else "false"))
+    got = q.check()
+    return got == (smt.SAT if exact else smt.UNSAT)
 
 
 @pytest.mark.parametrize("block", range(4))
-def test_text_terms_mean_what_z3_objects_mean(block):
+def test_text_terms_mean_what_exact_arithmetic_means(block):
     seeds = range(block * 250, (block + 1) * 250)
-    results = [_equivalent(s) for s in seeds]
-    bad = [s for s, r in zip(seeds, results) if r is False]
-    assert not bad, f"text and object formulas differ for seeds {bad[:5]}"
-    assert sum(r is True for r in results) > 150       # most draws are formulas of both modes
+    results = [_agrees(s) for s in seeds]
+    bad = [s for s, ok in zip(seeds, results) if ok is False]
+    assert not bad, f"text formulas and exact evaluation differ for seeds {bad[:5]}"
+    assert sum(ok is True for ok in results) > 200       # most draws are formulas
 
 
-def test_text_mode_reads_models_by_name_and_keeps_scopes():
-    q = smt.Query("t", text=True)
+def test_queries_read_models_by_name_and_keep_scopes():
+    q = smt.Query("t")
     x, i = q.real("x"), q.int("i")
     q.add(x > F(1, 3), i == 2 * x)
     q.push()
@@ -123,3 +162,30 @@ def test_text_mode_reads_models_by_name_and_keeps_scopes():
     assert q.value(x) > F(1, 3) and q.value(i) == 2 * q.value(x)
     with pytest.raises(Exception):
         q.int("x")                        # one name, one sort
+
+
+def test_written_script_is_what_was_decided():
+    """to_smt2 holds exactly the assertions in force: a popped scope is gone, and the
+    script re-solves to the same answer, with that answer as its :status."""
+    q = smt.Query("t")
+    x = q.real("x")
+    q.add(x > 1)
+    q.push()
+    q.add(x < 0)
+    assert q.check() == smt.UNSAT
+    text = q.to_smt2()
+    assert "(set-info :status unsat)" in text and smt.check_smt2(text) == smt.UNSAT
+    q.pop()
+    assert q.check() == smt.SAT
+    text = q.to_smt2()
+    assert "(< x" not in text and "(set-info :status sat)" in text and smt.check_smt2(text) == smt.SAT
+
+
+def test_comment_lines_cannot_start_a_line_of_their_own():
+    q = smt.Query("t\n(assert false)")
+    q.comments = ["mode m\r\n(assert false)", "; expected status: sat"]
+    q.add(q.real("x") > 0)
+    q.check()
+    text = q.to_smt2()
+    assert all(line.startswith(";") or line.startswith("(") for line in text.splitlines())
+    assert [line for line in text.splitlines() if line.startswith("(assert")] == ["(assert (> x 0.0))"]

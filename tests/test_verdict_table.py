@@ -144,7 +144,7 @@ def test_verdict(name, oid, expected, what):
 
 # ======================================================= independent re-derivation
 def rnd(t: Fraction, ties: str) -> int:
-    """Nearest integer to t with the tie rule (written independently of relcheck.systems.grid)."""
+    """Nearest integer to t with the tie rule (written independently of relcheck.model.lattice)."""
     fl = math.floor(t)
     fr = t - fl
     if fr != Fraction(1, 2):

@@ -1,18 +1,19 @@
-"""Shared SMT encodings of the grid abstractions and the affine plant.
+"""SMT encodings of the grid abstractions: cells, abstract successors, enabled inputs.
 
 A lattice cell is a vector of bounded integer variables ``k`` with ``x̂ = 2η∘k``; the
 abstract successor along a mode edge is an integer vector ``k'`` with
-``k' = rd((A x̂ + B û + c) / 2η)`` as integer constraints (:func:`relcheck.systems.relations.smt_round`),
-so one query covers every cell and the number of queries does not grow with the grid.
+``k' = rd((A x̂ + B û + c) / 2η)`` as integer constraints (:func:`relcheck.encode.rounding.round_to`),
+so one query covers every cell and the number of queries does not grow with the grid
+(docs/semantics.md §2.1–2.2).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
 
-from ..systems.abstraction import GridSystem
-from ..model.design import AffineMap, Edge, Plant
-from ..systems.relations import smt_round
+from ..model.design import Edge
+from ..smt.text import Term, and_, lin, or_
+from .rounding import round_to
 
 
 @dataclass
@@ -26,68 +27,68 @@ class SymSucc:
     edge: Edge
     k: list
     point: list
-    present: object  # formula: the successor lies in the domain
+    present: str     # formula: the successor lies in the domain
 
 
-def sym_cell(q, grid: GridSystem, tag: str) -> SymCell:
+def sym_cell(q, grid, tag: str) -> SymCell:
+    """A cell of ``grid`` (bounded integer indices) and its lattice point."""
     lat = grid.lattice
     k = [q.int(f"{tag}_k{i}") for i in range(lat.n)]
     for i, ki in enumerate(k):
         q.add(ki >= lat.k_lo[i], ki <= lat.k_hi[i])
-    pt = [q.const(2 * lat.eta[i]) * q.to_real(k[i]) for i in range(lat.n)]
-    return SymCell(k, pt)
+    return SymCell(k, [ki * (2 * lat.eta[i]) for i, ki in enumerate(k)])
 
 
-def sym_successors(q, grid: GridSystem, cell: SymCell, mode: str, u, tag: str) -> list[SymSucc]:
+def cell_vars(grid, tag: str = "c") -> list:
+    """The integer variables of :func:`sym_cell` with ``tag``, by name."""
+    return [Term.var(f"{tag}_k{i}", "Int") for i in range(grid.lattice.n)]
+
+
+def sym_successors(q, grid, cell: SymCell, mode: str, u, tag: str) -> list[SymSucc]:
     """Abstract successors of ``cell`` in ``mode`` under the constant abstract input ``u``,
-    one per mode edge (``rd`` with the grid's tie rule)."""
-    lat = grid.lattice
+    one per mode edge enabled by ``u`` (``rd`` with the grid's tie rule).  Edges with the
+    same map round the same point: they share one set of variables, named after the map,
+    so the rounding text of a (map, input) is the same in every mode and built once per
+    grid (``cell`` must be the :func:`sym_cell` with tag ``c``)."""
     plant = grid.plant
+    cache = grid.__dict__.setdefault("_encoded", {})
+    maps = list(plant.maps)
     out = []
-    by_map: dict = {}      # edges with the same map round the same point: one set of variables
-    for ei, e in enumerate(plant.edges_from(mode)):
-        if e.map in by_map:
-            kp, pt, present = by_map[e.map]
-            out.append(SymSucc(e, kp, pt, present))
-            continue
-        A = plant.maps[e.map]
-        kp = [q.int(f"{tag}_e{ei}_k{i}") for i in range(lat.n)]
-        present = []
-        for i in range(lat.n):
-            coef = [A.A[i][j] * lat.eta[j] / lat.eta[i] for j in range(lat.n)]
-            const = (sum((A.B[i][p] * Fraction(u[p]) for p in range(len(u))), Fraction(0)) + A.c[i]) / (2 * lat.eta[i])
-            t = q.lin(coef, cell.k, const)
-            q.add(smt_round(q, kp[i], t, grid.spec.ties))
-            present.append(q.And(kp[i] >= lat.k_lo[i], kp[i] <= lat.k_hi[i]))
-        pt = [q.const(2 * lat.eta[i]) * q.to_real(kp[i]) for i in range(lat.n)]
-        by_map[e.map] = (kp, pt, q.And(*present))
-        out.append(SymSucc(e, kp, pt, by_map[e.map][2]))
+    for e in plant.edges_from(mode, u):
+        key = ("succ", e.map, tuple(u), tag)
+        got = cache.get(key)
+        if got is None:
+            got = cache[key] = _rounded(grid, plant.maps[e.map], u, f"{tag}_m{maps.index(e.map)}")
+        kp, pt, present, decls, cons = got
+        for name in decls:
+            q.int(name)
+        q.add(*cons)
+        out.append(SymSucc(e, kp, pt, present))
     return out
 
 
-def sym_enabled(q, grid: GridSystem, succs: list[SymSucc]):
-    """``û ∈ Û(x̂)``: every successor in the domain (block) or some (drop)."""
+def _rounded(grid, A, u, tag):
+    """The successor indices k' = rd((A x̂ + B u + c)/2η) of the cell ``c_k`` as text."""
+    lat = grid.lattice
+    k = [Term.var(f"c_k{i}", "Int") for i in range(lat.n)]
+    kp = [Term.var(f"{tag}_k{i}", "Int") for i in range(lat.n)]
+    cons, present = [], []
+    for i in range(lat.n):
+        coef = [A.A[i][j] * lat.eta[j] / lat.eta[i] for j in range(lat.n)]
+        const = (sum((A.B[i][p] * Fraction(u[p]) for p in range(len(u))), Fraction(0)) + A.c[i]) / (2 * lat.eta[i])
+        cons.append(round_to(kp[i], lin(coef, k, const), grid.spec.ties))
+        present.append(and_(kp[i] >= lat.k_lo[i], kp[i] <= lat.k_hi[i]))
+    pt = [ki * (2 * lat.eta[i]) for i, ki in enumerate(kp)]
+    return kp, pt, and_(*present), [f"{tag}_k{i}" for i in range(lat.n)], cons
+
+
+def sym_enabled(grid, succs: list[SymSucc]) -> str:
+    """``û ∈ Û(x̂)``: every successor in the domain (block) or some (drop), §1.4."""
     if grid.spec.out_of_domain == "block":
-        return q.And(*[s.present for s in succs])
-    return q.Or(*[s.present for s in succs])
+        return and_(*[s.present for s in succs])
+    return or_(*[s.present for s in succs])
 
 
-def sym_plant_succ(q, plant: Plant, amap: AffineMap, xi, u_terms, tag: str):
-    """Plant successor ``A ξ + B u + c + E w`` with fresh ``w ∈ W``; returns (terms, w vars)."""
-    ws = []
-    if amap.E is not None:
-        ws = [q.real(f"{tag}_w{p}") for p in range(len(amap.E[0]))]
-        for p, wv in enumerate(ws):
-            q.add(wv >= q.const(amap.W.lo[p]), wv <= q.const(amap.W.hi[p]))
-    out = []
-    for i in range(plant.n):
-        t = q.lin(amap.A[i], xi, amap.c[i])
-        for p, up in enumerate(u_terms):
-            b = amap.B[i][p]
-            if b == 0:
-                continue
-            t = t + (q.const(b * up) if isinstance(up, Fraction) else q.const(b) * up)
-        if ws:
-            t = t + q.lin(amap.E[i], ws)
-        out.append(t)
-    return out, ws
+def lattice_point(grid, sid) -> list:
+    """The exact lattice point of a state id of ``grid`` (constants for the encoders)."""
+    return list(grid.lattice.point(grid.state_of(sid)[1]))

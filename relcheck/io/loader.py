@@ -510,7 +510,7 @@ def _grid_points(box: Box, step):
 
 
 def _round_to_lattice(x: Fraction, eta: Fraction, ties: str) -> Fraction:
-    from ..systems.grid import round_ratio
+    from ..model.lattice import round_ratio
     return 2 * eta * round_ratio(Fraction(x) / (2 * eta), ties)
 
 

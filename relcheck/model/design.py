@@ -145,7 +145,9 @@ class Plant:
     def m(self) -> int:
         return self.inputs.dim
 
-    def edges_from(self, mode: str) -> tuple[Edge, ...]:
+    def edges_from(self, mode: str, u=None) -> tuple[Edge, ...]:
+        """The edges leaving ``mode`` (under the input ``u``: every edge, until edges carry
+        input guards)."""
         return tuple(e for e in self.edges if e.source == mode)
 
 

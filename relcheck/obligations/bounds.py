@@ -5,7 +5,8 @@ balls, at most as large as at one end of the band, so in their bounding box (for
 the meet of the c- and o-candidates' boxes).  The box is implied by the query's own
 constraints, so stating it changes no verdict; it helps the solver's bound propagation
 (measured: z3's time on the paper's thm4 queries 0.92 → 0.49 s), and an empty meet
-decides a query without the solver.  ∞-norm only.
+decides a query without the solver.  For the weighted ∞-, 1- and 2-norms alike, the ball
+of radius r around p extends exactly r/w_i from p along axis i.
 """
 from __future__ import annotations
 
@@ -15,7 +16,7 @@ Box = list  # [(lo, hi)] per coordinate, exact
 
 
 def ball_hull(pts, rm, eps_lo: Fraction, eps_hi: Fraction) -> Box:
-    """The bounding box of the ∞-balls ‖W(ξ − p)‖∞ ≤ ρ(ε) around the lattice points ``pts``, for
+    """The bounding box of the balls ‖W(ξ − p)‖ ≤ ρ(ε) around the lattice points ``pts``, for
     every ε in [eps_lo, eps_hi].  ρ(ε) = scale·ε + offset is affine, so its largest value
     on the interval is at an end (whatever the sign of the scale: a design may give a
     decreasing radius, which c/o.*.monotone then reports).  A negative radius gives an
@@ -31,9 +32,6 @@ def meet(a: Box, b: Box) -> Box | None:
     return None if any(lo > hi for lo, hi in out) else out
 
 
-def box_text(T, xs, box: Box) -> list[str]:
-    """``lo ≤ x ≤ hi`` per coordinate as SMT-LIB2 text (relcheck.smt.text.Text ``T``)."""
-    out = []
-    for xv, (lo, hi) in zip(xs, box):
-        out += [T.cmp(xv, ">=", lo), T.cmp(xv, "<=", hi)]
-    return out
+def box_formulas(xs, box: Box) -> list[str]:
+    """``lo ≤ x ≤ hi`` per coordinate (terms ``xs``)."""
+    return [f for xv, (lo, hi) in zip(xs, box) for f in (xv >= lo, xv <= hi)]

@@ -12,8 +12,9 @@ from dataclasses import dataclass
 from typing import Callable
 
 from ..model.numbers import fmt
-from . import relation_checks as rc
-from . import side
+from . import def2, def3, side
+from .output_condition import output_consistency
+from .relation import monotone
 from .context import CheckContext
 from .result import Result
 
@@ -35,7 +36,7 @@ def _step(kind: str):
     a decision)."""
     def run(ctx: CheckContext) -> Result:
         from .explicit import explicit_acasr_step, explicit_acsr_step
-        sym = rc.acasr_step if kind == "acASR" else rc.acsr_step
+        sym = def3.acasr_step if kind == "acASR" else def2.acsr_step
         exp = explicit_acasr_step if kind == "acASR" else explicit_acsr_step
         role = "c" if kind == "acASR" else "o"
         engine = ctx.options.engine
@@ -87,24 +88,24 @@ class Obligation:
 
 CATALOGUE: tuple[Obligation, ...] = (
     Obligation("c.acasr.monotone", "Def. 3", "R(ε) ⊆ R(ε') for all {c_kappa} ≤ ε ≤ ε'",
-               lambda ctx: rc.monotone(ctx, "c", "c.acasr.monotone"), "c"),
+               lambda ctx: monotone(ctx, "c", "c.acasr.monotone"), "c"),
     Obligation("c.acasr.init", "Def. 3, cond. 1", "∀x̂0 ∈ X̂0 ∃x0 ∈ X0: (x̂0, x0) ∈ R_X({c_kappa})",
-               rc.acasr_init, "c"),
+               def3.acasr_init, "c"),
     Obligation("c.acasr.step", "Def. 3, cond. 2",
                "∀ε ≥ {c_kappa} ∀(x̂, x) ∈ R_X(ε) ∀û ∈ Û(x̂) ∃u ∈ U(x): (x̂, x, û, u) ∈ R(ε) ∧ "
                "∀x' ∈ r(x, u) ∃x̂' ∈ r̂(x̂, û): ‖x̂' − x'‖_{c_norm} ≤ {c_rho_l}{c_kappa} + {c_beta}·ε + {c_lambda}·d(û, u){c_rho_r}",
                _step("acASR"), "c"),
     Obligation("o.acsr.monotone", "Def. 2", "Ř(ε) ⊆ Ř(ε') for all {o_kappa} ≤ ε ≤ ε'",
-               lambda ctx: rc.monotone(ctx, "o", "o.acsr.monotone"), "o"),
+               lambda ctx: monotone(ctx, "o", "o.acsr.monotone"), "o"),
     Obligation("o.acsr.init", "Def. 2, cond. 1", "∀x0 ∈ X0 ∃x̌0 ∈ X̌0: (x0, x̌0) ∈ Ř_X({o_kappa})",
-               rc.acsr_init, "o"),
+               def2.acsr_init, "o"),
     Obligation("o.acsr.step", "Def. 2, cond. 2",
                "∀ε ≥ {o_kappa} ∀(x, x̌) ∈ Ř_X(ε) ∀u ∈ U(x) ∃ǔ ∈ Ǔ(x̌): (x, x̌, u, ǔ) ∈ Ř(ε) ∧ "
                "∀x' ∈ r(x, u) ∃x̌' ∈ ř(x̌, ǔ): ‖x' − x̌'‖_{o_norm} ≤ {o_rho_l}{o_kappa} + {o_beta}·ε + {o_lambda}·ď(u, ǔ){o_rho_r}",
                _step("acSR"), "o"),
     Obligation("o.output-consistency", "Sec. 3, output condition",
                "∀ε ≥ {o_kappa} ∀x1, x2 ∈ X ∀x̌ ∈ X̌: (x1, x̌) ∈ Ř_X(ε) ∧ (x2, x̌) ∈ Ř_X(ε) ⇒ H(x1) = H(x2)",
-               rc.output_consistency, "o"),
+               output_consistency, "o"),
     Obligation("side.d-bar", "eq. assum_map", "∀û ∈ Û ∀u ∈ U ∀ǔ ∈ Ǔ: d̄(û, ǔ) ≥ d(û, u) + ď(u, ǔ)", side.d_bar),
     Obligation("side.uniform-input-r", "eq. assum_R(epsilon)",
                "∀ε ≥ {c_kappa} ∀û ∈ Û ∃u ∈ U ∀(x̂, x) ∈ R_X(ε): û ∈ Û(x̂) ⇒ (x̂, x, û, u) ∈ R(ε)", side.uniform_input_r),

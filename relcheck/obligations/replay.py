@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from ..systems.grid import quantize
+from ..systems.outputs import plant_output  # noqa: F401 (re-exported for the obligations)
 from ..model.numbers import fmt
 from ..systems.relations import RelationModel
 from .result import Counterexample
@@ -21,14 +21,6 @@ def _s(v):
 
 def _pt(v):
     return "(" + ", ".join(fmt(Fraction(x)) for x in v) + ")"
-
-
-def plant_output(plant, mode, xi):
-    """H(ξ, m): the quantized output of the mode, or its constant (exact)."""
-    out = plant.outputs[mode]
-    if out.kind == "constant":
-        return tuple(out.value)
-    return tuple(quantize(sum((c * x for c, x in zip(row, xi)), Fraction(0)), out.step, out.ties) for row in out.C)
 
 
 def _succ_in_mode(grid, sid, j, mode):

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from ..encode.norms import dmap_term
 from ..smt import query as smt
 from ..model.numbers import fmt
 from .context import CheckContext
@@ -42,7 +43,7 @@ def d_bar(ctx: CheckContext) -> Result:
                     uv = [q.real(f"u{p}") for p in range(plant.m)]
                     box = plant.inputs.box
                     q.add(*[q.And(x >= q.const(lo), x <= q.const(hi)) for x, lo, hi in zip(uv, box.lo, box.hi)])
-                    q.add(q.const(dbar(uh, uc)) < _dterm(q, c.rel.d, uv, uh) + _dterm(q, o.rel.d, uv, uc))
+                    q.add(q.const(dbar(uh, uc)) < dmap_term(c.rel.d, uv, uh) + dmap_term(o.rel.d, uv, uc))
                     r = q.check()
                     if r == smt.SAT:
                         u = tuple(q.values(uv))
@@ -67,16 +68,6 @@ def d_bar(ctx: CheckContext) -> Result:
     verdict = VIOLATED if ce else (UNKNOWN if reason else HOLDS)
     route = "exact enumeration" if plant.inputs.kind == "finite" else "SMT over the plant's input box"
     return Result("side.d-bar", "eq. assum_map", "", verdict, tm.seconds, queries, "exact", route, ce, reason)
-
-
-def _dterm(q, dm, uvars, const):
-    if dm.scale == 0:
-        return q.const(dm.offset)
-    absd = [q.abs(x - q.const(c)) for x, c in zip(uvars, const)]
-    tot = absd[0]
-    for t in absd[1:]:
-        tot = tot + t if dm.norm == "1" else q.If(t > tot, t, tot)
-    return q.const(dm.scale) * tot + q.const(dm.offset)
 
 
 def uniform_input_r(ctx: CheckContext) -> Result:

@@ -128,7 +128,7 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
 
 
 def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir=None) -> Certification:
-    from ..obligations import closed_loop as cl
+    from ..obligations import thm2, thm4
     from .output_feedback import output_feedback
     from ..obligations.finite import check_restrictive_rc, check_spec_asr
     from ..obligations.thm1 import composed_reachable, thm1_state_feedback
@@ -204,11 +204,11 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     t4 = closed["thm4.closed-loop"]
     if t4.verdict == HOLDS:
         say("thm4 for every ε", stage="closed loop")
-        t4all = cl.thm4_closed_loop(ctx, K, band=False, executor=ex)
+        t4all = thm4.thm4_closed_loop(ctx, K, band=False, executor=ex)
         cert.extra["thm4_every_epsilon"] = {"verdict": t4all.verdict,
                                             "counterexample": t4all.counterexample.to_json() if t4all.counterexample else None,
                                             "reason": t4all.reason}
-        t2all = cl.thm2_observer(ctx, K.observer, band=False, executor=ex)
+        t2all = thm2.thm2_observer(ctx, K.observer, band=False, executor=ex)
         cert.extra["thm2_every_epsilon"] = {"verdict": t2all.verdict,
                                             "counterexample": t2all.counterexample.to_json() if t2all.counterexample else None}
     nb = cert.result("ctrl.nonblocking")

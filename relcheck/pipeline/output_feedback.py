@@ -22,7 +22,7 @@ from ..obligations.result import Timer
 
 def _thm2_job(key):
     from .executor import shared
-    from ..obligations.closed_loop import thm2_parts
+    from ..obligations.thm2 import thm2_parts
     ctx, obs, bids = shared(key)
     with Timer() as tm:
         parts = thm2_parts(ctx, obs, bids)
@@ -39,7 +39,7 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None):
     ``(controller, {obligation id: Result})`` in the order of :data:`ORDER`."""
     from ..systems.controller import build_controller, make_observer
     from .executor import Background, make_executor
-    from ..obligations import closed_loop as cl
+    from ..obligations import thm2, thm4
     from ..obligations import nonblocking, thm3
     say = say or (lambda *a, **k: None)
     ex = make_executor(jobs)
@@ -64,14 +64,14 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None):
             obs.close()            # the states the controller's refinements added; a few are
             # checked here at once (a worker pool would cost more than they do)
             added = range(len(first), len(obs.beliefs))
-            rest = cl.thm2_parts(ctx, obs, added, executor=ex if len(added) > FEW else None)
+            rest = thm2.thm2_parts(ctx, obs, added, executor=ex if len(added) > FEW else None)
         # thm4 does not wait for the child: its workers share the cores with it
         say("thm4.closed-loop", stage="closed loop")
-        out["thm4.closed-loop"] = cl.thm4_closed_loop(ctx, K, executor=ex)
+        out["thm4.closed-loop"] = thm4.thm4_closed_loop(ctx, K, executor=ex)
         say("thm2.observer", stage="closed loop")
         parts, t_first = bg.result()
     except BaseException:
         bg.cancel()
         raise
-    out["thm2.observer"] = cl.thm2_result(parts + rest, t_close.seconds + t_first + t_rest.seconds)
+    out["thm2.observer"] = thm2.thm2_result(parts + rest, t_close.seconds + t_first + t_rest.seconds)
     return K, {k: out[k] for k in ORDER}

@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 from fractions import Fraction
 
+from ..model.lattice import level_interval
+
 Row = tuple[tuple[Fraction, ...], Fraction, bool]
 MAX_ROWS = 4000
 
@@ -91,39 +93,9 @@ def box_rows(coef_rows, const, lo, hi) -> list[Row]:
     return out
 
 
-def level_interval(k: int, ties: str) -> tuple[Fraction, bool, Fraction, bool]:
-    """The reals t with ``round(t) = k`` under the tie rule (:func:`relcheck.systems.grid.round_ratio`):
-    ``(lo, lo_strict, hi, hi_strict)`` with lo = k − ½, hi = k + ½.  The intervals of all
-    integers k partition ℝ."""
-    lo, hi = Fraction(2 * k - 1, 2), Fraction(2 * k + 1, 2)
-    if ties == "half-up":
-        lo_strict, hi_strict = False, True
-    elif ties == "half-down":
-        lo_strict, hi_strict = True, False
-    elif ties == "half-even":
-        lo_strict = hi_strict = (k % 2 != 0)
-    elif ties == "half-away":
-        if k > 0:
-            lo_strict, hi_strict = False, True
-        elif k < 0:
-            lo_strict, hi_strict = True, False
-        else:
-            lo_strict, hi_strict = True, True
-    elif ties == "half-toward-zero":
-        if k > 0:
-            lo_strict, hi_strict = True, False
-        elif k < 0:
-            lo_strict, hi_strict = False, True
-        else:
-            lo_strict, hi_strict = False, False
-    else:
-        raise ValueError(ties)
-    return lo, lo_strict, hi, hi_strict
-
-
 def output_rows(row_coef, const, y: Fraction, step: Fraction, ties: str) -> list[Row]:
     """Rows for ``round((row·x + const)/step) = y/step`` with the tie rule (see
-    :func:`relcheck.systems.grid.round_ratio`)."""
+    :func:`relcheck.model.lattice.round_ratio`)."""
     k = y / step
     if k.denominator != 1:
         return [((Fraction(0),) * len(row_coef), Fraction(-1), False)]   # infeasible

@@ -1,147 +1,307 @@
-"""SMT-LIB2 text for linear formulas, built without the solver's Python objects.
+"""SMT-LIB2 text: the one representation of relcheck's queries.
 
-Building formulas through z3's Python API costs far more than solving the small linear
-queries of the closed-loop obligations; text is cheap to build and parsed by the solver
-in native code (:meth:`relcheck.smt.query.Query.add_smtlib`).  Every coefficient is an exact
-rational.  A linear term is a :class:`Lin` (variable → coefficient, plus a constant).
+Every query is built as SMT-LIB2 text and handed to a solver backend
+(:mod:`relcheck.smt.z3backend`), which parses it in native code; building formulas
+through a solver's Python objects costs far more than solving relcheck's small linear
+queries (docs/semantics.md §2.6).  Formulas are plain strings; terms are :class:`Term`:
+
+* a **linear** term keeps its exact rational coefficients (``c``: variable → coefficient,
+  ``k``: constant), so that sums and scalings stay linear and comparisons are written in
+  the normal form ``Σ a_v·v  op  b``;
+* any other term (a product of terms, an ``ite``) is **rendered** text.
+
+Sorts follow SMT-LIB's Reals_Ints theory: a term is ``Int`` when all its variables are
+integer and its coefficients integral, else ``Real``; integer variables are cast with
+``to_real`` and numerals written as decimals wherever they meet a Real, so the text is well
+sorted for strict solvers (cvc5) too.
 """
 from __future__ import annotations
 
 from fractions import Fraction
 
-
 _F = Fraction
+_ZERO = Fraction(0)
+_ONE = Fraction(1)
+_NONE: frozenset = frozenset()
 
 
-def _frac(x) -> Fraction:
-    return x if type(x) is _F else _F(x)
+def real_literal(q) -> str:
+    """An exact Real numeral: ``3.0``, ``(/ 1.0 3.0)``, ``(- 2.0)``."""
+    if type(q) is not _F:
+        q = _F(q)
+    n, d = q.numerator, q.denominator
+    if d == 1:
+        return f"{n}.0" if n >= 0 else f"(- {-n}.0)"
+    return f"(/ {n}.0 {d}.0)" if n >= 0 else f"(- (/ {-n}.0 {d}.0))"
 
 
-def num(q) -> str:
-    q = _frac(q)
-    if q.denominator == 1:
-        return str(q.numerator) if q >= 0 else f"(- {-q.numerator})"
-    p = f"(/ {abs(q.numerator)} {q.denominator})"
-    return p if q >= 0 else f"(- {p})"
+def int_literal(n: int) -> str:
+    return str(n) if n >= 0 else f"(- {-n})"
 
 
-class Lin:
-    """``Σ c_v · v + k``; int variables are named in ``ints`` and cast with to_real."""
+class Term:
+    """An arithmetic term of SMT-LIB2 text (see the module docstring)."""
 
-    __slots__ = ("c", "k")
+    __slots__ = ("c", "k", "ints", "raw", "_sort", "_txt")
+    __hash__ = object.__hash__          # comparisons build formulas (strings), not booleans
 
-    def __init__(self, c=None, k=Fraction(0)):
-        self.c = c or {}
-        self.k = _frac(k)
+    def __init__(self, c=None, k=_ZERO, ints=_NONE, raw=None, sort=None):
+        self.c, self.k, self.ints, self.raw, self._sort = c, k, ints, raw, sort
+        self._txt = None
+
+    @property
+    def sort(self) -> str:
+        """``Int`` when every variable is integer and every coefficient integral."""
+        if self._sort is None:
+            c = self.c
+            self._sort = "Int" if (self.ints and self.k.denominator == 1 and
+                                   all(v in self.ints and a.denominator == 1 for v, a in c.items())) else "Real"
+        return self._sort
+
+    # ----------------------------------------------------------------- constructors
+    @staticmethod
+    def var(name: str, sort: str = "Real") -> "Term":
+        return Term({name: _ONE}, _ZERO, frozenset((name,)) if sort == "Int" else _NONE, None, sort)
 
     @staticmethod
-    def var(name) -> "Lin":
-        return Lin({name: Fraction(1)})
+    def const(q) -> "Term":
+        return Term({}, q if type(q) is _F else _F(q))
 
     @staticmethod
-    def const(k) -> "Lin":
-        return Lin({}, Fraction(k))
+    def rendered(text: str, sort: str = "Real") -> "Term":
+        return Term(None, None, _NONE, text, sort)
 
-    def __add__(self, o):
-        if not isinstance(o, Lin):
-            return Lin(dict(self.c), self.k + _frac(o))
-        c = dict(self.c)
-        for v, a in o.c.items():
-            c[v] = c.get(v, 0) + a
-        return Lin(c, self.k + o.k)
+    @property
+    def linear(self) -> bool:
+        return self.raw is None
 
-    def __sub__(self, o):
-        return self + (o * -1 if isinstance(o, Lin) else -_frac(o))
+    def __repr__(self):
+        return f"Term({self.render()!r}, {self.sort})"
 
-    def __mul__(self, s):
-        if s == 1:
-            return Lin(dict(self.c), self.k)
-        s = _frac(s)
-        return Lin({v: a * s for v, a in self.c.items()}, self.k * s)
+    # -------------------------------------------------------------------- rendering
+    def render(self, real: bool | None = None) -> str:
+        """The text; ``real``: render as a Real term (casts) even if integer."""
+        if self.raw is not None:
+            return f"(to_real {self.raw})" if real and self.sort == "Int" else self.raw
+        key = bool(real) or self.sort == "Real"
+        txt = self._txt
+        if txt is not None and txt[0] == key:
+            return txt[1]
+        out = self._render(key)
+        self._txt = (key, out)
+        return out
 
-    __rmul__ = __mul__
-
-    def render(self, ints=()) -> str:
+    def _render(self, real: bool) -> str:
+        as_int = not real
         parts = []
         for v, a in self.c.items():
-            if a == 0:
+            if not a:
                 continue
-            t = f"(to_real {v})" if v in ints else v
-            parts.append(t if a == 1 else f"(* {num(a)} {t})")
-        return "(+ " + " ".join(parts) + ")" if len(parts) > 1 else (parts[0] if parts else "0.0")
+            t = f"(to_real {v})" if (v in self.ints and not as_int) else v
+            if a == 1:
+                parts.append(t)
+            elif a == -1:
+                parts.append(f"(- {t})")
+            else:
+                lit = int_literal(int(a)) if as_int else real_literal(a)
+                parts.append(f"(* {lit} {t})")
+        if self.k or not parts:
+            parts.append(int_literal(int(self.k)) if as_int else real_literal(self.k))
+        return parts[0] if len(parts) == 1 else "(+ " + " ".join(parts) + ")"
+
+    # ------------------------------------------------------------------- arithmetic
+    def _other(self, o) -> "Term":
+        if type(o) is Term:
+            return o
+        if isinstance(o, bool) or not isinstance(o, (int, Fraction)):
+            raise TypeError(f"cannot combine a term with {o!r}")
+        return Term.const(o)
+
+    def __add__(self, o):
+        o = self._other(o)
+        if self.raw is None and o.raw is None:
+            c = dict(self.c)
+            for v, a in o.c.items():
+                c[v] = c[v] + a if v in c else a
+            return Term(c, self.k + o.k, (self.ints | o.ints) if o.ints else self.ints)
+        return _binary("+", self, o)
+
+    def __radd__(self, o):
+        if type(o) is int and o == 0:
+            return self
+        return self._other(o) + self
+
+    def __neg__(self):
+        return self * -1
+
+    def __sub__(self, o):
+        return self + (-self._other(o))
+
+    def __rsub__(self, o):
+        return self._other(o) - self
+
+    def __mul__(self, o):
+        if not isinstance(o, Term):
+            if isinstance(o, bool) or not isinstance(o, (int, Fraction)):
+                raise TypeError(f"cannot multiply a term by {o!r}")
+            s = o if type(o) is _F else _F(o)
+            if self.raw is None:
+                if s == 1:
+                    return self
+                if s == -1:
+                    return Term({v: -a for v, a in self.c.items()}, -self.k, self.ints)
+                return Term({v: a * s for v, a in self.c.items()}, self.k * s, self.ints)
+            if s == 1:
+                return self
+            if s == 0:
+                return Term.const(0)
+            return Term.rendered(f"(* {real_literal(s)} {self.render(real=True)})", "Real")
+        if o.raw is None and not o.c:
+            return self * o.k
+        if self.raw is None and not self.c:
+            return o * self.k
+        return _binary("*", self, o)
+
+    def __rmul__(self, o):
+        return self * o
+
+    def __mod__(self, o):
+        if self.sort != "Int" or type(o) is not int:
+            raise TypeError("mod needs an Int term and an int")
+        return Term.rendered(f"(mod {self.render()} {o})", "Int")
+
+    # ------------------------------------------------------------------ comparisons
+    def _cmp(self, op: str, o) -> str:
+        o = self._other(o)
+        if self.raw is None and o.raw is None and not o.c and not self.c:
+            return "true" if _holds(op, self.k - o.k) else "false"
+        mixed = self.sort != o.sort
+        return f"({op} {self.render(real=mixed)} {o.render(real=mixed)})"
+
+    def __le__(self, o):
+        return self._cmp("<=", o)
+
+    def __lt__(self, o):
+        return self._cmp("<", o)
+
+    def __ge__(self, o):
+        return self._cmp(">=", o)
+
+    def __gt__(self, o):
+        return self._cmp(">", o)
+
+    def __eq__(self, o):
+        return self._cmp("=", o)
+
+    def __ne__(self, o):
+        return not_(self._cmp("=", o))
 
 
-class Text:
-    """A growing list of declarations and assertions."""
-
-    def __init__(self):
-        self.decls: dict[str, str] = {}
-        self.ints: set[str] = set()
-        self.asserts: list[str] = []
-
-    def real(self, name) -> Lin:
-        self.decls[name] = "Real"
-        return Lin.var(name)
-
-    def int(self, name) -> Lin:
-        self.decls[name] = "Int"
-        self.ints.add(name)
-        return Lin.var(name)
-
-    def cmp(self, lhs: Lin, op: str, rhs) -> str:
-        """``lhs op rhs`` (``rhs`` a Lin or number), normalised as ``Σ c v  op  k``."""
-        d = lhs - rhs
-        terms = Lin(d.c)
-        return f"({op} {terms.render(self.ints)} {num(-d.k)})" if terms.c else \
-            ("true" if _holds(op, d.k) else "false")
-
-    def add(self, *fs: str):
-        self.asserts.extend(f for f in fs if f != "true")
-
-    def script(self) -> str:
-        lines = [f"(declare-const {n} {s})" for n, s in self.decls.items()]
-        lines += [f"(assert {a})" for a in self.asserts]
-        return "\n".join(lines)
+def _binary(op: str, a: Term, b: Term) -> Term:
+    mixed = a.sort != b.sort
+    sort = "Int" if a.sort == b.sort == "Int" else "Real"
+    return Term.rendered(f"({op} {a.render(real=mixed)} {b.render(real=mixed)})", sort)
 
 
-def _holds(op, k) -> bool:
-    # "0 op -k" i.e. 0 op (−k) for the normalised form Σ(...) op −k with no variables
+def _holds(op: str, k: Fraction) -> bool:
+    """``0 op −k``: a comparison whose variables cancelled."""
     return {"<=": 0 <= -k, "<": 0 < -k, ">=": 0 >= -k, ">": 0 > -k, "=": k == 0}[op]
 
 
-def or_(*fs) -> str:
-    fs = [f for f in fs if f != "false"]
-    if "true" in fs:
-        return "true"
-    return "false" if not fs else fs[0] if len(fs) == 1 else "(or " + " ".join(fs) + ")"
+def lin(coeffs, terms, const=0) -> Term:
+    """``Σ c_i t_i + const`` with exact rational coefficients (zeros skipped)."""
+    c_out: dict = {}
+    k = const if type(const) is _F else _F(const)
+    ints = _NONE
+    rest = []
+    for c, t in zip(coeffs, terms):
+        if not c:
+            continue
+        c = c if type(c) is _F else _F(c)
+        if type(t) is not Term:
+            k += c * t
+        elif t.raw is None:
+            for v, a in t.c.items():
+                c_out[v] = c_out[v] + a * c if v in c_out else a * c
+            k += t.k * c
+            if t.ints:
+                ints = ints | t.ints
+        else:
+            rest.append(t * c)
+    acc = Term(c_out, k, ints)
+    for t in rest:
+        acc = acc + t
+    return acc
 
 
+# ---------------------------------------------------------------------- formulas
 def and_(*fs) -> str:
-    fs = [f for f in fs if f != "true"]
-    if "false" in fs:
+    fs = [f for f in fs if f is not True and f != "true"]
+    if any(f is False or f == "false" for f in fs):
         return "false"
     return "true" if not fs else fs[0] if len(fs) == 1 else "(and " + " ".join(fs) + ")"
 
 
+def or_(*fs) -> str:
+    fs = [f for f in fs if f is not False and f != "false"]
+    if any(f is True or f == "true" for f in fs):
+        return "true"
+    return "false" if not fs else fs[0] if len(fs) == 1 else "(or " + " ".join(fs) + ")"
+
+
 def not_(f) -> str:
-    return "false" if f == "true" else "true" if f == "false" else f"(not {f})"
+    if f is True or f == "true":
+        return "false"
+    if f is False or f == "false":
+        return "true"
+    return f"(not {f})"
 
 
-def round_to(t: Text, kname: str, term: Lin, ties: str) -> str:
-    """``k = round(term)`` with the tie rule (as :func:`relcheck.systems.relations.smt_round`)."""
-    k = Lin.var(kname)
-    half = Fraction(1, 2)
-    inner = and_(t.cmp(k - half, "<", term), t.cmp(term, "<", k + half))
-    at_low = t.cmp(term, "=", k - half)
-    at_high = t.cmp(term, "=", k + half)
-    if ties == "half-up":
-        return or_(inner, at_low)
-    if ties == "half-down":
-        return or_(inner, at_high)
-    if ties == "half-even":
-        return or_(inner, and_(or_(at_low, at_high), f"(= (mod {kname} 2) 0)"))
-    if ties == "half-away":
-        return or_(inner, and_(at_low, t.cmp(term, ">", 0)), and_(at_high, t.cmp(term, "<", 0)))
-    if ties == "half-toward-zero":
-        return or_(inner, and_(at_low, t.cmp(term, "<", 0)), and_(at_high, t.cmp(term, ">", 0)))
-    raise ValueError(ties)
+def ite(cond: str, a: Term, b: Term) -> Term:
+    mixed = a.sort != b.sort
+    sort = "Int" if a.sort == b.sort == "Int" else "Real"
+    return Term.rendered(f"(ite {cond} {a.render(real=mixed)} {b.render(real=mixed)})", sort)
+
+
+def abs_(t: Term) -> Term:
+    return ite(t >= 0, t, -t)
+
+
+def comment(text: str) -> str:
+    """One SMT-LIB comment line: control characters (newlines included) become spaces, so
+    that no text can start a line of its own (docs/report-schema.md, SMT-LIB files)."""
+    return "; " + "".join(ch if ch.isprintable() else " " for ch in str(text))
+
+
+class Script:
+    """Declarations and assertions of SMT-LIB2 text, built without a solver: the unit of
+    work that a query scope is fed with (:meth:`relcheck.smt.query.Query.add_script`) or
+    that a shard carries to another process (:func:`relcheck.smt.z3backend.solve_script`)."""
+
+    __slots__ = ("decls", "asserts")
+
+    def __init__(self, decls=None, asserts=None):
+        self.decls: dict[str, str] = dict(decls or {})
+        self.asserts: list[str] = list(asserts or [])
+
+    def real(self, name: str) -> Term:
+        self.decls[name] = "Real"
+        return Term.var(name, "Real")
+
+    def int(self, name: str) -> Term:
+        self.decls[name] = "Int"
+        return Term.var(name, "Int")
+
+    def add(self, *fs):
+        self.asserts.extend(f for f in fs if f is not True and f != "true")
+
+    def extend(self, other: "Script"):
+        self.decls.update(other.decls)
+        self.asserts.extend(other.asserts)
+
+    def text(self, *, check: bool = True) -> str:
+        lines = [f"(declare-const {n} {s})" for n, s in self.decls.items()]
+        lines += [f"(assert {a})" for a in self.asserts]
+        if check:
+            lines.append("(check-sat)")
+        return "\n".join(lines) + "\n"

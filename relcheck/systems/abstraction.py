@@ -17,7 +17,7 @@ from fractions import Fraction
 import numpy as np
 
 from ..model.design import AffineMap, Design, GridAbstraction, Plant
-from .grid import Lattice, round_int_array
+from ..model.lattice import Lattice, round_int_array
 from .finite import FiniteSystem
 
 _INT64_SAFE = 2 ** 62

@@ -20,7 +20,7 @@ from fractions import Fraction
 from ..smt import query as smt
 from ..model.errors import LimitExceeded
 from .observer import Observer, band_top, max_d, smt_output_is
-from ..encode.lattice import sym_plant_succ
+from ..encode.plant import successor
 from .relations import RelationModel
 
 
@@ -264,9 +264,10 @@ class OFController:
                     tag = f"r{self.queries}"
                     self.queries += 1
                     xi = [q.real(f"{tag}_xi{t}") for t in range(plant.n)]
-                    xp, _ = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), tag)
+                    succ = successor(q, plant.maps[e.map], xi, list(u), tag)
+                    xp = succ.terms
                     cpt = lambda pt: [q.const(x) for x in pt]
-                    r = q.feasible(
+                    r = q.feasible(*succ.bounds,
                         c.smt_within(q, cpt(grid.lattice.point(k)), xi, q.const(c.radius(self.eps1))),
                         q.Or(*[o.smt_within(q, xi, cpt(ogrid.lattice.point(ogrid.state_of(s)[1])), q.const(o.radius(self.eps2)))
                                for s in now]),
@@ -336,14 +337,15 @@ class OFController:
         tag = f"c{self.queries}"
         self.queries += 1
         xi = [q.real(f"{tag}_xi{i}") for i in range(plant.n)]
-        xp, _ = sym_plant_succ(q, plant, plant.maps[e.map], xi, list(u), tag)
+        succ = successor(q, plant.maps[e.map], xi, list(u), tag)
+        xp = succ.terms
         c1 = lambda pt, terms, eps: c.smt_within(q, [q.const(x) for x in pt], terms, q.const(c.radius(eps)))
         o1 = lambda terms, pt, eps: o.smt_within(q, terms, [q.const(x) for x in pt], q.const(o.radius(eps)))
         now = [o1(xi, ogrid.lattice.point(ogrid.state_of(s)[1]), self.eps2) for s in sorted(self.observer.beliefs[b])
                if ogrid.state_of(s)[0] == mode]
         nxt = [o1(xp, ogrid.lattice.point(ogrid.state_of(s)[1]), self.eps2) for s in sorted(self.observer.beliefs[b2])
                if ogrid.state_of(s)[0] == m2]
-        r = q.feasible(c1(grid.lattice.point(k), xi, self.eps1), q.Or(*now),
+        r = q.feasible(*succ.bounds, c1(grid.lattice.point(k), xi, self.eps1), q.Or(*now),
                        c1(grid.lattice.point(k2), xp, self.eps1), q.Or(*nxt), smt_output_is(q, plant, m2, xp, y, tag))
         if r == smt.UNKNOWN:
             raise LimitExceeded(f"controller update query undecided: {q.reason}")

@@ -14,11 +14,12 @@ import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from ..smt import query as smt
+from ..encode.output import level_terms, measures
+from ..encode.plant import input_box, input_matched, successor
 from ..model.errors import LimitExceeded
-from ..encode.lattice import sym_plant_succ
-from ..obligations.replay import plant_output
-from .relations import RelationModel, smt_round
+from ..smt import query as smt
+from .outputs import plant_output
+from .relations import RelationModel
 
 
 def max_d(rm: RelationModel, first_inputs, second_inputs) -> Fraction:
@@ -57,20 +58,10 @@ def output_range(plant, mode, centre, radius_per_axis):
     return [tuple(p) for p in itertools.product(*ranges)]
 
 
-def smt_output_is(q, plant, mode, x_terms, y, tag):
-    """Formula ``H_mode(x) = y``."""
+def smt_output_is(q, plant, mode, x_terms, y, tag=None):
+    """Formula ``H_mode(x) = y`` (the interval form, relcheck.encode.output.measures)."""
     out = plant.outputs[mode]
-    if out.kind == "constant":
-        return q.true() if tuple(out.value) == tuple(y) else q.false()
-    fs = []
-    for r, row in enumerate(out.C):
-        yq = y[r] / out.step
-        if yq.denominator != 1:
-            return q.false()
-        kv = q.int(f"{tag}_y{r}")
-        fs.append(kv == int(yq))
-        fs.append(smt_round(q, kv, q.lin([c / out.step for c in row], x_terms), out.ties))
-    return q.And(*fs)
+    return measures(out, level_terms(out, x_terms) if out.kind == "quantized" else [], y)
 
 
 def initial_related(rm: RelationModel, s, q) -> dict:
@@ -163,12 +154,8 @@ class Observer:
 
     def _u_terms(self, q, j, tag):
         """Symbolic plant input matched to o-input j (box case) or None."""
-        from ..obligations.relation_checks import _nearest_sel
-        plant = self.rm.plant
-        uv = [q.real(f"{tag}_u{p}") for p in range(plant.m)]
-        box = plant.inputs.box
-        cons = [q.And(x >= q.const(lo), x <= q.const(hi)) for x, lo, hi in zip(uv, box.lo, box.hi)]
-        cons.append(_nearest_sel(q, self.rm, uv, self.grid.inputs[j], self.grid.inputs))
+        uv, cons = input_box(q, self.rm.plant.inputs.box, f"{tag}_u")
+        cons.append(input_matched(self.rm, uv, self.grid.inputs[j], self.grid.inputs))
         return uv, q.And(*cons)
 
     def consistent(self, src_sid, edge, dst_sid, j, y) -> bool:
@@ -216,10 +203,11 @@ class Observer:
                 u_terms, ucons = self._u_terms(q, j, tag)
             else:
                 u_terms, ucons = opt[0], q.true()
-            xp, _ = sym_plant_succ(q, plant, plant.maps[edge.map], xi, u_terms, tag)
+            succ = successor(q, plant.maps[edge.map], xi, u_terms, tag)
+            xp = succ.terms
             bound = q.const(rm.rel.kappa) + q.const(rm.rel.beta * self.eps_star) + q.const(rm.rel.lam) * rm.smt_d(q, u_terms, uc)
             self.queries += 1
-            r = q.feasible(ucons, rm.smt_within(q, xi, [q.const(c) for c in xc], q.const(rm.radius(self.eps_star))),
+            r = q.feasible(*succ.bounds, ucons, rm.smt_within(q, xi, [q.const(c) for c in xc], q.const(rm.radius(self.eps_star))),
                            rm.smt_within(q, xp, [q.const(c) for c in xc2], q.const(rm.rel.scale) * bound + q.const(rm.rel.offset)),
                            smt_output_is(q, plant, m2, xp, y, tag))
             if r == smt.UNKNOWN:

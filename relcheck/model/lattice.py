@@ -3,7 +3,8 @@
 ``rd`` of the paper (rd_2, rd_1 to the 2η lattice, rd_Z for the sensor) needs a tie
 rule because ties occur with the example's exact decimals (READING.md, decision 2).  The
 same rule is used by the abstraction builder (vectorised integer arithmetic here), the
-SMT encoder (:func:`relcheck.encode.rounding`) and the exact replay.
+SMT encoder (:func:`relcheck.encode.rounding.round_to`), the interval form of the
+closed-loop and LP encodings (:func:`level_interval`) and the exact replay.
 """
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from ..model.design import GridAbstraction
+from .design import GridAbstraction
 
 
 def round_ratio(t: Fraction, ties: str) -> int:
@@ -62,6 +63,36 @@ def round_int_array(T: np.ndarray, D: int, ties: str) -> np.ndarray:
 def quantize(v: Fraction, step: Fraction, ties: str) -> Fraction:
     """``step · round(v / step)``: the quantizer of a sensor (rd_Z for step 1)."""
     return step * round_ratio(Fraction(v) / step, ties)
+
+
+def level_interval(k: int, ties: str) -> tuple[Fraction, bool, Fraction, bool]:
+    """The reals t with ``round(t) = k`` under the tie rule (:func:`round_ratio`):
+    ``(lo, lo_strict, hi, hi_strict)`` with lo = k − ½, hi = k + ½.  The intervals of all
+    integers k partition ℝ."""
+    lo, hi = Fraction(2 * k - 1, 2), Fraction(2 * k + 1, 2)
+    if ties == "half-up":
+        lo_strict, hi_strict = False, True
+    elif ties == "half-down":
+        lo_strict, hi_strict = True, False
+    elif ties == "half-even":
+        lo_strict = hi_strict = (k % 2 != 0)
+    elif ties == "half-away":
+        if k > 0:
+            lo_strict, hi_strict = False, True
+        elif k < 0:
+            lo_strict, hi_strict = True, False
+        else:
+            lo_strict, hi_strict = True, True
+    elif ties == "half-toward-zero":
+        if k > 0:
+            lo_strict, hi_strict = True, False
+        elif k < 0:
+            lo_strict, hi_strict = False, True
+        else:
+            lo_strict, hi_strict = False, False
+    else:
+        raise ValueError(ties)
+    return lo, lo_strict, hi, hi_strict
 
 
 @dataclass(frozen=True)

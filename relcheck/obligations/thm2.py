@@ -1,0 +1,189 @@
+"""Thm. 2: R'(ε) (eq. def_R'(epsilon)) is a (κ', β', λ')-acSR from (S, Y, H) to the
+reachable implementable observer S̃ (docs/semantics.md §5.2):
+
+    ∀ε ∈ [κ', ε2*] ∀(x, x̃) ∈ R'_X(ε) ∀u ∀ǔ matched to u ∀x' ∈ r(x, u):
+        x̃' := r̃(x̃, ǔ, H(x')) exists ∧ ∃x̌' ∈ x̃': (x', x̌') ∈ Ř_X(κ' + β'ε + λ'ď(u, ǔ)).
+
+Negated per (observer state x̃, o-input ǔ, plant input u, mode): ∃ξ ∃ε ∃ edge e ∃w: ξ within
+ρ(ε) of a candidate of x̃ in the mode, and x' = x'_e(ξ, u, w) measures a y' the observer has
+no successor for, or every candidate of r̃(x̃, ǔ, y') in x''s mode is farther than the bound.
+The edges of one mode are one query (relcheck.obligations.closed.solve_edges).
+"""
+from __future__ import annotations
+
+from ..encode.norms import dmap_term
+from ..encode.plant import input_box, input_matched
+from ..model.numbers import fmt
+from ..pipeline.executor import SerialExecutor, chunks, shared
+from ..smt.text import Script, Term, and_, or_
+from ..systems.outputs import plant_output
+from . import bounds
+from .closed import EdgeTerms, measured_failure, merged, pt, session, solve_edges
+from .result import Counterexample, Result, Timer
+
+OID, REF = "thm2.observer", "Thm. 2 (eq. def_R'(epsilon))"
+
+
+def thm2_observer(ctx, obs, *, band=True, executor=None) -> Result:
+    """thm2 on every state of the observer ``obs`` (closed under every o-input first)."""
+    with Timer() as tm:
+        obs.close()      # every successor computed here, before any fork
+        parts = thm2_parts(ctx, obs, range(len(obs.beliefs)), band=band, executor=executor)
+    return thm2_result(parts, tm.seconds, band)
+
+
+def thm2_parts(ctx, obs, bids, *, band=True, executor=None) -> list:
+    """thm2's queries for the observer states ``bids`` (their successors computed: see
+    :meth:`relcheck.systems.observer.Observer.close`), in the executor's workers: a list of
+    parts for :func:`thm2_result`.  Parts of disjoint state ranges, concatenated in state
+    order, make the result of the union."""
+    ex = executor or SerialExecutor()
+    bids = list(bids)
+    return ex.run(_states, [[bids[i] for i in r] for r in chunks(len(bids), ex.jobs)], {"thm2": (ctx, obs, band)})
+
+
+def thm2_result(parts, seconds, band=True) -> Result:
+    return merged(OID, REF, parts, seconds, "SMT per (observer state, o-input, mode, edge)" +
+                  (", ε in the band" if band else ", every ε ≥ κ'"))
+
+
+class _Encoder:
+    """The text of thm2's queries for one observer, with what states share cached."""
+
+    def __init__(self, ctx, obs, band):
+        self.ctx, self.obs, self.band = ctx, obs, band
+        self.rm, self.plant, self.grid = obs.rm, obs.rm.plant, obs.grid
+        self.edges = EdgeTerms(self.plant)
+        self.points: dict = {}
+        self.balls: dict = {}
+        self.far: dict = {}
+        self.xi = [Term.var(f"xi{i}") for i in range(self.plant.n)]
+        self.eps = Term.var("eps")
+
+    def point(self, sid):
+        p = self.points.get(sid)
+        if p is None:
+            p = self.points[sid] = list(self.grid.lattice.point(self.grid.state_of(sid)[1]))
+        return p
+
+    def in_mode(self, bid, mode) -> list:
+        return [s for s in sorted(self.obs.beliefs[bid]) if self.grid.state_of(s)[0] == mode]
+
+    def common(self, xs, j, u) -> tuple[Script, list]:
+        """ξ, ε (in the band), ξ in some candidate's ball, the band's bounding box; for a box
+        input set the plant input u and "u is matched to ǔ_j".  Returns (T0, u terms)."""
+        rel = self.rm.rel
+        T0 = Script()
+        for i in range(self.plant.n):
+            T0.real(f"xi{i}")
+        T0.real("eps")
+        T0.add(self.eps >= rel.kappa)
+        if self.band:
+            T0.add(self.eps <= self.obs.eps_star)
+        T0.add(or_(*[self._ball(s) for s in xs]))
+        box = bounds.ball_hull([self.point(s) for s in xs], self.rm, rel.kappa, self.obs.eps_star) if self.band else None
+        if box is not None:          # implied; it helps the solver's bound propagation
+            T0.add(*bounds.box_formulas(self.xi, box))
+        if u is not None:
+            return T0, list(u)
+        uv, cons = input_box(T0, self.plant.inputs.box, "in_u")
+        T0.add(*cons, input_matched(self.rm, uv, self.grid.inputs[j], self.grid.inputs))
+        return T0, uv
+
+    def _ball(self, sid) -> str:
+        if sid not in self.balls:      # shared by every observer state holding x̌
+            rel = self.rm.rel
+            self.balls[sid] = self.rm.norm.smt_within(self.xi, self.point(sid), self.eps * rel.scale + rel.offset)
+        return self.balls[sid]
+
+    def failure(self, T, item, mode, j, u_terms, succ):
+        """The failure along edge ``ei``: H(x') = y with x' far from every candidate of the
+        observer's successor for y, or a measurement with no successor."""
+        ei, e = item
+        rel = self.rm.rel
+        s, ts, decls = self.edges.successor(mode, ei, e, u_terms, self.xi)
+        T.decls.update(decls)
+        rb = (self.eps * rel.beta + dmap_term(rel.d, u_terms, self.grid.inputs[j]) * rel.lam + rel.kappa) \
+            * rel.scale + rel.offset
+        out = self.plant.outputs[e.target]
+        ukey = self.edges.key(u_terms)
+        cases, known = [], []
+        for y, b2 in succ.items():
+            eq = self.edges.measures(mode, ei, u_terms, out, ts, y)
+            known.append(eq)
+            key = (mode, ei, ukey, j, b2)          # shared by every observer state reaching b2
+            far = self.far.get(key)
+            if far is None:
+                far = self.far[key] = self.rm.norm.far(s.terms, [self.point(x) for x in self.in_mode(b2, e.target)], rb)
+            cases.append(and_(eq, *far))
+        return and_(*s.bounds, measured_failure(cases, known))
+
+
+def _states(bids):
+    """thm2's queries for the observer states ``bids`` (one executor chunk)."""
+    ctx, obs, band = shared("thm2")
+    enc = _Encoder(ctx, obs, band)
+    plant, grid = enc.plant, enc.grid
+    queries, unknown, scripts = 0, [], []
+    q = session(OID, ctx.options.timeout_ms)
+    for b in bids:
+        for j in range(len(grid.inputs)):
+            succ = obs.successors(b, j)
+            us = obs.plant_inputs_for(j)
+            for u in (us if us is not None else [None]):
+                for mode in plant.modes:
+                    xs = enc.in_mode(b, mode)
+                    if not xs:
+                        continue
+                    T0, u_terms = enc.common(xs, j, u)
+
+                    def replay(item, b=b, j=j, mode=mode, xs=xs, u=u, u_terms=u_terms):
+                        ei, e = item
+                        s, _, _ = enc.edges.successor(mode, ei, e, u_terms, enc.xi)
+                        uv = tuple(u) if u is not None else tuple(q.values(u_terms))
+                        return _replay(obs, b, j, mode, e, xs, q.values(enc.xi), q.value(enc.eps), uv,
+                                       q.values(s.w) if s.w else None, band)
+                    q.push()
+                    q.add_script(T0)
+                    edges = list(enumerate(plant.edges_from(mode, u)))
+                    nq, cex = solve_edges(ctx.options.timeout_ms, ctx.options.keep_smt2, q, T0, edges,
+                                          lambda T, it, mode=mode, j=j, ut=u_terms, succ=succ: enc.failure(T, it, mode, j, ut, succ),
+                                          replay, lambda its, b=b, j=j, mode=mode: f"{OID}:b{b}:j{j}:{mode}:" +
+                                          "+".join(f"e{ei}" for ei, _ in its), scripts, unknown)
+                    queries += nq
+                    q.pop()
+                    if cex:
+                        return queries, unknown, cex, scripts
+    return queries, unknown, None, scripts
+
+
+def _replay(obs, b, j, mode, e, xs, xi, eps, u, w, band):
+    """Re-derive a thm2 violation exactly (None if the model is not one)."""
+    rm, plant, grid = obs.rm, obs.rm.plant, obs.grid
+    rel = rm.rel
+    if eps < rel.kappa or (band and eps > obs.eps_star):
+        return None
+    if not any(rm.within(xi, grid.lattice.point(grid.state_of(s)[1]), rm.radius(eps)) for s in xs):
+        return None
+    amap = plant.maps[e.map]
+    if w is not None and not amap.W.contains(w):
+        return None
+    if plant.inputs.kind == "box" and not plant.inputs.box.contains(u):
+        return None
+    xp = amap.apply(xi, u, w)
+    y = plant_output(plant, e.target, xp)
+    succ = obs.successors(b, j)
+    bound = rel.kappa + rel.beta * eps + rel.lam * rm.d(u, grid.inputs[j])
+    if y in succ:
+        cands = [s for s in sorted(obs.beliefs[succ[y]]) if grid.state_of(s)[0] == e.target]
+        if any(rm.within(xp, grid.lattice.point(grid.state_of(s)[1]), rm.radius(bound)) for s in cands):
+            return None
+        what = f"no candidate of the observer's successor for y' = {pt(y)} lies within {fmt(rm.radius(bound))}"
+    else:
+        what = f"the observer has no successor for the measurement y' = {pt(y)}"
+    return Counterexample({"observer_state": b, "observer_candidates": obs.describe(b), "o_input": [str(x) for x in grid.inputs[j]],
+                           "plant_state": [str(x) for x in xi], "mode": mode, "plant_input": [str(x) for x in u],
+                           "epsilon": str(eps), "edge": f"{e.source}→{e.target}", "plant_successor": [str(x) for x in xp],
+                           "w": [str(x) for x in w] if w else None, "measurement": [str(x) for x in y]},
+                          f"observer state {b}: plant state {pt(xi)} (mode {mode}, ε = {fmt(eps)}) moves along "
+                          f"{e.source}→{e.target} to {pt(xp)} and {what}", replayed=True)
