@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from relcheck.systems.abstraction import GridSystem, build_abstraction, successor_indices
-from relcheck.systems.grid import Lattice
+from relcheck.model.lattice import Lattice
 from relcheck.obligations.context import CheckContext, Options
 
 
