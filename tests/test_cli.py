@@ -202,12 +202,17 @@ def test_certify_certified_exit_0(certified):
     assert "Traceback" not in err
 
 
-def test_certify_force_keeps_foreign_files_and_marks_the_directory(certified):
+def test_certify_force_replaces_a_foreign_directory_and_marks_it(certified):
+    """--force replaces the whole directory (docs/output.md): the foreign file is gone, the
+    marker names the run, and the directory is reusable without --force."""
     rc, out, err, d = certified
-    assert (d / "notes.txt").read_text() == "mine"
-    assert (d / ".relcheck").exists()
-    from relcheck.io.outdir import prepare_out as _prepare_out
-    _prepare_out(d, force=False)   # a directory relcheck wrote into is reusable without --force
+    assert not (d / "notes.txt").exists()
+    marker = json.loads((d / ".relcheck").read_text(encoding="utf-8"))
+    assert marker["run_id"] == json.loads((d / "report.json").read_text(encoding="utf-8"))["run_id"]
+    from relcheck.io.outdir import OutputDir
+    with OutputDir(d, force=False) as od:    # a directory relcheck wrote is replaceable without --force
+        assert od.staging.is_dir()
+    assert (d / ".relcheck").is_file()       # ... and left as it was when nothing is committed
 
 
 def test_report_json_complete_and_no_temp_files(certified):
@@ -340,15 +345,17 @@ def test_crash_keeps_the_previous_report_intact(cert, tmp_path, monkeypatch):
 
 
 def _half_write(monkeypatch, exc):
-    """Path.write_text that writes half of a report.json temp file, then fails."""
-    real = Path.write_text
+    """The low-level write of relcheck.io.outdir.atomic_write writes half of a report.json
+    temp file, then fails."""
+    from relcheck.io import outdir
+    real = outdir._write_all
 
-    def write_text(self, data, *a, **k):
-        if self.name.startswith(".report.json"):
-            real(self, data[: len(data) // 2], *a, **k)
+    def write_all(fd, data):
+        if os.path.basename(os.readlink(f"/proc/self/fd/{fd}")).startswith(".report.json"):
+            real(fd, data[: len(data) // 2])
             raise exc
-        return real(self, data, *a, **k)
-    monkeypatch.setattr(Path, "write_text", write_text)
+        return real(fd, data)
+    monkeypatch.setattr(outdir, "_write_all", write_all)
 
 
 def test_crash_mid_write_never_exposes_a_partial_report(cert, tmp_path, monkeypatch):

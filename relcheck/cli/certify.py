@@ -1,11 +1,11 @@
 """``relcheck certify``: the whole pipeline and its reports."""
 from __future__ import annotations
 
+import contextlib
 import sys
-from pathlib import Path
 
 from ..model.errors import UsageError
-from ..io.outdir import prepare_out
+from ..io.outdir import OutputDir
 from .exits import EXIT
 from ..pipeline.progress import Progress
 from ..io.loader import load_design
@@ -16,22 +16,38 @@ from ..pipeline.certify import certify
 
 def run(args) -> int:
     d = load_design(args.design)
-    out = prepare_out(args.out, args.force) if args.out else None
     prog = Progress(not args.quiet)
     if args.jobs is None:
         from ..pipeline.executor import default_jobs
         args.jobs = default_jobs()
     if args.jobs < 1:
         raise UsageError(f"--jobs must be ≥ 1 (got {args.jobs})")
-    cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=out is not None), progress=prog, jobs=args.jobs,
-                   figures_dir=None if out is None else Path(out) / "figures")
-    if args.cross_check:
-        from ..pipeline.crosscheck import cross_check
-        prog("cvc5", stage="cross-check")
-        cert.extra["cross_check"] = cross_check(cert)
-    if out is not None:
-        prog(f"writing {out}", stage="report")
-        write_certification(cert, out)
+    # --out is locked and staged before the work starts (relcheck.io.outdir, docs/output.md)
+    od = OutputDir(args.out, force=args.force, command="certify", protect=[args.design]) \
+        if args.out else None
+    cert = None
+    with od if od is not None else contextlib.nullcontext():
+        if od is not None and od.recovered:
+            print(f"relcheck: {args.out}: repaired what a killed run left behind ({od.recovered})", file=sys.stderr)
+        try:
+            cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=od is not None), progress=prog, jobs=args.jobs,
+                           figures_dir=None if od is None else od.staging / "figures")
+            if args.cross_check:
+                from ..pipeline.crosscheck import cross_check
+                prog("cvc5", stage="cross-check")
+                cert.extra["cross_check"] = cross_check(cert)
+            if od is not None:
+                prog(f"writing {args.out}", stage="report")
+                write_certification(cert, od.staging, run_id=od.run_id)
+                od.commit()
+        except BaseException:
+            if cert is not None and cert.figure_worker is not None:
+                cert.figure_worker.cancel()   # it draws into the staging directory that is being removed
+            raise
+    return _summary(cert, d, args)
+
+
+def _summary(cert, d, args) -> int:
     print(results_table(cert.results))
     s = cert.sizes
     if s:

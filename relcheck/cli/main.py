@@ -49,7 +49,8 @@ def build_parser() -> argparse.ArgumentParser:
     _design_arg(c)
     c.add_argument("--only", nargs="+", metavar="ID", help="obligation ids to run")
     c.add_argument("--json", action="store_true", help="print the results as JSON")
-    c.add_argument("--smt2", metavar="DIR", help="write every query as SMT-LIB2 into DIR")
+    c.add_argument("--smt2", metavar="DIR", help="write every query as SMT-LIB2 into DIR (replaced as a whole: docs/output.md)")
+    c.add_argument("--force", action="store_true", help="replace a --smt2 directory relcheck did not create")
     c.add_argument("--timeout", type=_positive, default=60.0, metavar="S", help="per-query timeout in seconds")
     c.add_argument("--engine", choices=("auto", "symbolic", "explicit"), default="auto")
     c.add_argument("--tightest", action="store_true", help="also compute the tightest κ for the claimed β")
@@ -59,13 +60,15 @@ def build_parser() -> argparse.ArgumentParser:
     _design_arg(s)
     s.add_argument("--json", action="store_true")
     s.add_argument("--out", metavar="FILE", help="write the controller automaton Ŝ_C as JSON")
+    s.add_argument("--force", action="store_true", help="replace an existing --out FILE")
     s.add_argument("--tightest-band", action="store_true",
                    help="also find the smallest δ of the target band |a·ξ − c| ≤ δ that is realisable")
 
     c = sub.add_parser("certify", help="the whole pipeline: obligations, synthesis, observer, controller, reports")
     _design_arg(c)
-    c.add_argument("--out", metavar="DIR", help="write report.json, report.md, smt2/, controller.json, figures/")
-    c.add_argument("--force", action="store_true", help="write into a non-empty --out directory")
+    c.add_argument("--out", metavar="DIR", help="write report.json, report.md, smt2/, controller.json, sc.json, figures/ "
+                                                "(DIR is replaced as a whole when the run is complete: docs/output.md)")
+    c.add_argument("--force", action="store_true", help="replace an --out directory relcheck did not create")
     c.add_argument("--timeout", type=_positive, default=60.0, metavar="S", help="per-query timeout in seconds")
     c.add_argument("--jobs", type=int, default=None, metavar="N",
                    help="worker processes for the closed-loop queries (default: the usable cores, at most 4; "
@@ -79,8 +82,9 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--steps", type=int, default=60)
     m.add_argument("--seed", type=int, default=0)
     m.add_argument("--dropout-rate", type=float, default=0.2, metavar="P")
-    m.add_argument("--out", metavar="DIR", default=None)
-    m.add_argument("--force", action="store_true")
+    m.add_argument("--out", metavar="DIR", default=None,
+                   help="write trace.csv and the figures (default: ./simulation; replaced as a whole: docs/output.md)")
+    m.add_argument("--force", action="store_true", help="replace an --out directory relcheck did not create")
     return p
 
 

@@ -1,11 +1,15 @@
 """``relcheck simulate``: the certified closed loop with random channel losses."""
 from __future__ import annotations
 
+import sys
+
 from ..model.errors import UsageError
-from ..io.outdir import prepare_out
+from ..io.outdir import OutputDir, atomic_write, pause_point
 from ..io.loader import load_design
 from ..pipeline.simulate import MonitorViolation, simulate, write_outputs
 from ..pipeline import certify as certification
+
+DEFAULT_OUT = "simulation"
 
 
 def run(args) -> int:
@@ -16,21 +20,29 @@ def run(args) -> int:
     p = getattr(args, "dropout_rate", 0.2)
     if not 0.0 <= p <= 1.0:
         raise UsageError(f"--dropout-rate must lie in [0, 1] (got {p})")
-    out = prepare_out(getattr(args, "out", None) or "simulation", getattr(args, "force", False))
-    cert = certification.certify(design, progress=None, tightest=False)
-    if cert.verdict != "certified" or cert.controller is None:
-        print(f"relcheck simulate: the design is not certified ({cert.verdict}: {cert.basis}); "
-              "run `relcheck certify` for the report; not simulating")
-        return 1
-    try:
-        trace = simulate(design, cert.controller, steps=steps, seed=getattr(args, "seed", 0), dropout_rate=p)
-    except MonitorViolation as exc:
-        if exc.trace is not None and exc.trace.records:
-            from ..io.report import atomic_write
-            atomic_write(out / "trace.csv", exc.trace.to_csv())
-            print(f"relcheck simulate: the runtime monitor fired; the steps before it are in {out}/trace.csv")
-        raise
-    paths = write_outputs(trace, design, cert, out)
+    given = getattr(args, "out", None)
+    out = given or DEFAULT_OUT
+    if not given:
+        print(f"relcheck simulate: no --out given: writing to ./{DEFAULT_OUT}/ (choose another with --out DIR)",
+              file=sys.stderr)
+    # --out is locked and staged before the work starts (relcheck.io.outdir, docs/output.md)
+    with OutputDir(out, force=getattr(args, "force", False), command="simulate", protect=[args.design]) as od:
+        cert = certification.certify(design, progress=None, tightest=False)
+        if cert.verdict != "certified" or cert.controller is None:
+            print(f"relcheck simulate: the design is not certified ({cert.verdict}: {cert.basis}); "
+                  f"run `relcheck certify` for the report; not simulating ({out} is unchanged)")
+            return 1
+        try:
+            trace = simulate(design, cert.controller, steps=steps, seed=getattr(args, "seed", 0), dropout_rate=p)
+        except MonitorViolation as exc:
+            if exc.trace is not None and exc.trace.records:
+                atomic_write(od.staging / "trace.csv", exc.trace.to_csv())
+                pause_point("trace-written")
+                od.commit(status="monitor-violation")
+                print(f"relcheck simulate: the runtime monitor fired; the steps before it are in {out}/trace.csv")
+            raise
+        paths = write_outputs(trace, design, cert, od.staging)
+        od.commit()
     last = trace.records[-1]
     drops = ", ".join(f"{lab}: {n}" for lab, n in zip(trace.channels, trace.dropouts()))
     print(f"simulated {steps} steps (seed {trace.seed}, dropout rate {p}); monitor: the plant stayed in the certified relation")

@@ -6,7 +6,8 @@ import json
 from ..model.errors import UsageError
 from .exits import EXIT
 from ..io.loader import load_design
-from ..io.report import atomic_write, results_table
+from ..io.outdir import check_output_file, publish_file
+from ..io.report import results_table
 from ..model.numbers import fmt, to_json_number
 from ..obligations.catalogue import BY_ID
 from ..obligations.context import CheckContext
@@ -21,6 +22,9 @@ from ..systems.spec import band_candidates, band_region
 
 def run(args) -> int:
     d = load_design(args.design)
+    force = getattr(args, "force", False)
+    if args.out:
+        check_output_file(args.out, force=force)        # refused before the work starts
     if d.controller.specification is None:
         raise UsageError("the design has no [controller.specification]")
     ctx = CheckContext(d)
@@ -40,7 +44,7 @@ def run(args) -> int:
     if args.tightest_band:
         out["tightest_band"] = _tightest_band(g, d.controller.specification)
     if args.out:
-        atomic_write(args.out, json.dumps(sc.to_json(), indent=1))
+        publish_file(args.out, json.dumps(sc.to_json(), indent=1), force=force)
     if args.json:
         print(json.dumps(out, indent=2))
     else:

@@ -34,19 +34,16 @@ def _figure(figsize):
 
 
 def _save(fig, path):
-    """Write the PNG atomically (a temporary file renamed over ``path``)."""
-    import os
+    """Write the PNG as a whole: rendered in memory, then :func:`relcheck.io.outdir.atomic_write`
+    (a fresh ``O_EXCL`` temporary file renamed onto ``path``; never written through a link)."""
+    import io
+    from .outdir import atomic_write, make_dir
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        fig.savefig(tmp, dpi=110, format="png", metadata={"Software": "relcheck"})
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    make_dir(path.parent, parents=True)
+    buf = io.BytesIO()
+    fig.savefig(buf, dpi=110, format="png", metadata={"Software": "relcheck"})
     fig.clf()
-    return path
+    return atomic_write(path, buf.getvalue())
 
 
 def plot_dropouts(trace, path, title: str | None = None):

@@ -1,10 +1,10 @@
 """Reports: the terminal table, SMT-LIB2 files, report.json and report.md."""
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
+from .outdir import atomic_write, make_dir, pause_point
 
 
 def results_table(results) -> str:
@@ -28,16 +28,16 @@ def _safe(name: str) -> str:
 
 
 def write_smt2(directory, results) -> list[str]:
-    """Write every kept query of ``results`` as ``DIR/<obligation>/<n>.smt2``."""
-    d = Path(directory)
-    d.mkdir(parents=True, exist_ok=True)
+    """Write every kept query of ``results`` as ``DIR/<obligation>/<n>.smt2`` (each file
+    atomically, no directory or file through a symbolic link: relcheck.io.outdir)."""
+    d = make_dir(directory, parents=True)
     written = []
     for r in results:
         if not r.smt2:
             continue
         for p, text in zip(smt2_paths(r), _smt2_bodies(r)):
-            (d / p).parent.mkdir(parents=True, exist_ok=True)
-            (d / p).write_text(text, encoding="utf-8")
+            make_dir((d / p).parent)
+            atomic_write(d / p, text)
             written.append(str(d / p))
     return written
 
@@ -63,18 +63,6 @@ def parameters_text(params: dict) -> str:
         lines.append(f"  {role}: claimed κ = {p['claimed_kappa']}, tightest κ = {p['tightest_kappa_text']}"
                      f" (β = {p['beta']}); smallest β that can hold: {p['smallest_beta_text']}")
     return "\n".join(lines)
-
-
-def atomic_write(path, text: str):
-    """Write ``text`` to ``path`` atomically (temp file + rename)."""
-    path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    try:
-        tmp.write_text(text, encoding="utf-8")
-        os.replace(tmp, path)
-    except BaseException:          # disk full, Ctrl-C: no half-written file stays behind
-        tmp.unlink(missing_ok=True)
-        raise
 
 
 SCHEMA = "relcheck.report/1"
@@ -184,15 +172,32 @@ def certification_markdown(cert, figures=()) -> str:
     return "\n".join(L)
 
 
-def write_certification(cert, out) -> None:
-    """report.json, report.md, smt2/, controller.json, sc.json and figures/ in ``out``."""
+def _with_run_id(doc: dict, run_id) -> dict:
+    """``doc`` with ``run_id`` after its ``schema``/``format``/``kind`` keys (docs/output.md)."""
+    if run_id is None:
+        return doc
+    head = [k for k in ("schema", "format", "kind") if k in doc]
+    out = {k: doc[k] for k in head}
+    out["run_id"] = run_id
+    out.update((k, v) for k, v in doc.items() if k not in out)
+    return out
+
+
+def write_certification(cert, out, run_id: str | None = None) -> None:
+    """report.json, report.md, smt2/, controller.json, sc.json and figures/ in ``out``.
+
+    The command line passes the staging directory of :class:`relcheck.io.outdir.OutputDir`
+    and its ``run_id``, which every file that can carry one records (report.json
+    ``run_id``, controller.json and sc.json ``run_id``, report.md's last line)."""
     import json as _json
     out = Path(out)
     write_smt2(out / "smt2", cert.results)
+    pause_point("smt2-written")
     if cert.controller is not None:
-        atomic_write(out / "controller.json", _json.dumps(cert.controller.to_json(), indent=1))
+        atomic_write(out / "controller.json", _json.dumps(_with_run_id(cert.controller.to_json(), run_id), indent=1))
     if cert.sc is not None and getattr(cert.sc, "labels", None) is not None:
-        atomic_write(out / "sc.json", _json.dumps(cert.sc.to_json(), indent=1))
+        atomic_write(out / "sc.json", _json.dumps(_with_run_id(cert.sc.to_json(), run_id), indent=1))
+    pause_point("controller-written")
     figures = []
     worker = getattr(cert, "figure_worker", None)
     if worker is not None and Path(worker.outdir).resolve() == (out / "figures").resolve():
@@ -202,9 +207,14 @@ def write_certification(cert, out) -> None:
     else:
         try:
             from .report_figures import certification_figures
-            (out / "figures").mkdir(exist_ok=True)
+            make_dir(out / "figures")
             figures = certification_figures(cert, out / "figures")
         except Exception as e:  # figures are optional; the verdict never depends on them
             cert.extra["figures_error"] = str(e)
-    atomic_write(out / "report.json", _json.dumps(certification_json(cert), indent=1, ensure_ascii=False))
-    atomic_write(out / "report.md", certification_markdown(cert, figures))
+    atomic_write(out / "report.json", _json.dumps(_with_run_id(certification_json(cert), run_id), indent=1,
+                                                  ensure_ascii=False))
+    pause_point("report-json-written")
+    md = certification_markdown(cert, figures)
+    if run_id is not None:
+        md = md.rstrip("\n") + f"\n\n---\n\nrelcheck run `{run_id}` (the run id of every file here: docs/output.md)\n"
+    atomic_write(out / "report.md", md)

@@ -126,8 +126,8 @@ class FigureWorker:
 
     def __init__(self, cert, outdir):
         import os
-        self.outdir = Path(outdir)
-        self.outdir.mkdir(parents=True, exist_ok=True)
+        from .outdir import make_dir
+        self.outdir = make_dir(outdir, parents=True)     # the caller's staging directory (relcheck.io.outdir)
         sizes_r, sizes_w = os.pipe()        # parent → child: the belief sizes
         paths_r, paths_w = os.pipe()        # child → parent: the result
         pid = os.fork()

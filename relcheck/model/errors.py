@@ -60,6 +60,22 @@ class UsageError(RelcheckError, ValueError):
     """A command-line usage error (bad option value, refusing to overwrite...)."""
 
 
+class OutputError(RelcheckError, OSError):
+    """What relcheck writes cannot be written: ``--out`` is in use by another run, or the
+    file system refuses (read-only, no space, no permission, a symbolic link where a
+    directory must be).  The message names the option, the path and the system's reason;
+    the previous result is left as it was (docs/output.md)."""
+
+    def __init__(self, message: str):
+        super().__init__(message)
+
+    def __str__(self):
+        return self.args[0]
+
+    def __reduce__(self):
+        return (type(self), (self.args[0],))
+
+
 class LimitExceeded(RelcheckError, RuntimeError):
     """A configured limit (observer state cap, memory) was exceeded."""
 

@@ -323,11 +323,16 @@ def target_band(design):
 
 
 def write_outputs(trace, design, cert, out) -> list:
-    """trace.csv and the figures in ``out``; returns the written paths."""
+    """trace.csv and the figures in ``out`` (the command passes the staging directory of
+    :class:`relcheck.io.outdir.OutputDir`; every file is written atomically, never through
+    a link); returns the written paths."""
+    from pathlib import Path
     from ..io import plots
-    from ..io.report import atomic_write
+    from ..io.outdir import atomic_write, pause_point
+    out = Path(out)
     paths = [out / "trace.csv"]
     atomic_write(paths[0], trace.to_csv())
+    pause_point("trace-written")
     K = cert.controller
     figs = [("dropouts.png", lambda p: plots.plot_dropouts(trace, p)),
             ("response.png", lambda p: plots.plot_response(trace, p, band=target_band(design))),

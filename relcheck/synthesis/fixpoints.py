@@ -756,7 +756,7 @@ def _controller_from_json(data, grid, path: str) -> ControllerAutomaton:
 
     if not isinstance(data, dict):
         raise err(path, "must be a JSON object", value=type(data).__name__)
-    known = {"format", "kind", "abstraction", "note", "inputs", "states", "initial",
+    known = {"format", "kind", "run_id", "abstraction", "note", "inputs", "states", "initial",
              "transitions", "input_map", "input_index"}
     unknown = sorted(set(data) - known)
     if unknown:
