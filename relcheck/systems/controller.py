@@ -101,10 +101,14 @@ class OFController:
         return [v for v in sorted(ok or ()) if self.matched_inputs(v, cands) is not None]
 
     def build(self):
-        """Explore the belief graph under every commonly enabled input, solve the safety
-        game "never reach a blocking belief" on it (νW. {q : ∃û_C ∀y': δ(q, û_C, y') ∈ W}),
-        choose in each winning state the first input that stays in W, and keep the part
-        reachable under these choices."""
+        """Solve the belief safety game "never reach a blocking belief" on the fly
+        (:class:`relcheck.systems.belief_game.BeliefGame`, docs/semantics.md §4.3), choose in
+        each winning state the first input that stays winning, and keep the part reachable
+        under these choices.  The explored game stays in :attr:`game` (:attr:`game_of` maps
+        controller ids to game ids).  When an initial belief loses, the losing beliefs play
+        their fastest-losing input, so that the blocking beliefs are reachable (and
+        :attr:`game_won` is False)."""
+        from .belief_game import BeliefGame
         t0 = time.perf_counter()
         plant = self.c.plant
         obs_init = self.observer.initial_beliefs()
@@ -115,102 +119,49 @@ class OFController:
         for s in plant.initial:
             for y0, sids in initial_related(self.c, s, self.q).items():
                 by_y.setdefault(y0, set()).update(i for i in self.sc.initial if self.sc.states[i] in sids)
+        game = BeliefGame(self.expand_belief, lambda key: self.enabled_common(key[0]) if key[0] else [], self.cap)
         init = []
         for y0, cands in sorted(by_y.items()):
             if y0 not in obs_init:
                 continue     # no o-abstract state for this first measurement: thm4's initial condition fails
-            qid = self.intern((frozenset(cands), obs_init[y0]))
-            self.initial_by_y[y0] = qid
-            if qid not in init:
-                init.append(qid)
-        # on-the-fly safety game "never reach a blocking belief": explore only what the
-        # current choices reach; a (state, input) pair is losing when a successor is; a
-        # state when all its inputs are (or it has none); repeat until the choices reach
-        # no losing state (greatest fixed point, νW. {q : ∃û_C ∀y': δ(q, û_C, y') ∈ W}).
-        graph = {}                                    # qid -> {v: {y: qid'}} (expanded pairs)
-        options = {}                                  # qid -> commonly enabled inputs
-        losing_pair, losing = set(), set()
-
-        def expand(qid, v):
-            cands, b = self.states[qid]
-            j, u, jo = self.matched_inputs(v, cands)
-            succ = {}
-            for y, b2 in self.observer.successors(b, jo).items():
-                c2 = self._update(cands, b, v, j, u, y, b2)
-                if not c2:
-                    continue   # no plant state consistent with both components measures y'
-                b2 = self._refine(cands, b, u, y, b2, c2)
-                succ[y] = self.intern((frozenset(c2), b2))
-            graph.setdefault(qid, {})[v] = succ
-            return succ
-
-        def pick(qid):
-            if qid not in options:
-                cands = self.states[qid][0]
-                options[qid] = self.enabled_common(cands) if cands else []
-            return next((v for v in options[qid] if (qid, v) not in losing_pair), None)
-
-        while True:
-            todo, seen, changed = list(init), set(init), False
-            while todo:
-                qid = todo.pop(0)
-                v = pick(qid)
-                if v is None:
-                    if qid not in losing:
-                        losing.add(qid)
-                        changed = True
-                    continue
-                succ = graph.get(qid, {}).get(v)
-                if succ is None:
-                    succ = expand(qid, v)
-                for t in succ.values():
-                    if t not in seen:
-                        seen.add(t)
-                        todo.append(t)
-            grew = True
-            while grew:
-                grew = False
-                for qid, per in graph.items():
-                    for v, succ in per.items():
-                        if (qid, v) not in losing_pair and any(t in losing for t in succ.values()):
-                            losing_pair.add((qid, v))
-                            grew = changed = True
-                    if qid not in losing and pick(qid) is None:
-                        losing.add(qid)
-                        grew = changed = True
-            if not changed or all(q in losing for q in init):
-                break
-        choice = {q: pick(q) for q in set(graph) | set(options)}
-        self.losing_explored = sorted(losing)
+            gid = game.intern((frozenset(cands), obs_init[y0]))
+            game.init_by_y[y0] = gid
+            if gid not in init:
+                init.append(gid)
+        self.game, self.game_init = game, init
+        self.game_won = game.solve(init)
+        self.losing_explored = sorted(game.losing)
+        order, parent = game.reachable(init, play_losing=not self.game_won)
+        choice = {g: game.choice(g, play_losing=not self.game_won) for g in order}
         # the reachable part under the choices, renumbered in BFS order
-        order, parent = [], {}
-        todo = [q for q in init]
-        mark = set(todo)
-        while todo:
-            qid = todo.pop(0)
-            order.append(qid)
-            v = choice.get(qid)
-            if v is None:
-                continue
-            for y, t in sorted(graph[qid][v].items()):
-                if t not in mark:
-                    mark.add(t)
-                    parent[t] = (qid, v, y)
-                    todo.append(t)
-        new = {q: i for i, q in enumerate(order)}
-        old_states = self.states
-        self.states = [old_states[q] for q in order]
+        new = {g: i for i, g in enumerate(order)}
+        self.game_of = list(order)
+        self.states = [game.keys[g] for g in order]
         self.index = {st: i for i, st in enumerate(self.states)}
-        self.initial = [new[q] for q in init]
-        self.initial_by_y = {y: new[q] for y, q in self.initial_by_y.items()}
-        self.choice = {new[q]: choice.get(q) for q in order}
-        self.trans = {new[q]: ({y: new[t] for y, t in graph[q][choice[q]].items()} if choice.get(q) is not None else {})
-                      for q in order}
+        self.initial = [new[g] for g in init]
+        self.initial_by_y = {y: new[g] for y, g in game.init_by_y.items()}
+        self.choice = {new[g]: choice[g] for g in order}
+        self.trans = {new[g]: ({y: new[t] for y, t in game.graph[g][choice[g]].items()} if choice[g] is not None else {})
+                      for g in order}
         self.parent = {new[t]: (new[p], v, y) for t, (p, v, y) in parent.items()}
-        self.graph_sizes = {"explored_states": len(set(graph) | set(options)), "expanded_pairs": sum(map(len, graph.values())),
-                            "losing_states": len(losing)}
+        self.graph_sizes = {"explored_states": len(game.options), "expanded_pairs": sum(map(len, game.graph.values())),
+                            "losing_states": len(game.losing)}
         self.seconds = time.perf_counter() - t0
         return self
+
+    def expand_belief(self, key, v) -> dict:
+        """δ(q, v, y') for every measurement y' (§4.1, §4.2): ``{y': (candidates', observer id')}``;
+        measurements that no plant state consistent with both components gives are left out."""
+        cands, b = key
+        j, u, jo = self.matched_inputs(v, cands)
+        succ = {}
+        for y, b2 in self.observer.successors(b, jo).items():
+            c2 = self._update(cands, b, v, j, u, y, b2)
+            if not c2:
+                continue   # no plant state consistent with both components measures y'
+            b2 = self._refine(cands, b, u, y, b2, c2)
+            succ[y] = (frozenset(c2), b2)
+        return succ
 
     def _update(self, cands, b, v, j, u, y, b2) -> set:
         plant, grid = self.c.plant, self.cgrid
