@@ -38,6 +38,7 @@ class Certification:
     parameters: dict = field(default_factory=dict)
     extra: dict = field(default_factory=dict)
     seconds: float = 0.0
+    failed_stage: str | None = None      # "synthesis" | "construction" | "obligation"; None when certified
     figure_worker: object = field(default=None, repr=False)   # report_figures.FigureWorker, when started
 
     def result(self, oid):
@@ -56,6 +57,11 @@ STATEMENTS = {
     "thm3.bold-rc": "bold-R_C(ε) is a ({k_sum}, {b_max}, {l_max})-acASR from bold-S_C to S̃ on the reachable controller",
     "thm4.closed-loop": "bar-R_C(ε) is a ({k_sum}, {b_max}, {l_max})-acASR from bar-S_C to (S, Y, H) on the reachable "
                         "controller, for ε1 ∈ [{c_kappa}, {eps1}], ε2 ∈ [{o_kappa}, {eps2}] (successors in the band)",
+    "thm4.deployed": "bar-R_C(ε), relating x to a deployed state iff to one of its members, is a ({k_sum}, {b_max}, {l_max})-acASR "
+                     "from the deployed controller to (S, Y, H), for ε1 ∈ [{c_kappa}, {eps1}], ε2 ∈ [{o_kappa}, {eps2}] "
+                     "(successors in the band)",
+    "ctrl.nonblocking.deployed": "every reachable deployed state applies an input û_C with r̂_C(x̂_C, û_C) ≠ ∅ for all "
+                                 "candidates x̂_C of each of its members",
 }
 
 
@@ -162,7 +168,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         why = "no specification or automaton" if cert.sc is None else \
             f"the specification is unrealisable from the initial states (losing: {cert.synthesis.losing_initial.tolist()})"
         cert.results.append(Result("spec.asr", "Thm. 1 hyp.", "", UNKNOWN, 0, 0, "finite", "", reason=why))
-        cert.verdict, cert.basis = UNKNOWN, why
+        cert.verdict, cert.basis, cert.failed_stage = UNKNOWN, why, "synthesis"
         cert.seconds = time.perf_counter() - t0
         return cert
     for f in (check_spec_asr, check_restrictive_rc):
@@ -186,6 +192,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
                                    "initial condition", Counterexample(init_o.counterexample.data,
                                    "no initial controller state: " + init_o.counterexample.summary, replayed=True)))
         cert.verdict, cert.basis = VIOLATED, "the initial condition of thm4.closed-loop fails (o.acsr.init)"
+        cert.failed_stage = "obligation"
         _fill_statements(cert)
         cert.seconds = time.perf_counter() - t0
         return cert
@@ -213,18 +220,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
                                             "counterexample": t2all.counterexample.to_json() if t2all.counterexample else None}
     nb = cert.result("ctrl.nonblocking")
     _fill_statements(cert)
-    failing = [r.id for r in cert.results if r.id != "thm4.closed-loop" and r.verdict != HOLDS]
-    if t4.verdict == HOLDS and nb.verdict == HOLDS:
-        cert.verdict = "certified"
-        cert.basis = ("by Thm. 4: every hypothesis and intermediate theorem instance holds, and the conclusion was also "
-                      "checked directly" if not failing else
-                      "directly: thm4.closed-loop was checked on the reachable controller because these do not hold: "
-                      + ", ".join(f"{i} ({cert.result(i).verdict})" for i in failing))
-    elif t4.verdict == VIOLATED or nb.verdict == VIOLATED:
-        cert.verdict = VIOLATED
-        cert.basis = "thm4.closed-loop is violated" if t4.verdict == VIOLATED else "the controller blocks (ctrl.nonblocking)"
-    else:
-        cert.verdict, cert.basis = UNKNOWN, t4.reason or "thm4.closed-loop could not be decided"
+    _verdict(cert, K, t4, nb)
     obs_used = sorted({b for _, b in K.states})
     cert.sizes = {
         "c_abstraction_states": cg.system.n_states, "c_abstraction_transitions": cg.system.n_transitions,
@@ -234,8 +230,49 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         "winning_states": cert.synthesis.n_winning if cert.synthesis is not None else None,
         "observer_states": len(obs_used), "observer_states_all_inputs": None,
         "controller_states": len(K.states),
+        "deployed_controller_states": K.deployed.n_states if getattr(K, "deployed", None) is not None else None,
         "max_observer_candidates": max(len(K.observer.beliefs[b]) for b in obs_used),
         "max_controller_candidates": max(len(c) for c, _ in K.states),
     }
     cert.seconds = time.perf_counter() - t0
     return cert
+
+
+DEPLOYED = ("thm4.deployed", "ctrl.nonblocking.deployed")
+
+
+def _verdict(cert, K, t4, nb):
+    """The overall verdict (docs/semantics.md §5.5): certified when thm4.closed-loop,
+    ctrl.nonblocking and, for the deployed controller, thm4.deployed and
+    ctrl.nonblocking.deployed hold; a lost belief game is a failure of the construction
+    (``failed_stage``), with its witness in ``extra.belief_game``."""
+    from ..obligations.nonblocking import belief_game_witness
+    failing = [r.id for r in cert.results if r.id != "thm4.closed-loop" and r.verdict != HOLDS]
+    deployed = [cert.result(i) for i in DEPLOYED]
+    witness = belief_game_witness(K)
+    if witness is not None:
+        cert.extra["belief_game"] = witness
+        cert.verdict, cert.basis, cert.failed_stage = VIOLATED, witness["summary"], "construction"
+        return
+    final = [t4, nb] + deployed
+    if all(r is not None and r.verdict == HOLDS for r in final):
+        cert.verdict = "certified"
+        cert.basis = ("by Thm. 4: every hypothesis and intermediate theorem instance holds, and the conclusion was also "
+                      "checked directly" if not failing else
+                      "directly: thm4.closed-loop was checked on the reachable controller because these do not hold: "
+                      + ", ".join(f"{i} ({cert.result(i).verdict})" for i in failing))
+        cert.basis += "; the deployed controller is certified by thm4.deployed"
+        return
+    cert.failed_stage = "obligation"
+    bad = next((r for r in final if r is not None and r.verdict == VIOLATED), None)
+    if bad is not None:
+        cert.verdict = VIOLATED
+        cert.basis = {"thm4.closed-loop": "thm4.closed-loop is violated",
+                      "ctrl.nonblocking": "the controller blocks (ctrl.nonblocking)",
+                      "thm4.deployed": "thm4.deployed is violated (the deployed controller)",
+                      "ctrl.nonblocking.deployed": "the deployed controller blocks (ctrl.nonblocking.deployed)"}[bad.id]
+        return
+    undecided = next((r for r in final if r is not None and r.verdict != HOLDS), None)
+    cert.verdict = UNKNOWN
+    cert.basis = (undecided.reason or f"{undecided.id} could not be decided") if undecided is not None else \
+        "the deployed controller was not built"

@@ -11,7 +11,10 @@ With workers, independent work overlaps:
    again and thm2 checks the new states here; the two parts merge in state order, so the
    verdict and the first counterexample are those of one run over every state;
 4. ctrl.nonblocking and thm3 (finite), then thm4's queries in the workers, without
-   waiting for the child (the processes share the cores).
+   waiting for the child (the processes share the cores);
+5. the deployable controller (determinised right after the controller is built, since it
+   may add observer states that step 3 then covers): thm4.deployed and
+   ctrl.nonblocking.deployed (docs/deployment.md).
 
 With one job the same steps run one after the other.
 """
@@ -29,7 +32,8 @@ def _thm2_job(key):
     return parts, tm.seconds
 
 
-ORDER = ("ctrl.nonblocking", "thm2.observer", "thm3.bold-rc", "thm4.closed-loop")
+ORDER = ("ctrl.nonblocking", "thm2.observer", "thm3.bold-rc", "thm4.closed-loop", "thm4.deployed",
+         "ctrl.nonblocking.deployed")
 FEW = 16          # added observer states checked without the worker pool
 
 
@@ -53,6 +57,7 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None):
         if jobs > 1:
             say(f"thm2.observer on {len(first)} observer states (in the background)", stage="closed loop")
         K = build_controller(ctx, sc, observer=obs)
+        _deploy(ctx, K, say)       # before the observer is closed again: it may add observer states
         if on_controller is not None:
             on_controller(K)
         out = {}
@@ -68,10 +73,27 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None):
         # thm4 does not wait for the child: its workers share the cores with it
         say("thm4.closed-loop", stage="closed loop")
         out["thm4.closed-loop"] = cl.thm4_closed_loop(ctx, K, executor=ex)
+        if K.deployed is not None:
+            from ..obligations import deployed as dep
+            say("thm4.deployed", stage="closed loop")
+            out["thm4.deployed"] = dep.thm4_deployed(ctx, K, K.det, K.deployed, out["thm4.closed-loop"], executor=ex)
+            out["thm4.deployed"].details["deploy"] = K.deploy_stats
+            out["ctrl.nonblocking.deployed"] = dep.ctrl_nonblocking_deployed(ctx, K.det, K.deployed)
         say("thm2.observer", stage="closed loop")
         parts, t_first = bg.result()
     except BaseException:
         bg.cancel()
         raise
     out["thm2.observer"] = cl.thm2_result(parts + rest, t_close.seconds + t_first + t_rest.seconds)
-    return K, {k: out[k] for k in ORDER}
+    return K, {k: out[k] for k in ORDER if k in out}
+
+
+def _deploy(ctx, K, say):
+    """The deployable controller (docs/deployment.md) when the belief game is won:
+    ``K.det`` (M_det), ``K.deployed`` (D) and ``K.deploy_stats``; None when it is lost."""
+    K.det = K.deployed = None
+    K.deploy_stats = {}
+    if K.game_won:
+        from ..systems.deployed import deploy
+        say("determinise and minimise", stage="closed loop")
+        K.det, K.deployed, K.deploy_stats = deploy(K, ctx.design)

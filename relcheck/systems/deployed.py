@@ -1,0 +1,432 @@
+"""The deployable controller (docs/deployment.md): determinise the certified output-feedback
+controller for a small machine, minimise it, and keep it as exact data.
+
+1. **Determinise.** :func:`determinise` chooses one input per belief among the inputs the
+   solved belief game allows (:meth:`relcheck.systems.belief_game.BeliefGame.winning`).  The
+   result M_det (:class:`DetController`) is again a controller of the construction, read
+   by the same obligations as :class:`relcheck.systems.controller.OFController`.
+2. **Minimise.** M_det as a Moore machine (output: the plant input u of the chosen input,
+   letters: the measurements) is minimised by Hopcroft's algorithm
+   (:func:`relcheck.systems.moore.minimise`), then states that differ only on measurements
+   one of them never receives are merged (:func:`merge_compatible`).
+3. The deployed machine D (:class:`DeployedController`) keeps, per state, the M_det states
+   merged into it (``members``): thm4.deployed certifies D through them
+   (:mod:`relcheck.obligations.deployed`).
+"""
+from __future__ import annotations
+
+import hashlib
+import time
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+from .moore import minimise
+
+# ============================================================ the determinised controller
+
+
+class DetController:
+    """M_det: one allowed input per belief, reachable part, renumbered breadth-first.  It has
+    the attributes of :class:`relcheck.systems.controller.OFController` that the obligations,
+    the runtime monitor and the reports read (states, choice, trans, initial, initial_by_y,
+    parent, observer, sc, c, o, eps1, eps2, q, matched_inputs, enabled_common, candidates_of,
+    trace, _enabled); ``game_of[m]`` is the game id of state m."""
+
+    def __init__(self, K, choice: dict):
+        game = K.game
+        self.K = K
+        self.c, self.o, self.sc, self.observer = K.c, K.o, K.sc, K.observer
+        self.eps1, self.eps2, self.q, self._enabled = K.eps1, K.eps2, K.q, K._enabled
+        order, parent = _reachable(game, K.game_init, choice)
+        new = {g: i for i, g in enumerate(order)}
+        self.game_of = order
+        self.game_choice = {g: choice[g] for g in order}
+        self.states = [game.keys[g] for g in order]
+        self.initial = [new[g] for g in K.game_init]
+        self.initial_by_y = {y: new[g] for y, g in game.init_by_y.items()}
+        self.choice = {new[g]: choice[g] for g in order}
+        self.trans = {new[g]: {y: new[t] for y, t in game.graph[g][choice[g]].items()} for g in order}
+        self.parent = {new[t]: (new[p], v, y) for t, (p, v, y) in parent.items()}
+        k_of = {g: i for i, g in enumerate(K.game_of)}
+        # the states whose thm4 query is K's own: same belief, same input (so the same successors)
+        self.same_as_K = {m: k_of[g] for m, g in enumerate(order) if g in k_of and K.choice.get(k_of[g]) == choice[g]}
+
+    def matched_inputs(self, v, cands):
+        return self.K.matched_inputs(v, cands)
+
+    def enabled_common(self, cands):
+        return self.K.enabled_common(cands)
+
+    def plant_input(self, m) -> tuple:
+        """The plant input u that state m applies (the Moore output)."""
+        cands = self.states[m][0]
+        return tuple(self.matched_inputs(self.choice[m], cands)[1])
+
+    trace = None          # bound below (the OFController methods read only the attributes above)
+    candidates_of = None
+
+
+def _bind():
+    from .controller import OFController
+    DetController.trace = OFController.trace
+    DetController.candidates_of = OFController.candidates_of
+
+
+_bind()
+
+
+def _reachable(game, init, choice):
+    order, parent, mark, todo = [], {}, set(init), list(dict.fromkeys(init))
+    while todo:
+        g = todo.pop(0)
+        order.append(g)
+        for y, t in sorted(game.graph[g][choice[g]].items()):
+            if t not in mark:
+                mark.add(t)
+                parent[t] = (g, choice[g], y)
+                todo.append(t)
+    return order, parent
+
+
+# ============================================================ determinise
+
+
+class _Budget(Exception):
+    pass
+
+
+def _machine(game, init, choice, label):
+    """The Moore machine of ``choice`` from ``init``: (order, out, trans, initial ids)."""
+    order, _ = _reachable(game, init, choice)
+    idx = {g: i for i, g in enumerate(order)}
+    out = [label(g, choice[g]) for g in order]
+    trans = [{y: idx[t] for y, t in game.graph[g][choice[g]].items()} for g in order]
+    return order, out, trans, [idx[g] for g in dict.fromkeys(init)]
+
+
+def deployed_size(out, trans, initial) -> int:
+    """States of the deployed machine for a chosen machine: Hopcroft, then the compatible merges."""
+    block_of, _, out2, trans2 = minimise(out, trans, initial)
+    return len(set(merge_compatible(out2, trans2, [block_of[s] for s in initial])))
+
+
+def determinise(K, *, budget: int | None = None, climb: int = 200) -> tuple["DetController", dict]:
+    """M_det for a won belief game (docs/deployment.md §1).  The heuristic:
+
+    1. *candidate choices*: K's own (the game's first allowed input per belief), and the
+       game re-solved with the inputs ordered by how many of K's states enable them (most
+       first: a machine that plays one input wherever it may has few distinct outputs);
+       the re-solve may expand new (belief, input) pairs, at most ``budget`` of them
+       (default: as many as K has states), else it is dropped;
+    2. keep the candidate with the smallest deployed machine (ties: K's, whose thm4
+       decisions are reused);
+    3. *local search*: at each belief with several allowed inputs (expanded pairs of the
+       game's winning region, no new expansion), try each other input and keep a change
+       that makes the deployed machine smaller, preferring K's input; at most ``climb``
+       trials.
+
+    Any allowed choice is non-blocking and winning: every allowed pair's successors are in
+    the winning region.  Returns (M_det, statistics)."""
+    t0 = time.perf_counter()
+    game = K.game
+    stats = {"expansions_before": game.expansions}
+    init = K.game_init
+    labels: dict = {}
+
+    def label(g, v):
+        if (g, v) not in labels:
+            labels[(g, v)] = tuple(K.matched_inputs(v, game.keys[g][0])[1])
+        return labels[(g, v)]
+
+    def size(choice):
+        return deployed_size(*_machine(game, init, choice, label)[1:])
+
+    base = {g: K.choice[k] for k, g in enumerate(K.game_of)}
+    cands = [("first allowed (the permissive controller's choices)", base)]
+    count: dict = {}
+    for k in range(len(K.states)):
+        if K.choice.get(k) is not None:
+            count[K.choice[k]] = count.get(K.choice[k], 0) + 1
+    prefer = sorted(count, key=lambda v: (-count[v], v))
+    if prefer and prefer[0] != min(count):
+        alt = _resolve(game, init, prefer, budget if budget is not None else 2 * len(K.states) + 32)
+        stats["resolve_expansions"] = game.expansions - stats["expansions_before"]
+        if alt is not None:
+            cands.append(("the input K chooses most often first", alt))
+    sizes = [size(c) for _, c in cands]
+    best = min(range(len(cands)), key=lambda i: (sizes[i], i))
+    stats.update(candidates={name: s for (name, _), s in zip(cands, sizes)}, chosen=cands[best][0])
+    win = game.winning()
+    # every belief of the winning region gets an allowed input: a change may reach new ones
+    choice = {g: vs[0] for g, vs in win.items()}
+    choice.update(cands[best][1])
+    current, trials = sizes[best], 0
+    order = _machine(game, init, choice, label)[0]
+    for g in order:
+        alts = [v for v in win.get(g, ()) if v != choice[g]]
+        for v in alts:
+            if trials >= climb:
+                break
+            trials += 1
+            old, choice[g] = choice[g], v
+            s = size(choice)
+            if s < current:
+                current = s
+                break
+            choice[g] = old
+    stats.update(local_search_trials=trials, size=current, expansions=game.expansions - stats["expansions_before"],
+                 seconds=time.perf_counter() - t0)
+    return DetController(K, {g: choice[g] for g in _reachable(game, init, choice)[0]}), stats
+
+
+def _resolve(game, init, prefer, budget):
+    """The game's choices with the inputs tried in the order ``prefer``; None when that
+    needs more than ``budget`` new expansions or loses (it cannot: K's choices win)."""
+    rank = {v: i for i, v in enumerate(prefer)}
+    start = game.expansions
+
+    def pick(g):
+        opts = sorted(game.opts(g), key=lambda v: rank.get(v, len(rank)))
+        return next((v for v in opts if (g, v) not in game.losing_pair), None)
+    try:
+        while True:
+            todo, seen, changed = list(init), set(init), False
+            while todo:
+                g = todo.pop(0)
+                v = pick(g)
+                if v is None:
+                    if g not in game.losing:
+                        game._mark(g)
+                        changed = True
+                    continue
+                if not game.expanded(g, v) and game.expansions - start >= budget:
+                    raise _Budget
+                for t in game.succ(g, v).values():
+                    if t not in seen:
+                        seen.add(t)
+                        todo.append(t)
+            changed = game._propagate() or changed
+            if not changed:
+                break
+    except _Budget:
+        return None
+    if any(pick(g) is None for g in init):
+        return None
+    return {g: pick(g) for g in _reachable_pick(game, init, pick)}
+
+
+def _reachable_pick(game, init, pick):
+    order, mark, todo = [], set(init), list(dict.fromkeys(init))
+    while todo:
+        g = todo.pop(0)
+        order.append(g)
+        for t in game.graph[g][pick(g)].values():
+            if t not in mark:
+                mark.add(t)
+                todo.append(t)
+    return order
+
+
+# ============================================================ compatible merges
+
+
+def merge_compatible(out, trans, initial) -> list[int]:
+    """Merge states that no measurement tells apart *on the measurements both receive*
+    (docs/deployment.md §2): a class of the result has one output, and for each measurement
+    the successors of its members that have one lie in one class.  Sound for deployment
+    because thm4 on M_det says that from a plant state related to a member, the plant only
+    produces measurements the member has a transition for.  Greedy, breadth-first: each
+    state joins the first earlier class it can merge with (with the merges it forces).
+    Returns the class of each state, numbered breadth-first from ``initial``."""
+    n = len(out)
+    parent = list(range(n))
+    tmap = [dict(t) for t in trans]        # per root: the class's transitions (representatives)
+
+    def find(x, par):
+        while par[x] != x:
+            par[x] = par[par[x]]
+            x = par[x]
+        return x
+
+    def try_merge(a, b):
+        par, tm = list(parent), {}
+        todo = [(a, b)]
+        while todo:
+            x, y = todo.pop()
+            x, y = find(x, par), find(y, par)
+            if x == y:
+                continue
+            if out[x] != out[y]:
+                return None
+            mx, my = tm.get(x, tmap[x]), tm.get(y, tmap[y])
+            merged = dict(mx)
+            for letter, t in my.items():
+                if letter in merged:
+                    todo.append((merged[letter], t))
+                else:
+                    merged[letter] = t
+            par[y] = x
+            tm[x] = merged
+        return par, tm
+
+    order = _bfs(trans, initial)
+    roots: list = []
+    for s in order:
+        r = find(s, parent)
+        for r0 in roots:
+            r0 = find(r0, parent)
+            if r0 == r or out[r0] != out[r]:
+                continue
+            got = try_merge(r0, r)
+            if got is not None:
+                parent[:], upd = got[0], got[1]
+                for k, v in upd.items():
+                    tmap[k] = v
+                break
+        if find(s, parent) == s and s not in roots:
+            roots.append(s)
+        roots = list(dict.fromkeys(find(x, parent) for x in roots))
+    num: dict = {}
+    for s in order:
+        num.setdefault(find(s, parent), len(num))
+    return [num.get(find(s, parent)) for s in range(n)]
+
+
+def _bfs(trans, initial):
+    order, mark = list(dict.fromkeys(initial)), set(initial)
+    k = 0
+    while k < len(order):
+        s = order[k]
+        k += 1
+        for letter in sorted(trans[s], key=repr):
+            t = trans[s][letter]
+            if t not in mark:
+                mark.add(t)
+                order.append(t)
+    return order
+
+
+# ============================================================ the deployed machine
+
+
+@dataclass
+class DeployedController:
+    """The deployed Moore machine D: state s applies the plant input ``inputs[out[s]]``;
+    on measurement y it moves to ``trans[s][y]``; it starts in ``initial_by_y[y0]``.
+    Every number is exact.  ``members[s]``: the M_det states merged into s (empty for a
+    machine loaded from JSON)."""
+
+    inputs: list                     # plant inputs (tuples of Fractions), the Moore outputs
+    out: list                        # state -> index into inputs
+    trans: list                      # state -> {y tuple: state}
+    initial_by_y: dict               # y0 tuple -> state
+    members: list = field(default_factory=list)
+    design: dict = field(default_factory=dict)      # title, reference, source, sha256
+    verdict: str = ""
+    measurement: dict = field(default_factory=dict)  # how y is read in C (see measurement_step)
+
+    @property
+    def n_states(self) -> int:
+        return len(self.out)
+
+    def init(self, y0):
+        """(state, plant input) for the first measurement y0, or (None, None) when unknown."""
+        s = self.initial_by_y.get(tuple(y0))
+        return (None, None) if s is None else (s, self.inputs[self.out[s]])
+
+    def step(self, s, y):
+        """(state', plant input) after measurement y in state s; (s, None) when the machine
+        has no transition on y (the C export's sentinel: the state is kept)."""
+        t = self.trans[s].get(tuple(y))
+        return (s, None) if t is None else (t, self.inputs[self.out[t]])
+
+    def to_json(self) -> dict:
+        from ..model.numbers import to_json_number as j
+        return {"format": 1, "kind": "relcheck.deployed-controller",
+                "design": dict(self.design), "verdict": self.verdict,
+                "measurement": {k: (j(v) if isinstance(v, Fraction) else v) for k, v in self.measurement.items()},
+                "inputs": [[j(x) for x in u] for u in self.inputs],
+                "initial_by_measurement": [{"measurement": [j(x) for x in y], "state": s}
+                                           for y, s in sorted(self.initial_by_y.items())],
+                "states": [{"id": s, "input": self.out[s],
+                            "transitions": [{"measurement": [j(x) for x in y], "to": t}
+                                            for y, t in sorted(self.trans[s].items())]}
+                           for s in range(self.n_states)]}
+
+    @staticmethod
+    def from_json(data, path: str = "controller") -> "DeployedController":
+        from .deployed_json import load
+        return load(data, path)
+
+
+def measurement_step(plant) -> dict:
+    """How a measurement y is passed to the C step function: as integer levels k with
+    y = Δ·k, Δ the largest rational of which every quantized output's step and every
+    constant output's value is a multiple (the paper: Δ = 1, and a lost packet's y = 0 is
+    k = 0).  ``{"delta": Δ, "dimension": len(y)}``."""
+    from math import gcd
+    vals = []
+    dims = set()
+    for m in plant.modes:
+        o = plant.outputs[m]
+        if o.kind == "constant":
+            vals += [Fraction(x) for x in o.value]
+            dims.add(len(o.value))
+        else:
+            vals.append(Fraction(o.step))
+            dims.add(len(o.C))
+    vals = [abs(v) for v in vals if v != 0]
+    if not vals:
+        delta = Fraction(1)
+    else:
+        num, den = 0, 1
+        for v in vals:
+            num = gcd(num, v.numerator)
+            den = den * v.denominator // gcd(den, v.denominator)
+        delta = Fraction(num, den)
+    return {"delta": delta, "dimension": max(dims) if dims else 1}
+
+
+def sha256_of(design) -> tuple[str, str]:
+    """(SHA-256, of what): of the design file's bytes (``file``), of the embedded design's
+    text (``embedded``), or, for a design built in code, of its canonical ``repr``
+    (``repr``)."""
+    from pathlib import Path
+    from ..io import loader
+    src = str(getattr(design, "source", "") or "")
+    if src in loader.EMBEDDED:
+        return hashlib.sha256(loader._embedded_text(src).encode("utf-8")).hexdigest(), "embedded"
+    if src and Path(src).is_file():
+        return hashlib.sha256(Path(src).read_bytes()).hexdigest(), "file"
+    return hashlib.sha256(repr(design).encode("utf-8")).hexdigest(), "repr"
+
+
+def deploy(K, design=None, **kw) -> tuple[DetController, DeployedController, dict]:
+    """Determinise K, minimise, merge: (M_det, D, statistics)."""
+    t0 = time.perf_counter()
+    M, stats = determinise(K, **kw)
+    n = len(M.states)
+    out_labels = [M.plant_input(m) for m in range(n)]
+    trans = [M.trans[m] for m in range(n)]
+    block_of, _, out2, trans2 = minimise(out_labels, trans, M.initial)
+    init2 = [block_of[m] for m in M.initial]
+    cls = merge_compatible(out2, trans2, init2)
+    k = max(cls) + 1 if cls else 0
+    inputs = sorted(set(out_labels))
+    out = [None] * k
+    dtrans = [dict() for _ in range(k)]
+    members = [[] for _ in range(k)]
+    for m in range(n):
+        s = cls[block_of[m]]
+        members[s].append(m)
+        out[s] = inputs.index(out_labels[m])
+        for y, t in M.trans[m].items():
+            dtrans[s][y] = cls[block_of[t]]
+    D = DeployedController(inputs, out, dtrans, {y: cls[block_of[m]] for y, m in M.initial_by_y.items()}, members)
+    if design is not None:
+        digest, of = sha256_of(design)
+        D.design = {"title": design.title, "reference": design.reference, "source": str(design.source or ""),
+                    "sha256": digest, "sha256_of": of}
+        D.measurement = measurement_step(design.plant)
+    stats.update(det_states=n, hopcroft_states=len(out2), deployed_states=k, seconds=time.perf_counter() - t0)
+    return M, D, stats
