@@ -1,4 +1,4 @@
-"""The relcheck command line: show, check, synthesize, certify, simulate.
+"""The relcheck command line: show, check, synthesize, certify, simulate, export-c.
 
 Exit codes: 0 holds/certified, 1 violated, 3 unknown, 2 bad input or usage (one clear
 message, no traceback), 4 internal error (a solver model that does not replay).
@@ -81,10 +81,18 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--dropout-rate", type=float, default=0.2, metavar="P")
     m.add_argument("--out", metavar="DIR", default=None)
     m.add_argument("--force", action="store_true")
+    m.add_argument("--permissive", action="store_true",
+                   help="run the permissive output-feedback controller instead of the deployed one")
+
+    x = sub.add_parser("export-c", help="write a saved deployed controller (controller.json) as C99 files")
+    x.add_argument("controller", metavar="CONTROLLER.json", help="DIR/deployed/controller.json of `relcheck certify --out DIR`")
+    x.add_argument("--out", metavar="DIR", required=True, help="write controller.c, controller.h and controller.json here")
+    x.add_argument("--force", action="store_true", help="write into a non-empty --out directory")
     return p
 
 
 COMMANDS = {name: f"relcheck.cli.{name}" for name in ("show", "check", "synthesize", "certify", "simulate")}
+COMMANDS["export-c"] = "relcheck.cli.export_c"
 
 
 def main(argv=None) -> int:

@@ -109,6 +109,7 @@ def certification_json(cert) -> dict:
         "design": {"title": d.title, "reference": d.reference, "source": d.source},
         "verdict": cert.verdict,
         "basis": cert.basis,
+        "failed_stage": getattr(cert, "failed_stage", None),
         "solver": smt.solver_name(),
         "seconds": round(cert.seconds, 3),
         "obligations": res,
@@ -150,7 +151,8 @@ def certification_markdown(cert, figures=()) -> str:
               f"| Ŝ_C (reachable) | {s['spec_states']} states, {s['spec_transitions']} transitions" + pc("Fig. 2 (not in the source)"),
               f"| S_C = Ŝ_C ×_R̂C Ŝ (reachable) | {s.get('composed_states', '?')} states" + pc("—"),
               f"| observer S̃ (reachable in the closed loop) | {s['observer_states']} states, at most {s['max_observer_candidates']} candidates" + pc("10"),
-              f"| output-feedback controller bar-S_C | {s['controller_states']} states, at most {s['max_controller_candidates']} candidates" + pc("27"), ""]
+              f"| output-feedback controller bar-S_C (permissive) | {s['controller_states']} states, at most {s['max_controller_candidates']} candidates" + pc("27"),
+              f"| deployed controller (determinised, minimised; docs/deployment.md) | {s.get('deployed_controller_states') if s.get('deployed_controller_states') is not None else 'not built'} states" + pc("27"), ""]
         if paper:
             L.append("The sizes differ from the paper's because Fig. 2 (the paper's Ŝ_C) is not available: relcheck synthesises a "
                      "maximally permissive Ŝ_C from the documented specification (recurrence of |y_c − 1| ≤ δ, docs/specifications.md), "
@@ -185,12 +187,16 @@ def certification_markdown(cert, figures=()) -> str:
 
 
 def write_certification(cert, out) -> None:
-    """report.json, report.md, smt2/, controller.json, sc.json and figures/ in ``out``."""
+    """report.json, report.md, smt2/, controller.json, deployed/, sc.json and figures/ in ``out``."""
     import json as _json
     out = Path(out)
     write_smt2(out / "smt2", cert.results)
     if cert.controller is not None:
         atomic_write(out / "controller.json", _json.dumps(cert.controller.to_json(), indent=1))
+        if getattr(cert.controller, "deployed", None) is not None:     # deployed/: docs/deployment.md
+            from .c_export import write_deployed
+            write_deployed(cert.controller.deployed, out / "deployed", cert.verdict,
+                           {r.id: r.verdict for r in cert.results if r.id in ("thm4.deployed", "ctrl.nonblocking.deployed")})
     if cert.sc is not None and getattr(cert.sc, "labels", None) is not None:
         atomic_write(out / "sc.json", _json.dumps(cert.sc.to_json(), indent=1))
     figures = []

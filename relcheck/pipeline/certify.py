@@ -234,6 +234,8 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         "max_observer_candidates": max(len(K.observer.beliefs[b]) for b in obs_used),
         "max_controller_candidates": max(len(c) for c, _ in K.states),
     }
+    if getattr(K, "deploy_stats", None):
+        cert.extra["deployed"] = K.deploy_stats
     cert.seconds = time.perf_counter() - t0
     return cert
 

@@ -324,6 +324,7 @@ class DeployedController:
     design: dict = field(default_factory=dict)      # title, reference, source, sha256
     verdict: str = ""
     measurement: dict = field(default_factory=dict)  # how y is read in C (see measurement_step)
+    obligations: dict = field(default_factory=dict)   # obligation id -> verdict (thm4.deployed, ...)
 
     @property
     def n_states(self) -> int:
@@ -343,8 +344,8 @@ class DeployedController:
     def to_json(self) -> dict:
         from ..model.numbers import to_json_number as j
         return {"format": 1, "kind": "relcheck.deployed-controller",
-                "design": dict(self.design), "verdict": self.verdict,
-                "measurement": {k: (j(v) if isinstance(v, Fraction) else v) for k, v in self.measurement.items()},
+                "design": dict(self.design), "verdict": self.verdict, "obligations": dict(self.obligations),
+                "measurement": _measurement_json(self.measurement),
                 "inputs": [[j(x) for x in u] for u in self.inputs],
                 "initial_by_measurement": [{"measurement": [j(x) for x in y], "state": s}
                                            for y, s in sorted(self.initial_by_y.items())],
@@ -355,8 +356,8 @@ class DeployedController:
 
     @staticmethod
     def from_json(data, path: str = "controller") -> "DeployedController":
-        from .deployed_json import load
-        return load(data, path)
+        """The machine of :meth:`to_json`, validated (a DesignError names the key path)."""
+        return _load(data, path)
 
 
 def measurement_step(plant) -> dict:
@@ -384,7 +385,13 @@ def measurement_step(plant) -> dict:
             num = gcd(num, v.numerator)
             den = den * v.denominator // gcd(den, v.denominator)
         delta = Fraction(num, den)
-    return {"delta": delta, "dimension": max(dims) if dims else 1}
+    consts: dict = {}
+    for m in plant.modes:
+        o = plant.outputs[m]
+        if o.kind == "constant":
+            consts.setdefault(tuple(Fraction(x) for x in o.value), []).append(m)
+    return {"delta": delta, "dimension": max(dims) if dims else 1,
+            "constant_outputs": [{"modes": ms, "value": v} for v, ms in consts.items()]}
 
 
 def sha256_of(design) -> tuple[str, str]:
@@ -430,3 +437,98 @@ def deploy(K, design=None, **kw) -> tuple[DetController, DeployedController, dic
         D.measurement = measurement_step(design.plant)
     stats.update(det_states=n, hopcroft_states=len(out2), deployed_states=k, seconds=time.perf_counter() - t0)
     return M, D, stats
+
+
+def _measurement_json(meas: dict) -> dict:
+    from ..model.numbers import to_json_number as j
+    out = {}
+    if "delta" in meas:
+        out["delta"] = j(meas["delta"])
+    if "dimension" in meas:
+        out["dimension"] = meas["dimension"]
+    if "constant_outputs" in meas:
+        out["constant_outputs"] = [{"modes": list(c["modes"]), "value": [j(x) for x in c["value"]]}
+                                   for c in meas["constant_outputs"]]
+    return out
+
+
+def _load(data, path: str) -> DeployedController:
+    from ..model.errors import DesignError
+    from ..model.numbers import parse_number
+
+    def need(d, key, typ, p):
+        if not isinstance(d, dict) or key not in d or not isinstance(d[key], typ) or isinstance(d[key], bool):
+            raise DesignError(f"{p}.{key}", "missing or of the wrong type", expected=typ.__name__,
+                              value=d.get(key) if isinstance(d, dict) else None)
+        return d[key]
+
+    def num(v, p):
+        try:
+            return parse_number(v)
+        except ValueError as e:
+            raise DesignError(p, f"not an exact number: {e}", value=v) from None
+
+    def vec(v, p, dim=None):
+        if not isinstance(v, list) or not v or (dim is not None and len(v) != dim):
+            raise DesignError(p, "not a vector of exact numbers" + (f" of length {dim}" if dim else ""), value=v)
+        return tuple(num(x, f"{p}[{i}]") for i, x in enumerate(v))
+    if not isinstance(data, dict):
+        raise DesignError(path, "not a JSON object", value=type(data).__name__)
+    if need(data, "kind", str, path) != "relcheck.deployed-controller":
+        raise DesignError(f"{path}.kind", "not a deployed controller", value=data.get("kind"),
+                          expected="relcheck.deployed-controller (DIR/deployed/controller.json of relcheck certify --out DIR)")
+    if need(data, "format", int, path) != 1:
+        raise DesignError(f"{path}.format", "unknown format version", value=data.get("format"), expected="1")
+    raw_in = need(data, "inputs", list, path)
+    inputs = [vec(u, f"{path}.inputs[{i}]", len(raw_in[0]) if raw_in and isinstance(raw_in[0], list) else None)
+              for i, u in enumerate(raw_in)]
+    meas_raw = need(data, "measurement", dict, path)
+    dim = need(meas_raw, "dimension", int, f"{path}.measurement")
+    delta = num(need(meas_raw, "delta", str, f"{path}.measurement"), f"{path}.measurement.delta")
+    if dim < 1 or delta <= 0:
+        raise DesignError(f"{path}.measurement", "dimension must be ≥ 1 and delta > 0", value=meas_raw)
+    consts = []
+    for k, c in enumerate(meas_raw.get("constant_outputs", [])):
+        p = f"{path}.measurement.constant_outputs[{k}]"
+        modes = need(c, "modes", list, p)
+        consts.append({"modes": [str(m) for m in modes], "value": vec(need(c, "value", list, p), f"{p}.value", dim)})
+    raw = need(data, "states", list, path)
+    out, trans = [], []
+    for i, st in enumerate(raw):
+        p = f"{path}.states[{i}]"
+        if need(st, "id", int, p) != i:
+            raise DesignError(f"{p}.id", "states must be listed in id order", value=st.get("id"), expected=str(i))
+        v = need(st, "input", int, p)
+        if not 0 <= v < len(inputs):
+            raise DesignError(f"{p}.input", "not an input index", value=v, expected=f"0..{len(inputs) - 1}")
+        t = {}
+        for k, tr in enumerate(need(st, "transitions", list, p)):
+            q = f"{p}.transitions[{k}]"
+            y = vec(need(tr, "measurement", list, q), f"{q}.measurement", dim)
+            to = need(tr, "to", int, q)
+            if not 0 <= to < len(raw):
+                raise DesignError(f"{q}.to", "not a state id", value=to, expected=f"0..{len(raw) - 1}")
+            if y in t:
+                raise DesignError(f"{q}.measurement", "a second transition on the same measurement", value=list(map(str, y)))
+            t[y] = to
+        out.append(v)
+        trans.append(t)
+    by_y = {}
+    for k, e in enumerate(need(data, "initial_by_measurement", list, path)):
+        p = f"{path}.initial_by_measurement[{k}]"
+        y = vec(need(e, "measurement", list, p), f"{p}.measurement", dim)
+        s = need(e, "state", int, p)
+        if not 0 <= s < len(raw):
+            raise DesignError(f"{p}.state", "not a state id", value=s, expected=f"0..{len(raw) - 1}")
+        by_y[y] = s
+    if not by_y:
+        raise DesignError(f"{path}.initial_by_measurement", "no initial state")
+    design = need(data, "design", dict, path)
+    for key in ("title", "sha256"):
+        need(design, key, str, f"{path}.design")
+    obligations = data.get("obligations", {})
+    if not isinstance(obligations, dict) or not all(isinstance(v, str) for v in obligations.values()):
+        raise DesignError(f"{path}.obligations", "not an object of verdicts", value=obligations)
+    return DeployedController(inputs, out, trans, by_y, [], {k: str(v) for k, v in design.items()},
+                              need(data, "verdict", str, path), {"delta": delta, "dimension": dim, "constant_outputs": consts},
+                              dict(obligations))
