@@ -23,7 +23,8 @@ def run(args) -> int:
               "run `relcheck certify` for the report; not simulating")
         return 1
     try:
-        trace = simulate(design, cert.controller, steps=steps, seed=getattr(args, "seed", 0), dropout_rate=p)
+        ctrl = _controller(cert, getattr(args, "permissive", False))
+        trace = simulate(design, ctrl, steps=steps, seed=getattr(args, "seed", 0), dropout_rate=p)
     except MonitorViolation as exc:
         if exc.trace is not None and exc.trace.records:
             from ..io.report import atomic_write
@@ -33,6 +34,8 @@ def run(args) -> int:
     paths = write_outputs(trace, design, cert, out)
     last = trace.records[-1]
     drops = ", ".join(f"{lab}: {n}" for lab, n in zip(trace.channels, trace.dropouts()))
+    print("controller: " + (f"deployed ({ctrl.D.n_states} states; docs/deployment.md)" if ctrl is not cert.controller
+                            else f"permissive ({len(ctrl.states)} states)"))
     print(f"simulated {steps} steps (seed {trace.seed}, dropout rate {p}); monitor: the plant stayed in the certified relation")
     print(f"losses: {drops}")
     if last.y_c is not None:
@@ -42,3 +45,12 @@ def run(args) -> int:
           f"controller {max(r.n_controller for r in trace.records)}")
     print(f"wrote {out}/: " + ", ".join(p.name for p in paths))
     return 0
+
+
+def _controller(cert, permissive: bool):
+    """The deployed controller (docs/deployment.md), or with --permissive the permissive one."""
+    K = cert.controller
+    if permissive or getattr(K, "deployed", None) is None:
+        return K
+    from ..systems.deployed import DeployedRun
+    return DeployedRun(K.det, K.deployed)

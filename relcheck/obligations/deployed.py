@@ -22,20 +22,12 @@ from __future__ import annotations
 
 import re
 
+from ..systems.deployed import class_of
 from .result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result, Timer
 
 THM4_ID = "thm4.deployed"
 NB_ID = "ctrl.nonblocking.deployed"
 FEW = 16            # states checked without the worker pool
-
-
-def class_of(D, n_det: int) -> list:
-    """The deployed state of each M_det state (None when it is in no class)."""
-    cls = [None] * n_det
-    for s, ms in enumerate(D.members):
-        for m in ms:
-            cls[m] = s
-    return cls
 
 
 def quotient_failure(M, D) -> dict | None:

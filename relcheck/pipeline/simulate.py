@@ -247,7 +247,10 @@ def _draw_w(rng, amap):
 
 def simulate(design, controller, steps: int = 60, seed: int = 0, dropout_rate: float = 0.2) -> Trace:
     """Run the closed loop for ``steps`` steps; raise :class:`MonitorViolation` when the
-    plant leaves the certified relation (its ``trace`` ends with the violating step)."""
+    plant leaves the certified relation (its ``trace`` ends with the violating step).
+    ``controller``: the permissive controller (an OFController) or the deployed one
+    (:class:`relcheck.systems.deployed.DeployedRun`: the records then name deployed states,
+    and the monitor checks the member the plant is related to)."""
     import numpy as np
     if steps < 0:
         raise UsageError(f"--steps must be ≥ 0 (got {steps})")
@@ -260,10 +263,14 @@ def simulate(design, controller, steps: int = 60, seed: int = 0, dropout_rate: f
     mode, xi = s0.mode, _draw_initial(rng, s0)
     q = _initial_state(K, plant, mode, xi)
 
+    label = getattr(K, "label", lambda q_: q_)     # the deployed state of a DeployedRun's member
+
     def record(t, **kw):
         cands, b = K.states[q]
+        if kw.get("q_from") is not None:
+            kw["q_from"] = label(kw["q_from"])
         return StepRecord(time=t, mode=mode, xi=xi, y=plant_output(plant, mode, xi), y_c=_continuous_output(plant, xi),
-                          q=q, n_observer=len(K.observer.beliefs[b]), n_controller=len(cands), **kw)
+                          q=label(q), n_observer=len(K.observer.beliefs[b]), n_controller=len(cands), **kw)
 
     trace = Trace(design.title, seed, dropout_rate, channel_labels(plant))
 

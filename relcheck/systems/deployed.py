@@ -532,3 +532,42 @@ def _load(data, path: str) -> DeployedController:
     return DeployedController(inputs, out, trans, by_y, [], {k: str(v) for k, v in design.items()},
                               need(data, "verdict", str, path), {"delta": delta, "dimension": dim, "constant_outputs": consts},
                               dict(obligations))
+
+
+def class_of(D, n_det: int) -> list:
+    """The deployed state of each M_det state (None when it is in no class)."""
+    cls = [None] * n_det
+    for s, ms in enumerate(D.members):
+        for m in ms:
+            cls[m] = s
+    return cls
+
+
+class DeployedRun:
+    """The deployed controller D run in lockstep with a member, with the attributes of
+    :class:`relcheck.systems.controller.OFController` that :func:`relcheck.pipeline.simulate.simulate`
+    reads.  D decides: the input of state m is D's input of m's class, and a transition is
+    taken only where D and M_det agree (the quotient check makes them agree everywhere).
+    The member m, the M_det state the plant is related to by thm4.deployed, is what the
+    runtime monitor checks; :meth:`label` gives the deployed state."""
+
+    def __init__(self, M, D):
+        self.M, self.D = M, D
+        self.cls = class_of(D, len(M.states))
+        self.states, self.observer, self.c, self.o, self.sc = M.states, M.observer, M.c, M.o, M.sc
+        self.eps1, self.eps2 = M.eps1, M.eps2
+        cls = self.cls
+        self.choice = {m: D.out[cls[m]] for m in range(len(M.states))}
+        self.trans = {m: {y: t for y, t in M.trans[m].items() if D.trans[cls[m]].get(y) == cls[t]}
+                      for m in range(len(M.states))}
+        self.initial_by_y = {y: m for y, m in M.initial_by_y.items() if D.initial_by_y.get(y) == cls[m]}
+
+    def matched_inputs(self, v, cands):
+        """(deployed input index, plant input u, None): the deployed controller's own input."""
+        return v, self.D.inputs[v], None
+
+    def label(self, m) -> int:
+        return self.cls[m]
+
+    def candidates_of(self, m):
+        return self.M.candidates_of(m)
