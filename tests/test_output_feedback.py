@@ -13,7 +13,8 @@ import pytest
 from relcheck.smt import query as smt
 from relcheck.systems.controller import build_controller
 from relcheck.io.loader import load_design
-from relcheck.obligations import closed_loop as cl, nonblocking, thm3
+from relcheck.obligations import closed_loop as cl, deployed, nonblocking, thm3
+from relcheck.systems.deployed import deploy
 from relcheck.obligations.context import CheckContext, Options
 from relcheck.pipeline.output_feedback import ORDER, output_feedback
 from relcheck.synthesis.fixpoints import build_sc, synthesize_spec
@@ -53,8 +54,16 @@ def _plain(d):
     """The obligations one after the other, without relcheck.pipeline.output_feedback."""
     ctx = CheckContext(d, Options(timeout_s=60))
     K = build_controller(ctx, _sc(ctx))
-    return K, {"ctrl.nonblocking": nonblocking.ctrl_nonblocking(ctx, K), "thm2.observer": cl.thm2_observer(ctx, K.observer),
-               "thm3.bold-rc": thm3.thm3_bold_rc(ctx, K), "thm4.closed-loop": cl.thm4_closed_loop(ctx, K)}
+    M = D = None
+    if K.game_won:       # the deployed controller (its expansions may add observer states)
+        M, _, _ = D = deploy(K, d)
+        D = D[1]
+    out = {"ctrl.nonblocking": nonblocking.ctrl_nonblocking(ctx, K), "thm2.observer": cl.thm2_observer(ctx, K.observer),
+           "thm3.bold-rc": thm3.thm3_bold_rc(ctx, K), "thm4.closed-loop": cl.thm4_closed_loop(ctx, K)}
+    if D is not None:
+        out["thm4.deployed"] = deployed.thm4_deployed(ctx, K, M, D, out["thm4.closed-loop"])
+        out["ctrl.nonblocking.deployed"] = deployed.ctrl_nonblocking_deployed(ctx, M, D)
+    return K, out
 
 
 def _summary(res):
@@ -67,7 +76,7 @@ def test_overlapped_run_decides_as_the_plain_run(name):
     d = DESIGNS[name]()
     K1, one = _run(d, 1)
     K2, two = _run(d, 2)
-    assert list(one) == list(two) == list(ORDER)
+    assert list(one) == list(two) == [k for k in ORDER if k in one]
     assert _summary(one) == _summary(two)
     assert len(K1.states) == len(K2.states) and len(K1.observer.beliefs) == len(K2.observer.beliefs)
     for r in list(one.values()) + list(two.values()):

@@ -196,8 +196,8 @@ def test_monitor_catches_wrong_jump(design, cert):
 
 
 def test_run_simulation_monitor_fires(cert, tmp_path, monkeypatch, capsys):
-    """The command with a broken controller: exit code 1 through the CLI's error path,
-    and the steps before the violation in trace.csv."""
+    """The command with a broken (permissive) controller: exit code 1 through the CLI's
+    error path, and the steps before the violation in trace.csv."""
     import relcheck.pipeline.certify as certify
     from relcheck.cli.main import main
     K = cert.controller
@@ -205,7 +205,7 @@ def test_run_simulation_monitor_fires(cert, tmp_path, monkeypatch, capsys):
     bad.controller = _broken(K)
     bad.controller.trans = {q: {y: K.initial[0] for y in d} for q, d in K.trans.items()}
     monkeypatch.setattr(certify, "certify", lambda *a, **k: bad)
-    assert main(["simulate", "--steps", str(STEPS), "--seed", str(SEED), "--out", str(tmp_path / "sim")]) == 1
+    assert main(["simulate", "--permissive", "--steps", str(STEPS), "--seed", str(SEED), "--out", str(tmp_path / "sim")]) == 1
     err = capsys.readouterr()
     assert "relcheck: error: step" in err.err and "outside the certified relation" in err.err
     assert "monitor fired" in err.out

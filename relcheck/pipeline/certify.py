@@ -254,7 +254,10 @@ def _verdict(cert, K, t4, nb):
     witness = belief_game_witness(K)
     if witness is not None:
         cert.extra["belief_game"] = witness
-        cert.verdict, cert.basis, cert.failed_stage = VIOLATED, witness["summary"], "construction"
+        cert.verdict, cert.failed_stage = VIOLATED, "construction"
+        cert.basis = witness["summary"] + (" (witness in extra.belief_game; ctrl.nonblocking is violated on the "
+                                           "controller that plays the losing inputs)" if nb.verdict == VIOLATED else
+                                           " (witness in extra.belief_game)")
         return
     final = [t4, nb] + deployed
     if all(r is not None and r.verdict == HOLDS for r in final):

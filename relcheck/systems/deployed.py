@@ -51,6 +51,10 @@ class DetController:
         # the states whose thm4 query is K's own: same belief, same input (so the same successors)
         self.same_as_K = {m: k_of[g] for m, g in enumerate(order) if g in k_of and K.choice.get(k_of[g]) == choice[g]}
 
+    @property
+    def cgrid(self):
+        return self.c.grid
+
     def matched_inputs(self, v, cands):
         return self.K.matched_inputs(v, cands)
 
@@ -325,6 +329,7 @@ class DeployedController:
     verdict: str = ""
     measurement: dict = field(default_factory=dict)  # how y is read in C (see measurement_step)
     obligations: dict = field(default_factory=dict)   # obligation id -> verdict (thm4.deployed, ...)
+    hopcroft_states: int | None = None                # states after Hopcroft, before the compatible merges
 
     @property
     def n_states(self) -> int:
@@ -412,12 +417,21 @@ def deploy(K, design=None, **kw) -> tuple[DetController, DeployedController, dic
     """Determinise K, minimise, merge: (M_det, D, statistics)."""
     t0 = time.perf_counter()
     M, stats = determinise(K, **kw)
+    D = quotient(M, design)
+    stats.update(det_states=len(M.states), hopcroft_states=D.hopcroft_states, deployed_states=D.n_states,
+                 seconds=time.perf_counter() - t0)
+    return M, D, stats
+
+
+def quotient(M, design=None) -> DeployedController:
+    """The deployed machine of a determinised controller: Hopcroft's minimisation of M as a
+    Moore machine (output: the plant input), then :func:`merge_compatible`; each deployed
+    state keeps its members."""
     n = len(M.states)
     out_labels = [M.plant_input(m) for m in range(n)]
     trans = [M.trans[m] for m in range(n)]
     block_of, _, out2, trans2 = minimise(out_labels, trans, M.initial)
-    init2 = [block_of[m] for m in M.initial]
-    cls = merge_compatible(out2, trans2, init2)
+    cls = merge_compatible(out2, trans2, [block_of[m] for m in M.initial])
     k = max(cls) + 1 if cls else 0
     inputs = sorted(set(out_labels))
     out = [None] * k
@@ -430,14 +444,13 @@ def deploy(K, design=None, **kw) -> tuple[DetController, DeployedController, dic
         for y, t in M.trans[m].items():
             dtrans[s][y] = cls[block_of[t]]
     D = DeployedController(inputs, out, dtrans, {y: cls[block_of[m]] for y, m in M.initial_by_y.items()}, members)
+    D.hopcroft_states = len(out2)
     if design is not None:
         digest, of = sha256_of(design)
         D.design = {"title": design.title, "reference": design.reference, "source": str(design.source or ""),
                     "sha256": digest, "sha256_of": of}
         D.measurement = measurement_step(design.plant)
-    stats.update(det_states=n, hopcroft_states=len(out2), deployed_states=k, seconds=time.perf_counter() - t0)
-    return M, D, stats
-
+    return D
 
 def _measurement_json(meas: dict) -> dict:
     from ..model.numbers import to_json_number as j
