@@ -441,12 +441,28 @@ def bench_certify(cfg, R):
         cer[name] = entry
 
 
+def bench_deployed(cfg, R):
+    """The deployable controller on the shipped designs (issue 16)."""
+    dep = R.setdefault("deployed", {})
+    for name in ("mizoguchi-ushio-2016", "quantized-inputs"):
+        res = run_task({"task": "deployed", "design": name, "repeat": 3 if cfg["repeat"] <= 3 else 5},
+                       cfg["certify_cap"])
+        pt = final(res)
+        dep[name] = pt
+        if "sizes" in pt:
+            med = pt["median"]
+            say(f"deployed controller of {name}: {pt['sizes']['deployed']} states (permissive {pt['sizes']['permissive']}); "
+                f"determinise+minimise {fmt_s(med['deploy_s'])}, thm4.deployed {fmt_s(med['thm4_deployed_s'])} = "
+                f"{100 * med['overhead_fraction']:.1f}% of certify ({fmt_s(med['certify_s'])}, one process)")
+
+
 # -------------------------------------------------------------------------- targets
 def _pt(points, p):
     return next((x for x in points if x.get("p") == p), None)
 
 
-CLOSED_LOOP = ("ctrl.nonblocking", "thm2.observer", "thm3.bold-rc", "thm4.closed-loop")
+CLOSED_LOOP = ("ctrl.nonblocking", "thm2.observer", "thm3.bold-rc", "thm4.closed-loop", "thm4.deployed",
+               "ctrl.nonblocking.deployed")
 
 
 def targets(R) -> list[dict]:
@@ -539,6 +555,19 @@ def targets(R) -> list[dict]:
         add("synthesis-paper", "synthesis on the paper's Ŝ < 20 ms",
             f"{fmt_s(ps['median_s'])} ({ps.get('kind')}, {ps.get('states')} states; build_sc {fmt_s(ps['build_sc']['median_s'])})",
             ps["median_s"] < 0.020)
+    dp = R.get("deployed", {}).get("mizoguchi-ushio-2016", {})
+    if "sizes" in dp:
+        add("deployed-size", "deployed controller of the paper's example ≤ 27 states (the paper's size)",
+            f"{dp['sizes']['deployed']} states (permissive {dp['sizes']['permissive']})", dp["sizes"]["deployed"] <= 27)
+        med = dp["median"]
+        add("deployed-overhead", "determinise + minimise + thm4.deployed ≤ 20% of certify on the paper",
+            f"{fmt_s(med['overhead_s'])} = {100 * med['overhead_fraction']:.1f}% of {fmt_s(med['certify_s'])}",
+            med["overhead_fraction"] <= 0.20)
+        obj = dp.get("object_size")
+        add("deployed-footprint", "the C step function's footprint for the paper's controller (stated)",
+            f"tables {dp['footprint']['flash_table_bytes']} B const, state {dp['footprint']['ram_bytes']} B"
+            + (f"; object text {obj['text']} B, data {obj['data']} B, bss {obj['bss']} B ({obj['flags']})" if obj else ""),
+            True)
     return T
 
 
@@ -555,7 +584,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench", description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="a short smoke run (a few minutes)")
     ap.add_argument("--out", type=Path, default=None, help="output directory (default bench/, or bench/quick/ with --quick)")
-    ap.add_argument("--only", nargs="*", choices=["engines", "synthesis", "abstraction", "observer", "certify"],
+    ap.add_argument("--only", nargs="*", choices=["engines", "synthesis", "abstraction", "observer", "certify", "deployed"],
                     help="run only these groups")
     args = ap.parse_args(argv)
     out = args.out or (BENCH / "quick" if args.quick else BENCH)
@@ -578,10 +607,10 @@ def main(argv=None) -> int:
          "notes": []}
     say(f"relcheck benchmarks ({R['mode']}) on {R['machine'].get('cpu_model')}, {R['machine']['cores_usable']} cores, "
         f"load {R['load_average']['start']}")
-    groups = args.only or ["engines", "synthesis", "abstraction", "observer", "certify"]
+    groups = args.only or ["engines", "synthesis", "abstraction", "observer", "certify", "deployed"]
     for gname in groups:
         {"engines": bench_engines, "synthesis": bench_synthesis, "abstraction": bench_abstraction,
-         "observer": bench_observer, "certify": bench_certify}[gname](cfg, R)
+         "observer": bench_observer, "certify": bench_certify, "deployed": bench_deployed}[gname](cfg, R)
         R["load_average"][f"after_{gname}"] = load()
     R["load_average"]["end"] = load()
     R["finished"] = datetime.now(timezone.utc).isoformat(timespec="seconds")

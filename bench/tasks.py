@@ -266,5 +266,57 @@ def observer(emit, o_eta, repeat=1, budget=60.0):
     emit({"median": med, "n": len(rows), "median_s": med["total"], "peak_rss_mb": peak_rss_mb()})
 
 
+# ------------------------------------------------------------ the deployed controller
+def deployed(emit, design="mizoguchi-ushio-2016", repeat=5, budget=60.0):
+    """The deployable controller (issue 16) inside certify (one process, ``jobs=1``): the
+    time of determinise + minimise + merge, thm4.deployed and ctrl.nonblocking.deployed
+    against certify's total, the sizes, and the C export's footprint (``size`` of the
+    object file compiled with ``cc -Os``, when a compiler is there)."""
+    import shutil
+    import statistics
+    import subprocess
+    import tempfile
+    from pathlib import Path
+    from relcheck.io.c_export import footprint, write_deployed
+    from relcheck.io.loader import load_design
+    from relcheck.pipeline.certify import certify
+    rows, cert = [], None
+    for i in range(max(1, repeat)):
+        t0 = time.perf_counter()
+        cert = certify(load_design(design), tightest=False, jobs=1)
+        total = time.perf_counter() - t0
+        K = cert.controller
+        r4, nb = cert.result("thm4.deployed"), cert.result("ctrl.nonblocking.deployed")
+        row = {"certify_s": total, "deploy_s": K.deploy_stats["seconds"], "thm4_deployed_s": r4.seconds,
+               "nonblocking_deployed_s": nb.seconds, "thm4_closed_loop_s": cert.result("thm4.closed-loop").seconds}
+        row["overhead_s"] = row["deploy_s"] + row["thm4_deployed_s"] + row["nonblocking_deployed_s"]
+        row["overhead_fraction"] = row["overhead_s"] / total
+        rows.append(row)
+        emit({"run": i, **row})
+        if sum(r["certify_s"] for r in rows) > budget:
+            break
+    K = cert.controller
+    D = K.deployed
+    med = {k: statistics.median(r[k] for r in rows) for k in rows[0]}
+    out = {"median": med, "n": len(rows), "median_s": med["overhead_s"], "verdict": cert.verdict,
+           "sizes": {"permissive": len(K.states), "determinised": len(K.det.states), "hopcroft": D.hopcroft_states,
+                     "deployed": D.n_states},
+           "heuristic": K.deploy_stats, "thm4_deployed": cert.result("thm4.deployed").details,
+           "thm4_deployed_queries": cert.result("thm4.deployed").queries, "footprint": footprint(D)}
+    cc = shutil.which("cc")
+    if cc:
+        d = Path(tempfile.mkdtemp(prefix="relcheck-bench-c-"))
+        try:
+            write_deployed(D, d)
+            subprocess.run([cc, "-std=c99", "-Os", "-c", str(d / "controller.c"), "-o", str(d / "c.o")], check=True)
+            sz = subprocess.run(["size", str(d / "c.o")], capture_output=True, text=True)
+            if sz.returncode == 0:
+                text, data, bss = (int(x) for x in sz.stdout.splitlines()[1].split()[:3])
+                out["object_size"] = {"text": text, "data": data, "bss": bss, "compiler": cc, "flags": "-std=c99 -Os"}
+        finally:
+            shutil.rmtree(d, ignore_errors=True)
+    emit(out)
+
+
 TASKS = {f.__name__: f for f in (lazy_check, sym_step, sym_tightest, explicit, abstraction, synthesis,
-                                 paper_synthesis, paper_obligations, observer)}
+                                 paper_synthesis, paper_obligations, observer, deployed)}

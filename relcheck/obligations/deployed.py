@@ -104,10 +104,16 @@ def thm4_deployed(ctx, K, M, D, k_result, *, executor=None) -> Result:
     reuse = dict(M.same_as_K) if k_result is not None and k_result.verdict == HOLDS else {}
     view = _Unchecked(M, reuse)
     todo = len(M.states) - len(reuse)
-    with Timer() as t4:
-        r = thm4_closed_loop(ctx, view, band=True, executor=executor if todo > FEW else None)
     details = {"deployed_states": D.n_states, "determinised_states": len(M.states), "checked_states": todo,
                "reused_states": len(reuse)}
+    if todo == 0 and {y: M.game_of[m] for y, m in M.initial_by_y.items()} == \
+            {y: K.game_of[q] for y, q in K.initial_by_y.items()}:
+        # M_det is K on its reachable part, initial states included: thm4.closed-loop's verdict is this one's
+        return Result(THM4_ID, ref, "", HOLDS, tm.seconds, 0, k_result.engine,
+                      f"every query is thm4.closed-loop's (M_det is the permissive controller on all {len(M.states)} "
+                      "reachable states, initial states included); exact quotient check", None, "", details)
+    with Timer() as t4:
+        r = thm4_closed_loop(ctx, view, band=True, executor=executor if todo > FEW else None)
     cex = _wrap(r.counterexample, M, D) if r.counterexample is not None else None
     return Result(THM4_ID, ref, "", r.verdict, tm.seconds + t4.seconds, r.queries, r.engine,
                   (r.route + "; on the determinised controller's reachable states, "
@@ -192,6 +198,6 @@ def _member_blocks(M, m) -> str | None:
     if off:
         return (f"its input {_vec(M.sc.inputs[v])} is not enabled for {len(off)} of its {len(cands)} candidates "
                 f"(Ŝ_C states {off[:6]})")
-    if M.matched_inputs(v, cands) is None:
+    if (M.game_of[m], v) not in M._u and M.matched_inputs(v, cands) is None:
         return f"its input {_vec(M.sc.inputs[v])} has no matched plant input"
     return None

@@ -32,9 +32,10 @@ class DetController:
     parent, observer, sc, c, o, eps1, eps2, q, matched_inputs, enabled_common, candidates_of,
     trace, _enabled); ``game_of[m]`` is the game id of state m."""
 
-    def __init__(self, K, choice: dict):
+    def __init__(self, K, choice: dict, labels: dict | None = None):
         game = K.game
         self.K = K
+        self._u = dict(labels or {})      # (game id, input) -> plant input
         self.c, self.o, self.sc, self.observer = K.c, K.o, K.sc, K.observer
         self.eps1, self.eps2, self.q, self._enabled = K.eps1, K.eps2, K.q, K._enabled
         order, parent = _reachable(game, K.game_init, choice)
@@ -63,8 +64,11 @@ class DetController:
 
     def plant_input(self, m) -> tuple:
         """The plant input u that state m applies (the Moore output)."""
-        cands = self.states[m][0]
-        return tuple(self.matched_inputs(self.choice[m], cands)[1])
+        key = (self.game_of[m], self.choice[m])
+        u = self._u.get(key)
+        if u is None:
+            u = self._u[key] = tuple(self.matched_inputs(self.choice[m], self.states[m][0])[1])
+        return u
 
     trace = None          # bound below (the OFController methods read only the attributes above)
     candidates_of = None
@@ -180,7 +184,7 @@ def determinise(K, *, budget: int | None = None, climb: int = 200) -> tuple["Det
             choice[g] = old
     stats.update(local_search_trials=trials, size=current, expansions=game.expansions - stats["expansions_before"],
                  seconds=time.perf_counter() - t0)
-    return DetController(K, {g: choice[g] for g in _reachable(game, init, choice)[0]}), stats
+    return DetController(K, {g: choice[g] for g in _reachable(game, init, choice)[0]}, labels), stats
 
 
 def _resolve(game, init, prefer, budget):
