@@ -137,8 +137,8 @@ def _wrap(ce, M, D) -> Counterexample:
         data = {"deployed_state": s, "member": m, **data,
                 "deployed_trace": [{"from": cls[st["from"]], "input": st["input"], "measurement": st["measurement"],
                                     "to": cls[st["to"]]} for st in data.get("trace", [])]}
-        summary = re.sub(r"^controller state \d+", f"deployed state {s} (member {m} of the determinised controller)",
-                         summary)
+        summary = re.sub(r"^controller state \d+ \(reached by", f"deployed state {s} (member {m} of the determinised "
+                         "controller, reached by", summary)
     return Counterexample(data, summary, replayed=ce.replayed)
 
 
@@ -147,7 +147,7 @@ def ctrl_nonblocking_deployed(ctx, M, D) -> Result:
     from an initial state applies an input, and for every member belief that input is
     enabled for all its candidates (∀s reachable ∀m ∈ members(s): bold-x̂_C(m) ≠ ∅ ∧
     ∀x̂_C ∈ bold-x̂_C(m): r̂_C(x̂_C, û_C(m)) ≠ ∅, with u(û_C(m)) = u(s)).  Finite."""
-    from ..model.numbers import fmt
+    from ..model.numbers import to_json_number
     with Timer() as tm:
         reach, todo = set(D.initial_by_y.values()), list(D.initial_by_y.values())
         while todo:
@@ -176,7 +176,7 @@ def ctrl_nonblocking_deployed(ctx, M, D) -> Result:
             cands = M.states[m][0]
             v = M.choice.get(m)
             data.update(candidates=M.candidates_of(m), trace=M.trace(m),
-                        input=None if v is None else [fmt(x) for x in M.sc.inputs[v]],
+                        input=None if v is None else [to_json_number(x) for x in M.sc.inputs[v]],
                         enabled_inputs_per_candidate={str(i): [str(x) for x in sorted(map(int, M._enabled[i].nonzero()[0]))]
                                                       for i in sorted(cands)})
         cex = Counterexample(data, f"deployed state {s} blocks" + (f" (member {m}): " if m is not None else ": ") + why,
