@@ -145,6 +145,49 @@ class BeliefGame:
             if not changed:
                 return False
 
+    def solve_preferring(self, init, prefer, budget: int):
+        """The game solved again with the inputs tried in the order ``prefer`` (the losses
+        found so far stay valid: they do not depend on the order).  Returns the choice
+        ``{gid: v}`` on the beliefs it reaches, or None when that needs more than
+        ``budget`` new expansions or an initial belief loses."""
+        rank = {v: i for i, v in enumerate(prefer)}
+        start = self.expansions
+
+        def pick(g):
+            opts = sorted(self.opts(g), key=lambda v: (rank.get(v, len(rank)), v))
+            return next((v for v in opts if (g, v) not in self.losing_pair), None)
+        while True:
+            todo, seen, changed = list(init), set(init), False
+            while todo:
+                g = todo.pop(0)
+                v = pick(g)
+                if v is None:
+                    if g not in self.losing:
+                        self._mark(g)
+                        changed = True
+                    continue
+                if not self.expanded(g, v) and self.expansions - start >= budget:
+                    return None
+                for t in self.succ(g, v).values():
+                    if t not in seen:
+                        seen.add(t)
+                        todo.append(t)
+            changed = self._propagate() or changed
+            if not changed:
+                break
+        if any(pick(g) is None for g in init):
+            return None
+        order, mark = list(dict.fromkeys(init)), set(init)
+        k = 0
+        while k < len(order):
+            g = order[k]
+            k += 1
+            for t in self.graph[g][pick(g)].values():
+                if t not in mark:
+                    mark.add(t)
+                    order.append(t)
+        return {g: pick(g) for g in order}
+
     def reachable(self, init, play_losing: bool = False):
         """The beliefs reachable from ``init`` under the choices, in BFS order, with the
         first discovery ``{gid: (gid, v, y)}`` of each."""

@@ -99,10 +99,6 @@ def _reachable(game, init, choice):
 # ============================================================ determinise
 
 
-class _Budget(Exception):
-    pass
-
-
 def _machine(game, init, choice, label):
     """The Moore machine of ``choice`` from ``init``: (order, out, trans, initial ids)."""
     order, _ = _reachable(game, init, choice)
@@ -157,7 +153,7 @@ def determinise(K, *, budget: int | None = None, climb: int = 200) -> tuple["Det
             count[K.choice[k]] = count.get(K.choice[k], 0) + 1
     prefer = sorted(count, key=lambda v: (-count[v], v))
     if prefer and prefer[0] != min(count):
-        alt = _resolve(game, init, prefer, budget if budget is not None else 2 * len(K.states) + 32)
+        alt = game.solve_preferring(init, prefer, budget if budget is not None else 2 * len(K.states) + 32)
         stats["resolve_expansions"] = game.expansions - stats["expansions_before"]
         if alt is not None:
             cands.append(("the input K chooses most often first", alt))
@@ -185,54 +181,6 @@ def determinise(K, *, budget: int | None = None, climb: int = 200) -> tuple["Det
     stats.update(local_search_trials=trials, size=current, expansions=game.expansions - stats["expansions_before"],
                  seconds=time.perf_counter() - t0)
     return DetController(K, {g: choice[g] for g in _reachable(game, init, choice)[0]}, labels), stats
-
-
-def _resolve(game, init, prefer, budget):
-    """The game's choices with the inputs tried in the order ``prefer``; None when that
-    needs more than ``budget`` new expansions or loses (it cannot: K's choices win)."""
-    rank = {v: i for i, v in enumerate(prefer)}
-    start = game.expansions
-
-    def pick(g):
-        opts = sorted(game.opts(g), key=lambda v: rank.get(v, len(rank)))
-        return next((v for v in opts if (g, v) not in game.losing_pair), None)
-    try:
-        while True:
-            todo, seen, changed = list(init), set(init), False
-            while todo:
-                g = todo.pop(0)
-                v = pick(g)
-                if v is None:
-                    if g not in game.losing:
-                        game._mark(g)
-                        changed = True
-                    continue
-                if not game.expanded(g, v) and game.expansions - start >= budget:
-                    raise _Budget
-                for t in game.succ(g, v).values():
-                    if t not in seen:
-                        seen.add(t)
-                        todo.append(t)
-            changed = game._propagate() or changed
-            if not changed:
-                break
-    except _Budget:
-        return None
-    if any(pick(g) is None for g in init):
-        return None
-    return {g: pick(g) for g in _reachable_pick(game, init, pick)}
-
-
-def _reachable_pick(game, init, pick):
-    order, mark, todo = [], set(init), list(dict.fromkeys(init))
-    while todo:
-        g = todo.pop(0)
-        order.append(g)
-        for t in game.graph[g][pick(g)].values():
-            if t not in mark:
-                mark.add(t)
-                todo.append(t)
-    return order
 
 
 # ============================================================ compatible merges
