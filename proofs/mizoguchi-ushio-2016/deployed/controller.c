@@ -1,0 +1,75 @@
+/*
+ * relcheck deployed controller (generated; do not edit)
+ * Design: Mizoguchi & Ushio 2016, Sec. 6: networked plant with packet dropouts
+ * Reference: M. Mizoguchi, T. Ushio, Output Feedback Controller Design with Symbolic Observers for Cyber-physical Systems, V2CPS 2016, Sec. 6
+ * Design SHA-256 (embedded): a67b1e1b32d688cd41b6cde882c10e97da8940ddc14dfb304063ba36eb57d68a
+ * Verdict: certified; ctrl.nonblocking.deployed: holds; thm4.deployed: holds
+ *
+ * 3 states, 2 distinct plant inputs, 7 transitions;
+ * tables 79 bytes (const), state 1 byte(s).
+ *
+ * Measurements: pass y as integer levels k with y = DELTA * k, DELTA = 1 (the level is the measured value).
+ * In mode(s) 01, 11 the sensor gives the constant y = (0), e.g. a lost packet:
+ * pass the level(s) (0), as the plant's output rule says; the controller
+ * cannot tell it from a measured value with the same level, and the certificate covers both.
+ * See docs/deployment.md of relcheck for the API and the certificate.
+ */
+#include "controller.h"
+
+const relcheck_rational_t relcheck_inputs[RELCHECK_N_INPUTS][RELCHECK_INPUT_DIM] = {
+    {{4LL, 125LL}},  /* 0.032 */
+    {{8LL, 125LL}},  /* 0.064 */
+};
+
+/* the input applied in each state (an index into relcheck_inputs) */
+static const uint8_t out_[RELCHECK_N_STATES] = {1, 1, 0};
+
+/* the transitions of state q are first_[q] .. first_[q + 1] - 1, sorted by level */
+static const uint8_t first_[RELCHECK_N_STATES + 1] = {0, 2, 5, 7};
+static const relcheck_level_t level_[7][RELCHECK_MEAS_DIM] = {{0}, {1}, {0}, {1}, {2}, {0}, {1}};
+static const uint8_t to_[7] = {1, 2, 2, 2, 2, 2, 2};
+
+/* the initial state of each first measurement, sorted by level */
+#define N_INIT_ 1
+static const relcheck_level_t init_level_[N_INIT_][RELCHECK_MEAS_DIM] = {{0}};
+static const uint8_t init_to_[N_INIT_] = {0};
+
+static int cmp_(const relcheck_level_t *a, const relcheck_level_t *b)
+{
+    int i;
+    for (i = 0; i < RELCHECK_MEAS_DIM; i++) {
+        if (a[i] < b[i]) return -1;
+        if (a[i] > b[i]) return 1;
+    }
+    return 0;
+}
+
+/* the index in [lo, hi) of the row of keys equal to y, or -1 (binary search) */
+static long find_(const relcheck_level_t (*keys)[RELCHECK_MEAS_DIM], long lo, long hi, const relcheck_level_t *y)
+{
+    while (lo < hi) {
+        long mid = lo + (hi - lo) / 2;
+        int c = cmp_(keys[mid], y);
+        if (c == 0) return mid;
+        if (c < 0) lo = mid + 1; else hi = mid;
+    }
+    return -1;
+}
+
+int relcheck_init(relcheck_state_t *state, const relcheck_level_t y0[RELCHECK_MEAS_DIM])
+{
+    long i = find_(init_level_, 0, N_INIT_, y0);
+    if (i < 0) return RELCHECK_UNKNOWN;
+    state->q = init_to_[i];
+    return (int)out_[state->q];
+}
+
+int relcheck_step(relcheck_state_t *state, const relcheck_level_t y[RELCHECK_MEAS_DIM])
+{
+    long i;
+    if (state->q >= RELCHECK_N_STATES) return RELCHECK_UNKNOWN;   /* not a state: refuse */
+    i = find_(level_, (long)first_[state->q], (long)first_[state->q + 1], y);
+    if (i < 0) return RELCHECK_UNKNOWN;
+    state->q = to_[i];
+    return (int)out_[state->q];
+}
