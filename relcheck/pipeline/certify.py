@@ -221,10 +221,19 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     nb = cert.result("ctrl.nonblocking")
     _fill_statements(cert)
     _verdict(cert, K, t4, nb)
+    cert.sizes = _sizes(cert, K, cg, composed_reachable)
+    if getattr(K, "deploy_stats", None):
+        cert.extra["deployed"] = K.deploy_stats
+    cert.seconds = time.perf_counter() - t0
+    return cert
+
+
+def _sizes(cert, K, cg, composed_reachable) -> dict:
+    """report.json's sizes (docs/report-schema.md)."""
     obs_used = sorted({b for _, b in K.states})
-    cert.sizes = {
+    return {
         "c_abstraction_states": cg.system.n_states, "c_abstraction_transitions": cg.system.n_transitions,
-        "o_abstraction_states": ctx.relation("o").grid.system.n_states,
+        "o_abstraction_states": cert.ctx.relation("o").grid.system.n_states,
         "spec_states": cert.sc.n_states, "spec_transitions": cert.sc.n_transitions,
         "composed_states": composed_reachable(cert.sc, cg)[2],
         "winning_states": cert.synthesis.n_winning if cert.synthesis is not None else None,
@@ -234,10 +243,6 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         "max_observer_candidates": max(len(K.observer.beliefs[b]) for b in obs_used),
         "max_controller_candidates": max(len(c) for c, _ in K.states),
     }
-    if getattr(K, "deploy_stats", None):
-        cert.extra["deployed"] = K.deploy_stats
-    cert.seconds = time.perf_counter() - t0
-    return cert
 
 
 DEPLOYED = ("thm4.deployed", "ctrl.nonblocking.deployed")
