@@ -184,7 +184,7 @@ def test_hostile_title_compiles_and_stays_in_the_comment(paper, tmp_path):
         text = (tmp_path / name).read_text()
         comment = text[:text.index("*/") + 2]
         assert comment.startswith("/*") and comment.count("/*") == 1       # the header comment is closed once, at its end
-        assert "evil U+002AU+002F int x" in comment
+        assert "evil U+002A/ int x" in comment
         assert not any(line.lstrip().startswith("#error") for line in text.splitlines())
     assert _run_c(exe, ["init 0"])[0][0] >= 0
 

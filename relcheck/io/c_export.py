@@ -23,12 +23,12 @@ INT64 = (-(2 ** 63), 2 ** 63 - 1)
 
 
 def comment_text(text: str) -> str:
-    """Free text made safe inside a C block comment: printable ASCII except ``*``, ``/``,
-    ``\\`` and ``?`` (which could end the comment, splice a line or form a trigraph);
-    anything else is written as ``U+XXXX``."""
+    """Free text made safe inside a C block comment: printable ASCII except ``*`` (so no
+    ``*/`` or ``/*`` can form), ``\\`` and ``?`` (a line splice, a trigraph); anything else
+    is written as ``U+XXXX``."""
     safe = []
     for ch in str(text):
-        if " " <= ch <= "~" and ch not in "*/\\?":
+        if " " <= ch <= "~" and ch not in "*\\?":
             safe.append(ch)
         else:
             safe.append(f"U+{ord(ch):04X}")

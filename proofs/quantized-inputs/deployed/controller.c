@@ -8,7 +8,7 @@
  * 1 states, 1 distinct plant inputs, 2 transitions;
  * tables 34 bytes (const), state 1 byte(s).
  *
- * Measurements: pass y as integer levels k with y = DELTA * k, DELTA = 1U+002F10.
+ * Measurements: pass y as integer levels k with y = DELTA * k, DELTA = 1/10.
  * See docs/deployment.md of relcheck for the API and the certificate.
  */
 #include "controller.h"
