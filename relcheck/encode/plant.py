@@ -6,23 +6,31 @@ The successor along an edge with map ``(A, B, c, E, W)`` under input ``u`` is
 
     x' = A ξ + B u + c + E w,   w ∈ W                                  (§1.12)
 
-with fresh disturbance variables ``w``.  The bounds ``w ∈ W`` are returned, not asserted:
-a caller that puts several edges into one query keeps each edge's bounds inside that
-edge's disjunct, so that ∃ distributes over the disjunction (§5.2).
+with fresh disturbance variables ``w``; for an enclosed map (a sampled continuous-time
+map, §1.13) plus a fresh enclosure term ``d`` with
+
+    |d_i| ≤ Σ_j rA_ij |ξ_j| + Σ_p rB_ip |u_p| + rc_i + Σ_q rE_iq |w_q|,
+
+which makes r(x, u) the set of successors of every map within the radii of the centre
+(a sound over-approximation of the true sampled map, for every ξ).  The bounds (w ∈ W,
+the bound on d) are returned, not asserted: a caller that puts several edges into one
+query keeps each edge's bounds inside that edge's disjunct, so that ∃ distributes over the
+disjunction (§5.2).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 
-from ..smt.text import Term, and_, lin
+from ..smt.text import Term, abs_, and_, lin
 
 
 @dataclass
 class PlantSucc:
     terms: list          # x'_i as terms
     w: list              # the disturbance variables (empty without E)
-    bounds: list         # formulas w ∈ W
+    bounds: list         # formulas w ∈ W and the bound on d
+    d: list = field(default_factory=list)   # the enclosure term's variables (enclosed maps only)
 
 
 def successor(q, amap, xi, u, tag: str) -> PlantSucc:
@@ -44,7 +52,19 @@ def successor(q, amap, xi, u, tag: str) -> PlantSucc:
         if w:
             t = t + lin(amap.E[i], w)
         terms.append(t)
-    return PlantSucc(terms, w, bounds)
+    d = []
+    if amap.radius is not None:
+        r = amap.radius
+        d = [q.real(f"{tag}_d{i}") for i in range(len(terms))]
+        for i, di in enumerate(d):
+            b = sum((abs_(x) * a for a, x in zip(r.A[i], xi) if a), Term.const(r.c[i]))
+            b = b + sum((abs_(x) * a if isinstance(x, Term) else Term.const(a * abs(Fraction(x)))
+                         for a, x in zip(r.B[i], u) if a), Term.const(0))
+            if w and r.E is not None:
+                b = b + sum((abs_(x) * a for a, x in zip(r.E[i], w) if a), Term.const(0))
+            bounds += [di <= b, -di <= b]
+            terms[i] = terms[i] + di
+    return PlantSucc(terms, w, bounds, d)
 
 
 def sym_plant_succ(q, plant, amap, xi, u_terms, tag: str):

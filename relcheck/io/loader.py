@@ -13,7 +13,7 @@ from fractions import Fraction
 from importlib import resources
 from pathlib import Path
 
-from ..model.design import (DOMAIN_SEMANTICS, NORMS, SPEC_KINDS, TIE_RULES, AffineMap, Box,
+from ..model.design import (DOMAIN_SEMANTICS, NORMS, SPEC_KINDS, TIE_RULES, AffineMap, Box, MapRadius,
                      ControllerSpec, Design, DMap, Edge, GridAbstraction, InitialState,
                      InputMatching, InputSet, LinearConstraint, Output, Plant, Region,
                      Relation, Specification)
@@ -235,23 +235,7 @@ def _plant(t: _Table) -> Plant:
     m = inputs.dim
 
     maps_t = t.table("maps", required=True)
-    maps = {}
-    for name in maps_t.data:
-        mt = maps_t.table(name)
-        A = _matrix(mt.get("A", required=True), mt.sub("A"), t.source)
-        if len(A) != n or any(len(r) != n for r in A):
-            raise mt.err("A", f"A must be square {n}×{n} (the state dimension)",
-                         value=[list(r) for r in A], hint="A maps ξ ∈ ℝⁿ to ℝⁿ")
-        B = _matrix(mt.get("B", required=True), mt.sub("B"), t.source, rows=n, cols=m)
-        c = _vector(mt.get("c"), mt.sub("c"), t.source, n) if mt.has("c") else None
-        E = W = None
-        if mt.has("E") or mt.has("W"):
-            E = _matrix(mt.get("E", required=True), mt.sub("E"), t.source, rows=n)
-            if not E[0]:
-                raise mt.err("E", "E needs at least one column (one per disturbance component)")
-            W = _box(mt.table("W", required=True), len(E[0]))
-        mt.finish()
-        maps[name] = AffineMap(A=A, B=B, c=c, E=E, W=W)
+    maps = {name: _map(maps_t.table(name), n, m) for name in maps_t.data}
     maps_t.finish()
     if not maps:
         raise maps_t.err(None, "at least one map is needed", hint="add [plant.maps.NAME] with A and B")
@@ -266,7 +250,7 @@ def _plant(t: _Table) -> Plant:
     else:
         if not isinstance(edges_v, list) or not edges_v:
             raise t.err("edges", "must be a non-empty array of tables", value=edges_v)
-        edges = []
+        edges, seen = [], set()
         for i, ev in enumerate(edges_v):
             et = _Table(ev, f"plant.edges[{i}]", t.source)
             src = et.string("from", required=True)
@@ -275,6 +259,7 @@ def _plant(t: _Table) -> Plant:
             if not isinstance(to, list) or not to or not all(isinstance(x, str) for x in to):
                 raise et.err("to", "must be a mode name or a list of mode names", value=to)
             mp = et.string("map", required=True)
+            when = _guard(et, inputs) if et.has("when") else None
             et.finish()
             for name, key in [(src, "from")] + [(x, "to") for x in to]:
                 if name not in modes:
@@ -284,14 +269,17 @@ def _plant(t: _Table) -> Plant:
                 raise et.err("map", "names an unknown map", value=mp,
                              expected="one of " + ", ".join(sorted(maps)))
             for tgt in to:
-                e = Edge(src, tgt, mp)
-                if e not in edges:
+                e = Edge(src, tgt, mp, when)
+                if e not in seen:         # repeated edges are merged (a set: linear in the edges)
+                    seen.add(e)
                     edges.append(e)
         edges = tuple(edges)
     for mode in modes:
         if not any(e.source == mode for e in edges):
             raise t.err("edges", f"mode {mode!r} has no outgoing edge", value=mode,
                         hint="every mode needs a successor: add an edge from it (the plant is non-blocking)")
+    if any(e.when is not None for e in edges):
+        _check_switched(t, modes, edges, inputs)
 
     outputs = _outputs(t, n, modes)
 
@@ -322,6 +310,80 @@ def _plant(t: _Table) -> Plant:
     t.finish()
     return Plant(n=n, modes=modes, maps=maps, edges=edges, inputs=inputs, outputs=outputs,
                  initial=tuple(initial), domain=domain)
+
+
+def _map(mt: _Table, n: int, m: int) -> AffineMap:
+    """One map: discrete-time ``ξ' = A ξ + B u + c + E w``, or (``time = "continuous"``)
+    ``ẋ = A x + B u + c + E w`` held over ``tau`` and discretised with a validated
+    enclosure (relcheck.model.sampled, docs/semantics.md §1.13)."""
+    time = mt.string("time", default="discrete", choices=("discrete", "continuous"))
+    A = _matrix(mt.get("A", required=True), mt.sub("A"), mt.source)
+    if len(A) != n or any(len(r) != n for r in A):
+        raise mt.err("A", f"A must be square {n}×{n} (the state dimension)",
+                     value=[list(r) for r in A], hint="A maps ξ ∈ ℝⁿ to ℝⁿ")
+    B = _matrix(mt.get("B", required=True), mt.sub("B"), mt.source, rows=n, cols=m)
+    c = _vector(mt.get("c"), mt.sub("c"), mt.source, n) if mt.has("c") else None
+    E = W = None
+    if mt.has("E") or mt.has("W"):
+        E = _matrix(mt.get("E", required=True), mt.sub("E"), mt.source, rows=n)
+        if not E[0]:
+            raise mt.err("E", "E needs at least one column (one per disturbance component)")
+        W = _box(mt.table("W", required=True), len(E[0]))
+    if time == "discrete":
+        for key in ("tau", "tolerance"):
+            if mt.has(key):
+                raise mt.err(key, f"`{key}` is for continuous-time maps", hint='add time = "continuous"')
+        mt.finish()
+        return AffineMap(A=A, B=B, c=c, E=E, W=W)
+    tau = mt.number("tau", required=True)
+    if tau <= 0:
+        raise mt.err("tau", "the sampling period must be positive", value=tau)
+    tol = mt.number("tolerance")
+    if tol is not None and tol <= 0:
+        raise mt.err("tolerance", "the enclosure tolerance must be positive", value=tol)
+    mt.finish()
+    from ..model.sampled import discretise
+    try:
+        sm = discretise(A, B, c, E, tau=tau, **({"tol": tol} if tol is not None else {}))
+    except ValueError as e:
+        raise mt.err(None, f"the validated discretisation failed: {e}",
+                     hint="give a looser tolerance, a shorter tau or smaller coefficients") from None
+    rc = tuple(r[0] for r in sm.gamma_c.radius)
+    cc = tuple(r[0] for r in sm.gamma_c.centre)
+    radius = MapRadius(A=sm.Phi.radius, B=sm.Gamma_B.radius, c=rc,
+                       E=sm.Gamma_E.radius if sm.Gamma_E is not None else None)
+    return AffineMap(A=sm.Phi.centre, B=sm.Gamma_B.centre, c=cc, E=sm.Gamma_E.centre if sm.Gamma_E is not None else None,
+                     W=W, radius=radius, source=sm)
+
+
+def _guard(et: _Table, inputs: InputSet) -> tuple:
+    """``when``: the plant input values under which the edge exists (a switched plant)."""
+    v = et.get("when")
+    if inputs.kind != "finite":
+        raise et.err("when", "input guards need a finite plant input set", value=v,
+                     hint="give plant.inputs as a finite list of values")
+    if not isinstance(v, list) or not v:
+        raise et.err("when", "must be a non-empty list of plant input values", value=v)
+    out = []
+    for i, x in enumerate(v):
+        u = _vec_or_scalar(x, f"{et.sub('when')}[{i}]", et.source, inputs.dim)
+        if u not in inputs.values:
+            raise et.err("when", "names an input that is not in plant.inputs", value=list(u),
+                         expected="one of " + ", ".join("[" + ", ".join(map(fmt, w)) + "]" for w in inputs.values))
+        if u not in out:
+            out.append(u)
+    return tuple(out)
+
+
+def _check_switched(t: _Table, modes, edges, inputs: InputSet):
+    """Every (mode, plant input) has dynamics: some edge it enables (the plant is
+    non-blocking, Def. 1: U(x) = U)."""
+    for mode in modes:
+        for u in inputs.values:
+            if not any(e.source == mode and e.enabled(u) for e in edges):
+                raise t.err("edges", f"the input [{', '.join(map(fmt, u))}] has no dynamics in mode {mode!r}",
+                            value=mode, hint="add an edge from the mode whose `when` lists the input "
+                                             "(or one without `when`)")
 
 
 def _inputs(t: _Table) -> InputSet:
@@ -468,6 +530,13 @@ def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
         it.finish()
     else:
         raise t.err("inputs", 'must be "plant" or a table', value=inp)
+    if plant.switched:
+        for mode in plant.modes:
+            for u in inputs:
+                if not plant.edges_from(mode, u):
+                    raise t.err("inputs", f"the abstract input [{', '.join(map(fmt, u))}] has no dynamics in mode {mode!r}",
+                                value=list(u), hint="a switched plant's edges name the input values they run under "
+                                                    "(`when`): use abstract inputs that some edge of every mode names")
     init_v = t.get("initial")
     initial = []
     if init_v is None:

@@ -44,22 +44,60 @@ class Box:
 
 
 @dataclass(frozen=True)
+class MapRadius:
+    """Entrywise radii of an enclosed map (docs/semantics.md §1.13): the true map's
+    coefficients lie within these radii of the map's own (its centre), so its successor is
+    ``A ξ + B u + c + E w + d`` for some ``d`` with
+
+        |d_i| ≤ Σ_j rA_ij |ξ_j| + Σ_p rB_ip |u_p| + rc_i + Σ_q rE_iq |w_q|.
+    """
+
+    A: Mat
+    B: Mat
+    c: Vec
+    E: Mat | None = None
+
+    def bound(self, xi, u, w=None) -> Vec:
+        """The exact bound on ``|d_i|`` at (ξ, u, w)."""
+        out = []
+        for i, row in enumerate(self.A):
+            b = sum((r * abs(Fraction(x)) for r, x in zip(row, xi)), Fraction(0))
+            b += sum((r * abs(Fraction(x)) for r, x in zip(self.B[i], u)), Fraction(0)) + self.c[i]
+            if self.E is not None and w is not None:
+                b += sum((r * abs(Fraction(x)) for r, x in zip(self.E[i], w)), Fraction(0))
+            out.append(b)
+        return tuple(out)
+
+    def width(self) -> Fraction:
+        """The widest radius of any coefficient."""
+        rows = list(self.A) + list(self.B) + [self.c] + (list(self.E) if self.E is not None else [])
+        return max((r for row in rows for r in row), default=Fraction(0))
+
+
+@dataclass(frozen=True)
 class AffineMap:
-    """One mode edge's dynamics ``ξ' = A ξ + B u + c + E w`` with ``w ∈ W`` (a box)."""
+    """One mode edge's dynamics ``ξ' = A ξ + B u + c + E w`` with ``w ∈ W`` (a box).
+
+    ``radius``: the map is an enclosure (a sampled continuous-time map, §1.13) and these
+    coefficients are its centre; ``source`` keeps what it was computed from (for ``relcheck
+    show`` and the report)."""
 
     A: Mat
     B: Mat
     c: Vec | None = None
     E: Mat | None = None
     W: Box | None = None
+    radius: MapRadius | None = None
+    source: object = field(default=None, compare=False, repr=False)
 
     def __post_init__(self):
         n = len(self.A)
         if self.c is None:
             object.__setattr__(self, "c", tuple(Fraction(0) for _ in range(n)))
 
-    def apply(self, xi, u, w=None) -> Vec:
-        """Exact successor of ``ξ`` under input ``u`` (and disturbance ``w``)."""
+    def apply(self, xi, u, w=None, d=None) -> Vec:
+        """Exact successor of ``ξ`` under input ``u`` (and disturbance ``w``, enclosure
+        term ``d``)."""
         out = []
         for i, row in enumerate(self.A):
             v = sum((a * x for a, x in zip(row, xi)), Fraction(0))
@@ -67,17 +105,38 @@ class AffineMap:
             v += self.c[i]
             if self.E is not None and w is not None:
                 v += sum((e * ww for e, ww in zip(self.E[i], w)), Fraction(0))
+            if d is not None:
+                v += d[i]
             out.append(v)
         return tuple(out)
+
+    def admits(self, xi, u, w=None, d=None) -> bool:
+        """Whether ``w`` is a disturbance and ``d`` an enclosure term this map can produce
+        at (ξ, u): ``w ∈ W`` (none without E) and ``|d_i|`` within the radius bound (``d``
+        zero or absent without a radius)."""
+        if self.E is not None:
+            if w is None or len(w) != len(self.W.lo) or not self.W.contains(w):
+                return False
+        elif w:
+            return False
+        if d is None or not any(d):
+            return True
+        return self.radius is not None and all(abs(x) <= b for x, b in zip(d, self.radius.bound(xi, u, w)))
 
 
 @dataclass(frozen=True)
 class Edge:
-    """A channel/mode transition ``source → target`` labelled by the map ``map``."""
+    """A channel/mode transition ``source → target`` labelled by the map ``map``; with
+    ``when``, only under those plant input values (a switched plant: the input selects
+    the dynamics, docs/design-format.md)."""
 
     source: str
     target: str
     map: str
+    when: tuple[Vec, ...] | None = None
+
+    def enabled(self, u) -> bool:
+        return self.when is None or tuple(u) in self.when
 
 
 @dataclass(frozen=True)
@@ -146,9 +205,25 @@ class Plant:
         return self.inputs.dim
 
     def edges_from(self, mode: str, u=None) -> tuple[Edge, ...]:
-        """The edges leaving ``mode`` (under the input ``u``: every edge, until edges carry
-        input guards)."""
-        return tuple(e for e in self.edges if e.source == mode)
+        """The edges leaving ``mode`` that the input ``u`` enables (every edge when ``u`` is
+        None: for listings only, never for a successor)."""
+        index = self.__dict__.get("_by_mode")
+        if index is None:
+            index = {}
+            for e in self.edges:
+                index.setdefault(e.source, []).append(e)
+            index = {m: tuple(es) for m, es in index.items()}
+            object.__setattr__(self, "_by_mode", index)
+        out = index.get(mode, ())
+        if u is None:
+            return out
+        u = tuple(u)
+        return tuple(e for e in out if e.when is None or u in e.when)
+
+    @property
+    def switched(self) -> bool:
+        """Whether some edge is guarded by input values."""
+        return any(e.when is not None for e in self.edges)
 
 
 @dataclass(frozen=True)

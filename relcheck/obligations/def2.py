@@ -61,7 +61,7 @@ def _family(rm, mode, ui, u, kappa, eps_max, optimise, split) -> Family:
         else:
             uvars, u_terms = None, list(u)
         succ = [sym_successors(q, grid, st.cell, mode, uc, f"s{ci}") for ci, (uc, _) in enumerate(cands)]
-        xs = plant_successors(q, plant, edges, st.xi, [u_terms] * len(cands), "c")
+        xs = plant_successors(q, plant, [edges] * len(cands), st.xi, [u_terms] * len(cands), "c")
         enabled = {ci: (sym_enabled(grid, succ[ci]), step_bound(rm, st.kappa, st.eps, dmap_term(rel.d, u_terms, uc)))
                    for ci, (uc, _) in enumerate(cands)}
         atoms: dict = {}

@@ -55,13 +55,13 @@ def _family(ctx, rm, mode, j, uhat, kappa, eps_max, optimise, split) -> Family:
     """
     plant, grid = rm.plant, rm.grid
     cands = _matched_inputs(rm, ctx, mode, uhat)
-    edges = plant.edges_from(mode, uhat)
+    edges_of = [plant.edges_from(mode, u) for u in cands]         # the plant's edges under each matched u
 
     def open_(q):
         st = cell_state(q, rm, kappa, optimise, eps_max, cell_first=True)
         succs = sym_successors(q, grid, st.cell, mode, uhat, "s")
         q.add(sym_enabled(grid, succs))
-        xs = plant_successors(q, plant, edges, st.xi, [list(u) for u in cands], "u")
+        xs = plant_successors(q, plant, edges_of, st.xi, [list(u) for u in cands], "u")
         bounds = {ui: step_bound(rm, st.kappa, st.eps, rm.d(uhat, u)) for ui, u in enumerate(cands)}
         atoms: dict = {}
 
@@ -72,7 +72,7 @@ def _family(ctx, rm, mode, j, uhat, kappa, eps_max, optimise, split) -> Family:
                     if piece["u"] is not None and ui != piece["u"]:
                         continue
                     per_edge = []
-                    for ei, e in enumerate(edges):
+                    for ei, e in enumerate(edges_of[ui]):
                         if piece["e"] is not None and ei != piece["e"]:
                             continue
                         x1 = xs[(ui, ei)].terms
@@ -93,7 +93,8 @@ def _family(ctx, rm, mode, j, uhat, kappa, eps_max, optimise, split) -> Family:
             ws = {key: q.values(s.w) for key, s in xs.items()}
             return replay_acasr_step(rm, mode, j, [int(v) for v in q.values(st.cell.k)], q.values(st.xi),
                                      q.value(st.eps), ws, cands, kappa)
-        return [Piece(p["label"], failure(p), replay) for p in _pieces(rm, edges, cands, split)]
+        return [Piece(p["label"], failure(p), replay)
+                for p in _pieces(rm, edges_of[0] if cands else (), cands, split)]
     return Family(f"{mode}:u{j}", f"mode {mode}, abstract input {[str(x) for x in uhat]}", open_,
                   cell_vars(grid))
 

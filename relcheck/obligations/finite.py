@@ -59,7 +59,7 @@ def _direct_post(grid, sid: int, u: int) -> set[int]:
     x = grid.lattice.point(k)
     uval = grid.inputs[u]
     out, blocked = set(), False
-    for e in grid.plant.edges_from(mode):
+    for e in grid.plant.edges_from(mode, uval):
         kp = grid.lattice.round_point(grid.plant.maps[e.map].apply(x, uval))
         if grid.lattice.contains_k(kp):
             out.add(grid.state_id(e.target, kp))

@@ -52,14 +52,17 @@ def cell_state(q, rm, kappa, optimise: bool, eps_max=None, cell_first=False) -> 
     return CellState(cell, xi, eps, kap)
 
 
-def plant_successors(q, plant, edges, xi, inputs, tag) -> dict:
-    """``{(input index, edge index): PlantSucc}`` with the bounds w ∈ W asserted; edges with
-    the same undisturbed map share the successor's terms."""
+def plant_successors(q, plant, edges_of, xi, inputs, tag) -> dict:
+    """``{(input index, edge index): PlantSucc}`` along the edges ``edges_of[i]`` that input
+    ``i`` enables, with the bounds w ∈ W (and d's) asserted; edges with the same exact
+    undisturbed map share the successor's terms."""
     out = {}
     for ui, u in enumerate(inputs):
+        edges = edges_of[ui]
         for ei, e in enumerate(edges):
             same = next((out[(ui, f)] for f in range(ei) if edges[f].map == e.map), None)
-            if same is not None and plant.maps[e.map].E is None:
+            amap = plant.maps[e.map]
+            if same is not None and amap.E is None and amap.radius is None:
                 out[(ui, ei)] = same
                 continue
             s = successor(q, plant.maps[e.map], xi, u, f"{tag}{ui}e{ei}")

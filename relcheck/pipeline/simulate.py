@@ -293,7 +293,7 @@ def simulate(design, controller, steps: int = 60, seed: int = 0, dropout_rate: f
         if mi is None:
             fail(t, f"controller input {v} has no matched plant input")
         _, u, _ = mi
-        edges = plant.edges_from(mode)
+        edges = plant.edges_from(mode, u)
         if not edges:
             fail(t, f"the plant has no edge from mode {mode}")
         e = edges[int(rng.choice(len(edges), p=edge_weights(plant, edges, dropout_rate)))]

@@ -66,7 +66,7 @@ class GridSystem:
         mode, k = self.state_of(sid)
         lat = self.lattice
         out, leaves = set(), False
-        for e in self.plant.edges_from(mode):
+        for e in self.plant.edges_from(mode, self.spec.inputs[j]):
             kp = lat.round_point(self.plant.maps[e.map].apply(lat.point(k), self.spec.inputs[j]))
             if lat.contains_k(kp):
                 out.add(self.state_id(e.target, kp))
@@ -156,8 +156,8 @@ def _build_table(design: Design, name: str):
     blocked = dead = 0
     strides = np.cumprod((1,) + lat.shape[::-1])[:-1][::-1]
     for mi, mode in enumerate(plant.modes):
-        edges = plant.edges_from(mode)
         for j, u in enumerate(spec.inputs):
+            edges = plant.edges_from(mode, u)
             succ, oks = [], []
             for e in edges:
                 kp = successor_indices(plant.maps[e.map], u, lat, kgrid, spec.ties)

@@ -170,7 +170,7 @@ class OFController:
             sid = self.sc.states[i]
             mode = grid.state_of(sid)[0]
             nexts = {self.sc.states[int(t)]: int(t) for t in self._sysc.post(i, v)}
-            for e in plant.edges_from(mode):
+            for e in plant.edges_from(mode, u):
                 # every Ŝ_C successor in e's target mode (with several edges into one mode the
                 # plant's successor along e may lie near another edge's abstract successor)
                 for dst, t in nexts.items():
@@ -198,7 +198,7 @@ class OFController:
             for i in sorted(cands):
                 sid = self.sc.states[i]
                 mode, k = grid.state_of(sid)
-                for e in plant.edges_from(mode):
+                for e in plant.edges_from(mode, u):
                     if e.target != m2:
                         continue
                     now = [s for s in sorted(self.observer.beliefs[b]) if ogrid.state_of(s)[0] == mode]

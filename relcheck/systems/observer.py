@@ -176,7 +176,7 @@ class Observer:
             from .consistency import consistent_inf, nearest_cell
             w = rm.weights
             r_now = rm.radius(self.eps_star)
-            cells = [(tuple(u), None) for u in us] if us is not None else \
+            cells = [(tuple(u), None) for u in us if edge.enabled(u)] if us is not None else \
                 [(None, nearest_cell(rm, uc, grid.inputs, plant.inputs.box) if rm.rel.matching.kind == "nearest"
                   else [(uc[0], uc[0], False)])]
             decided = True
@@ -195,7 +195,7 @@ class Observer:
             if decided:
                 self._cache[key] = ok
                 return ok
-        options = [(list(u), None) for u in us] if us is not None else [None]
+        options = [(list(u), None) for u in us if edge.enabled(u)] if us is not None else [None]
         for opt in options:
             tag = f"f{self.queries}"
             xi = [q.real(f"{tag}_xi{i}") for i in range(plant.n)]
