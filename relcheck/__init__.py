@@ -4,12 +4,28 @@ symbolic control (Mizoguchi & Ushio, V2CPS 2016).
 Public API (explicit, no star imports)::
 
     from relcheck import load_design, build_abstraction, CheckContext, run_obligations
+
+The names are loaded on first use (PEP 562): importing ``relcheck`` (which every
+``relcheck.*`` import does first) loads neither numpy nor z3, so that the command line
+installs its Ctrl-C handling before any heavy import.
 """
-from .systems.abstraction import build_abstraction
-from .io.loader import load_design, parse_design
-from .obligations.catalogue import CATALOGUE, run_obligations
-from .obligations.context import CheckContext, Options
+from importlib import import_module
 
 __version__ = "0.1.0"
-__all__ = ["load_design", "parse_design", "build_abstraction", "CheckContext", "Options",
-           "run_obligations", "CATALOGUE", "__version__"]
+_API = {"load_design": "relcheck.io.loader", "parse_design": "relcheck.io.loader",
+        "build_abstraction": "relcheck.systems.abstraction", "CheckContext": "relcheck.obligations.context",
+        "Options": "relcheck.obligations.context", "run_obligations": "relcheck.obligations.catalogue",
+        "CATALOGUE": "relcheck.obligations.catalogue"}
+__all__ = [*_API, "__version__"]
+
+
+def __getattr__(name):
+    if name in _API:
+        value = getattr(import_module(_API[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'relcheck' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_API))

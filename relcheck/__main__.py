@@ -1,4 +1,14 @@
 """``python -m relcheck``: the command line (:func:`relcheck.cli.main.main`)."""
-from .cli.main import main
+import os
+import signal
+
+
+def _interrupted_early(signum, frame):      # Ctrl-C before main() took over: no traceback
+    os.write(2, b"relcheck: interrupted\n")
+    os._exit(130)
+
+
+signal.signal(signal.SIGINT, _interrupted_early)
+from .cli.main import main  # noqa: E402  (after the handler, on purpose)
 
 raise SystemExit(main())

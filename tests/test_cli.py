@@ -129,8 +129,7 @@ def test_unknown_obligation_id():
 
 
 def test_usage_error_exit_2():
-    rc, out, err = run("check", "--timeout", "-1")
-    assert rc == 2 and "Traceback" not in err and "must be positive" in err
+    assert_bad_input(*run("check", "--timeout", "-1"), "--timeout", "finite number of seconds in (0, ")
 
 
 @pytest.mark.parametrize("where", ["kappa", "matrix", "input"])

@@ -25,13 +25,18 @@ def run(args) -> int:
         raise UsageError(f"--jobs must be ≥ 1 (got {args.jobs})")
     cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=out is not None), progress=prog, jobs=args.jobs,
                    figures_dir=None if out is None else Path(out) / "figures")
-    if args.cross_check:
-        from ..pipeline.crosscheck import cross_check
-        prog("cvc5", stage="cross-check")
-        cert.extra["cross_check"] = cross_check(cert)
-    if out is not None:
-        prog(f"writing {out}", stage="report")
-        write_certification(cert, out)
+    try:
+        if args.cross_check:
+            from ..pipeline.crosscheck import cross_check
+            prog("cvc5", stage="cross-check")
+            cert.extra["cross_check"] = cross_check(cert)
+        if out is not None:
+            prog(f"writing {out}", stage="report")
+            write_certification(cert, out)
+    except BaseException:      # Ctrl-C or an error: the figure worker (still drawing) goes too
+        if getattr(cert, "figure_worker", None) is not None:
+            cert.figure_worker.cancel()
+        raise
     print(results_table(cert.results))
     s = cert.sizes
     if s:

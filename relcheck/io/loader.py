@@ -7,18 +7,21 @@ what was expected and a hint (:class:`relcheck.model.errors.DesignError`).
 """
 from __future__ import annotations
 
+import json
 import math
+import re
 import tomllib
 from fractions import Fraction
 from importlib import resources
 from pathlib import Path
 
-from ..model.design import (DOMAIN_SEMANTICS, NORMS, SPEC_KINDS, TIE_RULES, AffineMap, Box,
-                     ControllerSpec, Design, DMap, Edge, GridAbstraction, InitialState,
-                     InputMatching, InputSet, LinearConstraint, Output, Plant, Region,
-                     Relation, Specification)
+from ..model.design import (DOMAIN_SEMANTICS, NAME_PATTERN, NORMS, SPEC_KINDS, TIE_RULES, AffineMap,
+                            Box, ControllerSpec, Design, DMap, Edge, GridAbstraction, InitialState,
+                            InputMatching, InputSet, LinearConstraint, Output, Plant, Region,
+                            Relation, Specification, is_name)
 from ..model.errors import DesignError, DesignFileError
 from ..model.numbers import fmt, parse_number, toml_float
+from .inputfile import read_capped
 
 EMBEDDED = {"mizoguchi-ushio-2016": "mizoguchi-ushio-2016.toml",
             "quantized-inputs": "quantized-inputs.toml"}
@@ -26,8 +29,19 @@ DEFAULT_DESIGN = "mizoguchi-ushio-2016"
 FORMAT_VERSION = 1
 MAX_DIM = 16
 MAX_LIST = 100000
-MAX_CELLS = 10 ** 8          # lattice cells of one grid abstraction (per mode)
+MAX_INDEX = 2 ** 62          # |k| of a lattice point 2ηk, and cells × modes (int64 headroom)
 MAX_FILE_BYTES = 64 * 2 ** 20
+MAX_MODES = 100000
+MAX_DEPTH = 24               # nesting of arrays and tables (a design needs about 6)
+MAX_TEXT = 10000             # characters of a free-text string (title, reference, note)
+
+
+def count_text(k: int) -> str:
+    """A count for a message; huge ones as a power of ten (never a 4,300-digit int→str)."""
+    k = int(k)
+    if k.bit_length() < 64:
+        return f"{k:,}"
+    return f"about 10^{int(k.bit_length() * 0.30103)}"
 
 
 def _plain(v):
@@ -35,6 +49,8 @@ def _plain(v):
     ``Fraction(1, 200)``), booleans as TOML spells them."""
     if isinstance(v, bool):
         return _Shown("true" if v else "false")
+    if isinstance(v, int) and v.bit_length() >= 64:
+        return _Shown(f"an integer of {v.bit_length()} bits")
     if isinstance(v, Fraction):
         return _Shown(fmt(v))
     if isinstance(v, list):
@@ -75,6 +91,31 @@ def _parse_float(text: str):
         return _BadFloat(text, str(e))
 
 
+_BARE_KEY = re.compile(r"[A-Za-z0-9_.+\-\[\]]{1,200}")
+
+
+def _key(key) -> str:
+    """A key as it appears in a key path: bare when it is a plain name, else quoted as a
+    JSON string (control characters, quotes and line breaks escaped)."""
+    key = str(key)
+    return key if _BARE_KEY.fullmatch(key) else json.dumps(key)
+
+
+def _one_of(names, limit: int = 12) -> str:
+    names = list(names)
+    shown = ", ".join(names[:limit])
+    return "one of " + (shown if len(names) <= limit else f"{shown}, … ({len(names)} in all)")
+
+
+def _name(v, path: str, what: str, source) -> str:
+    """A user-chosen identifier (docs/design-format.md, *Names*)."""
+    if not is_name(v):
+        raise _derr(path, f"not a valid {what} name", value=v,
+                    expected=f"a name matching {NAME_PATTERN} (a letter or digit, then up to 63 letters, "
+                             "digits or _ . + -)", source=source)
+    return v
+
+
 def _derr(path: str, message: str, *, value=None, source=None, **kw) -> DesignError:
     return DesignError(path, message, value=_plain(value), source=source, **kw)
 
@@ -90,6 +131,7 @@ class _Table:
         self.data, self.path, self.source, self.used = data, path, source, set()
 
     def sub(self, key: str) -> str:
+        key = _key(key)
         return f"{self.path}.{key}" if self.path else key
 
     def err(self, key: str | None, msg: str, **kw) -> DesignError:
@@ -124,6 +166,8 @@ class _Table:
             return None
         if not isinstance(v, str):
             raise self.err(key, "must be a string", value=v)
+        if len(v) > MAX_TEXT:
+            raise self.err(key, f"text too long ({len(v)} characters)", expected=f"at most {MAX_TEXT}")
         if choices is not None and v not in choices:
             raise self.err(key, "unknown value", value=v, expected="one of " + ", ".join(map(repr, choices)))
         return v
@@ -135,7 +179,13 @@ class _Table:
                            hint="check the spelling against docs/design-format.md")
 
 
+_MAX_INT_BITS = 665          # |n| < 2^665 ≈ 10^200: the 200-character cap of number strings
+
+
 def _num(v, path, source) -> Fraction:
+    if isinstance(v, int) and not isinstance(v, bool) and v.bit_length() > _MAX_INT_BITS:
+        raise _derr(path, "not an exact number: integer too long", value=_Shown(f"an integer of {v.bit_length()} bits"),
+                    expected="at most 200 digits", source=source)
     if isinstance(v, _BadFloat):
         raise _derr(path, f"not an exact number: {v.reason}", value=v,
                     expected="a finite integer, decimal or fraction", source=source)
@@ -225,11 +275,18 @@ def _plant(t: _Table) -> Plant:
                     if not isinstance(n, int) or isinstance(n, bool) else f"must lie between 1 and {MAX_DIM}",
                     value=n, expected=f"an integer 1 ≤ n ≤ {MAX_DIM}")
     modes = t.get("modes", ["default"])
-    if (not isinstance(modes, list) or not modes or not all(isinstance(m, str) and m for m in modes)):
+    if not isinstance(modes, list) or not modes:
         raise t.err("modes", "must be a non-empty list of names", value=modes)
+    if len(modes) > MAX_MODES:
+        raise t.err("modes", f"{len(modes)} modes", expected=f"at most {MAX_MODES}")
+    for i, mname in enumerate(modes):
+        _name(mname, f"{t.sub('modes')}[{i}]", "mode", t.source)
     if len(set(modes)) != len(modes):
-        raise t.err("modes", "mode names repeat", value=modes)
+        seen = set()
+        dup = next(m for m in modes if m in seen or seen.add(m))
+        raise t.err("modes", "mode names repeat", value=dup)
     modes = tuple(modes)
+    mode_set = frozenset(modes)
 
     inputs = _inputs(t.table("inputs", required=True))
     m = inputs.dim
@@ -237,6 +294,7 @@ def _plant(t: _Table) -> Plant:
     maps_t = t.table("maps", required=True)
     maps = {}
     for name in maps_t.data:
+        _name(name, maps_t.path, "map", t.source)
         mt = maps_t.table(name)
         A = _matrix(mt.get("A", required=True), mt.sub("A"), t.source)
         if len(A) != n or any(len(r) != n for r in A):
@@ -266,7 +324,9 @@ def _plant(t: _Table) -> Plant:
     else:
         if not isinstance(edges_v, list) or not edges_v:
             raise t.err("edges", "must be a non-empty array of tables", value=edges_v)
-        edges = []
+        if len(edges_v) > MAX_LIST:
+            raise t.err("edges", f"{len(edges_v)} edge tables", expected=f"at most {MAX_LIST}")
+        edges = {}                     # insertion-ordered set: O(1) duplicate test
         for i, ev in enumerate(edges_v):
             et = _Table(ev, f"plant.edges[{i}]", t.source)
             src = et.string("from", required=True)
@@ -277,19 +337,19 @@ def _plant(t: _Table) -> Plant:
             mp = et.string("map", required=True)
             et.finish()
             for name, key in [(src, "from")] + [(x, "to") for x in to]:
-                if name not in modes:
+                if name not in mode_set:
                     raise et.err(key, "names an unknown mode", value=name,
-                                 expected="one of " + ", ".join(modes), hint="declare it in plant.modes")
+                                 expected=_one_of(modes), hint="declare it in plant.modes")
             if mp not in maps:
-                raise et.err("map", "names an unknown map", value=mp,
-                             expected="one of " + ", ".join(sorted(maps)))
+                raise et.err("map", "names an unknown map", value=mp, expected=_one_of(sorted(maps)))
             for tgt in to:
-                e = Edge(src, tgt, mp)
-                if e not in edges:
-                    edges.append(e)
+                edges.setdefault(Edge(src, tgt, mp), None)
+            if len(edges) > MAX_LIST:
+                raise et.err("to", f"more than {MAX_LIST} mode edges", expected=f"at most {MAX_LIST} edges in all")
         edges = tuple(edges)
+    sources = {e.source for e in edges}
     for mode in modes:
-        if not any(e.source == mode for e in edges):
+        if mode not in sources:
             raise t.err("edges", f"mode {mode!r} has no outgoing edge", value=mode,
                         hint="every mode needs a successor: add an edge from it (the plant is non-blocking)")
 
@@ -303,8 +363,8 @@ def _plant(t: _Table) -> Plant:
     for i, iv in enumerate(init_v):
         it = _Table(iv, f"plant.initial[{i}]", t.source)
         mode = it.string("mode", default=modes[0] if len(modes) == 1 else None, required=len(modes) > 1)
-        if mode not in modes:
-            raise it.err("mode", "names an unknown mode", value=mode, expected="one of " + ", ".join(modes))
+        if mode not in mode_set:
+            raise it.err("mode", "names an unknown mode", value=mode, expected=_one_of(modes))
         p, b = _point_or_box(it, n)
         it.finish()
         initial.append(InitialState(mode, p, b))
@@ -362,6 +422,7 @@ def _outputs(t: _Table, n: int, modes) -> dict:
     if not isinstance(v, list) or not v:
         raise t.err("outputs", "must be an array of tables", value=v)
     outputs = {}
+    mode_set = frozenset(modes)
     p = None
     for i, ov in enumerate(v):
         ot = _Table(ov, f"plant.outputs[{i}]", t.source)
@@ -388,14 +449,14 @@ def _outputs(t: _Table, n: int, modes) -> dict:
         elif p != dim:
             raise ot.err(None, f"output dimension {dim} differs from {p}", hint="all modes share Y")
         for mname in ms:
-            if mname not in modes:
-                raise ot.err("modes", "names an unknown mode", value=mname, expected="one of " + ", ".join(modes))
+            if mname not in mode_set:
+                raise ot.err("modes", "names an unknown mode", value=mname, expected=_one_of(modes))
             if mname in outputs:
                 raise ot.err("modes", "mode already has an output", value=mname)
             outputs[mname] = out
     missing = [m for m in modes if m not in outputs]
     if missing:
-        raise t.err("outputs", "modes without an output map", value=missing,
+        raise t.err("outputs", "modes without an output map", value=missing[:12],
                     hint="every mode needs H: add it to some [[plant.outputs]] modes list")
     return outputs
 
@@ -424,13 +485,20 @@ def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
         if lo[i] > hi[i]:
             raise t.err("hi", f"hi[{i}] < lo[{i}]", value=[lo[i], hi[i]], expected="lo ≤ hi")
         k0, k1 = _lattice_values(lo[i], hi[i], eta[i])
+        if max(abs(k0), abs(k1)) > MAX_INDEX:
+            raise t.err("eta", f"the lattice index k of the points 2ηk reaches {count_text(max(abs(k0), abs(k1)))} "
+                        f"on axis {i}", value=[eta[i], lo[i], hi[i]], expected=f"|k| ≤ 2^62 (about 4.6·10^18)",
+                        hint="coarsen η or move [lo, hi] nearer to 0")
         cells *= max(k1 - k0 + 1, 0)
         if k0 > k1:
             raise t.err("hi", f"the domain holds no lattice point on axis {i}",
                         value=[lo[i], hi[i]], hint="widen [lo, hi] or refine η")
-    if cells > MAX_CELLS:
-        raise t.err("eta", f"the lattice has {cells} cells per mode", value=list(eta),
-                    expected=f"at most {MAX_CELLS}", hint="coarsen η or shrink [lo, hi]")
+    if cells * len(plant.modes) > MAX_INDEX:
+        # a sanity cap only (state ids stay int64); the memory a command needs is
+        # estimated before it starts (relcheck.systems.abstraction.table_bytes)
+        raise t.err("eta", f"the lattice has {count_text(cells)} cells per mode × {len(plant.modes)} modes",
+                    value=list(eta), expected="at most 2^62 states (about 4.6·10^18)",
+                    hint="coarsen η or shrink [lo, hi]")
     ties = t.string("ties", default="half-up", choices=TIE_RULES)
     ood = t.string("out_of_domain", default="block", choices=DOMAIN_SEMANTICS)
     inp = t.get("inputs", "plant")
@@ -481,7 +549,7 @@ def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
         for i, iv in enumerate(init_v):
             it = _Table(iv, f"{t.sub('initial')}[{i}]", t.source)
             mode = it.string("mode", required=True)
-            if mode not in plant.modes:
+            if not plant.has_mode(mode):
                 raise it.err("mode", "names an unknown mode", value=mode)
             p = _vector(it.get("point", required=True), it.sub("point"), t.source, n)
             it.finish()
@@ -556,6 +624,13 @@ def _relation(name: str, t: _Table, design_abs: dict, plant: Plant) -> Relation:
     if offset < 0:
         raise t.err("offset", "the radius offset must be ≥ 0", value=offset)
     inp = t.get("inputs", "identity")
+    if inp == "nearest" and kind == "acASR" and plant.inputs.kind == "box":
+        # the acASR matches each abstract input with plant inputs: with a box U there is
+        # no finite set to pick the nearest from (relcheck.systems.relations.candidates)
+        raise t.err("inputs", "the nearest matching needs a finite set to choose from, but this acASR relates "
+                    "abstract inputs to the plant's box input set", value=inp,
+                    expected='"identity" or a table with pairs',
+                    hint='use inputs = "identity" (or pairs) here; "nearest" belongs on the acSR (plant → abstraction)')
     if inp in ("identity", "nearest"):
         matching = InputMatching(inp)
     elif isinstance(inp, dict):
@@ -565,7 +640,7 @@ def _relation(name: str, t: _Table, design_abs: dict, plant: Plant) -> Relation:
         bm = it.table("by_mode")
         if bm is not None:
             for mode in bm.data:
-                if mode not in plant.modes:
+                if not plant.has_mode(mode):
                     raise bm.err(mode, "names an unknown mode", value=mode)
                 by_mode[mode] = _pairs(bm.get(mode), bm.sub(mode), t.source, plant.m)
             bm.finish()
@@ -615,7 +690,7 @@ def _region(v, path, source, plant: Plant) -> Region:
             cons.append(LinearConstraint(tuple(Fraction(int(j == i)) for j in range(plant.n)), b.lo[i], b.hi[i]))
     modes = t.get("modes")
     if modes is not None:
-        if not isinstance(modes, list) or not all(isinstance(x, str) and x in plant.modes for x in modes):
+        if not isinstance(modes, list) or not all(isinstance(x, str) and plant.has_mode(x) for x in modes):
             raise t.err("modes", "must list known mode names", value=modes)
         modes = tuple(modes)
     t.finish()
@@ -648,6 +723,20 @@ def _controller(t: _Table | None, plant: Plant) -> ControllerSpec:
 
 
 # ------------------------------------------------------------------------------ entry
+def _depth(v) -> int:
+    """Nesting depth of parsed TOML data (iterative: no recursion on hostile input)."""
+    deepest, stack = 0, [(v, 1)]
+    while stack:
+        x, d = stack.pop()
+        if isinstance(x, dict):
+            x = list(x.values())
+        if isinstance(x, list):
+            deepest = max(deepest, d)
+            if d <= MAX_DEPTH:
+                stack.extend((y, d + 1) for y in x if isinstance(y, (list, dict)))
+    return deepest
+
+
 def parse_design(text: str, source: str = "<string>") -> Design:
     """Parse and validate a design from TOML text."""
     try:
@@ -656,7 +745,14 @@ def parse_design(text: str, source: str = "<string>") -> Design:
         raise DesignFileError("", f"malformed TOML: {e}", source=source,
                               hint="fix the syntax at the line and column given") from None
     except ValueError as e:
-        raise DesignFileError("", f"malformed TOML number: {e}", source=source) from None
+        why = str(e)
+        if "Exceeds the limit" in why:          # tomllib's int(): never show Python's hint
+            why = "an integer literal of more than 4300 digits (numbers have at most 200)"
+        raise DesignFileError("", f"malformed TOML number: {why}", source=source) from None
+    except RecursionError:
+        raise DesignFileError("", "malformed TOML: arrays or tables nested too deeply", source=source) from None
+    if _depth(data) > MAX_DEPTH:
+        raise DesignFileError("", f"arrays or tables nested more than {MAX_DEPTH} levels deep", source=source)
     top = _Table(data, "", source)
     version = top.get("format", FORMAT_VERSION)
     if type(version) is not int or version != FORMAT_VERSION:
@@ -665,13 +761,15 @@ def parse_design(text: str, source: str = "<string>") -> Design:
     reference = top.string("reference", default="")
     plant = _plant(top.table("plant", required=True))
     abs_t = top.table("abstractions", required=True)
-    abstractions = {name: _abstraction(name, abs_t.table(name), plant) for name in abs_t.data}
+    abstractions = {_name(name, abs_t.path, "abstraction", abs_t.source): _abstraction(name, abs_t.table(name), plant)
+                    for name in abs_t.data}
     abs_t.finish()
     if not abstractions:
         raise abs_t.err(None, "at least one abstraction is needed")
     rel_t = top.table("relations", required=True)
     relations = {}
     for name in rel_t.data:
+        _name(name, rel_t.path, "relation", rel_t.source)
         relations[name] = _relation(name, rel_t.table(name), abstractions, plant)
     rel_t.finish()
     for role, kind in (("c", "acASR"), ("o", "acSR")):
@@ -711,23 +809,8 @@ def load_design(spec: str | Path | None = None) -> Design:
     name = str(spec)
     if name in EMBEDDED:
         return parse_design(_embedded_text(name), source=name)
-    path = Path(name)
-    if not path.exists():
-        raise DesignFileError("", f"design file not found: {name}", source=None,
-                              hint="give a path to a .toml design or an embedded name: " + ", ".join(EMBEDDED))
-    if path.is_dir():
-        raise DesignFileError("", f"{name} is a directory, not a design file", source=None)
-    try:
-        size = path.stat().st_size
-    except OSError as e:
-        raise DesignFileError("", f"cannot read {name}: {e.strerror}", source=None) from None
-    if size > MAX_FILE_BYTES:
-        raise DesignFileError("", f"{name} is too large for a design file ({size} bytes)", source=name,
-                              expected=f"at most {MAX_FILE_BYTES} bytes")
-    try:
-        raw = path.read_bytes()
-    except OSError as e:
-        raise DesignFileError("", f"cannot read {name}: {e.strerror}", source=None) from None
+    raw = read_capped(name, MAX_FILE_BYTES, "design file",
+                      missing_hint="give a path to a .toml design or an embedded name: " + ", ".join(EMBEDDED))
     if b"\x00" in raw:
         raise DesignFileError("", "not a text file (it contains NUL bytes)", source=name,
                               hint="a design file is UTF-8 TOML text")

@@ -17,8 +17,10 @@ The same objects are built by :mod:`relcheck.io.loader` from a TOML design file
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from fractions import Fraction
+from functools import cached_property
 from typing import Mapping
 
 from .numbers import parse_number
@@ -30,6 +32,21 @@ TIE_RULES = ("half-up", "half-down", "half-even", "half-away", "half-toward-zero
 NORMS = ("inf", "1", "2")
 DOMAIN_SEMANTICS = ("block", "drop")
 SPEC_KINDS = ("safety", "reach", "reach-avoid", "reach-stay", "recurrence")
+
+#: The grammar of every user-chosen identifier of a design (mode, map, abstraction and
+#: relation names; docs/design-format.md, *Names*): a letter or digit, then up to 63
+#: letters, digits or ``_ . + -``.  The paper's modes ``"00"``..``"11"`` are names.  No
+#: white space, line break, control character, ``;``, ``:``, ``|``, quote, bracket,
+#: backtick, ``< > &`` or ``/``: a name is safe as it is in an SMT-LIB comment, a query
+#: id (``:`` separates its parts), Markdown, HTML, a CSV cell (it cannot start with
+#: ``= + - @``), a terminal and a file name (it cannot be ``.`` or ``..``).
+NAME_PATTERN = r"[A-Za-z0-9][A-Za-z0-9_.+-]{0,63}"
+_NAME = re.compile(NAME_PATTERN)
+
+
+def is_name(s) -> bool:
+    """Whether ``s`` follows the name grammar :data:`NAME_PATTERN`."""
+    return isinstance(s, str) and _NAME.fullmatch(s) is not None
 
 
 @dataclass(frozen=True)
@@ -146,7 +163,31 @@ class Plant:
         return self.inputs.dim
 
     def edges_from(self, mode: str) -> tuple[Edge, ...]:
-        return tuple(e for e in self.edges if e.source == mode)
+        """The edges leaving ``mode``, in design order (a precomputed index: O(1))."""
+        return self._edges_by_source.get(mode, ())
+
+    def has_mode(self, mode) -> bool:
+        """Whether ``mode`` is one of ``modes`` (O(1))."""
+        return isinstance(mode, str) and mode in self._mode_positions
+
+    def mode_index(self, mode: str) -> int:
+        """Position of ``mode`` in ``modes`` (O(1); ``ValueError`` when unknown, like
+        ``modes.index``)."""
+        try:
+            return self._mode_positions[mode]
+        except KeyError:
+            raise ValueError(f"{mode!r} is not a mode") from None
+
+    @cached_property
+    def _edges_by_source(self) -> dict[str, tuple[Edge, ...]]:
+        out: dict[str, list[Edge]] = {}
+        for e in self.edges:
+            out.setdefault(e.source, []).append(e)
+        return {k: tuple(v) for k, v in out.items()}
+
+    @cached_property
+    def _mode_positions(self) -> dict[str, int]:
+        return {m: i for i, m in enumerate(self.modes)}
 
 
 @dataclass(frozen=True)

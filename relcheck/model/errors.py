@@ -37,7 +37,7 @@ class DesignError(RelcheckError, ValueError):
         where = f"{self.source}: " if self.source else ""
         text = f"{where}{self.path}: {self.message}" if self.path else f"{where}{self.message}"
         if self.value is not None:
-            shown = repr(self.value)
+            shown = _shown(self.value)
             if len(shown) > 120:
                 shown = shown[:117] + "..."
             text += f" (got {shown})"
@@ -46,6 +46,29 @@ class DesignError(RelcheckError, ValueError):
         if self.hint:
             text += f". Hint: {self.hint}"
         return text
+
+
+def _shown(value) -> str:
+    """``repr`` of an offending value, bounded: a container is cut after a few hundred
+    items, and an integer too long for ``int → str`` is described, not converted."""
+    def walk(v, budget):
+        budget[0] -= 1
+        if budget[0] < 0:
+            return "…"
+        if isinstance(v, int) and not isinstance(v, bool) and v.bit_length() > 256:
+            return f"<an integer of {v.bit_length()} bits>"
+        if isinstance(v, (list, tuple)):
+            inner = ", ".join(walk(x, budget) for x in v[:20]) + (", …" if len(v) > 20 else "")
+            return f"[{inner}]" if isinstance(v, list) else f"({inner}{',' if len(v) == 1 else ''})"
+        if isinstance(v, dict):
+            items = list(v.items())[:20]
+            return "{" + ", ".join(f"{k!r}: {walk(x, budget)}" for k, x in items) + (", …" if len(v) > 20 else "") + "}"
+        try:
+            r = repr(v)
+        except ValueError:                  # e.g. a Fraction beyond the int → str limit
+            return f"<{type(v).__name__}>"
+        return r[:200]
+    return walk(value, [400])
 
 
 def _rebuild(cls, path, message, value, expected, hint, source):

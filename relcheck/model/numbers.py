@@ -6,6 +6,7 @@ code: this is a small explicit parser, not ``eval`` or ``sympify``.
 """
 from __future__ import annotations
 
+import math
 import re
 from fractions import Fraction
 
@@ -69,19 +70,67 @@ def parse_number(value) -> Fraction:
 
 
 def toml_float(text: str) -> Fraction:
-    """``parse_float`` hook for :func:`tomllib.loads`: TOML floats become exact."""
+    """``parse_float`` hook for :func:`tomllib.loads`: TOML floats become exact (with the
+    same length cap as number strings)."""
     if text.lower().lstrip("+-") in ("inf", "nan"):
         raise ValueError(f"{text} is not a finite number")
+    if len(text) > _MAX_LEN:
+        raise ValueError(f"number literal too long ({len(text)} characters; at most {_MAX_LEN})")
     parsed = _parse_decimal(text)
     if parsed is None:
         raise ValueError(f"bad float literal {text!r}")
     return parsed
 
 
+_SHOWN_DIGITS = 120      # fmt shows p/q exactly up to about this many digits
+
+
+def int_text(n: int) -> str:
+    """``str(n)`` for an integer of any size (Python refuses ``int → str`` beyond 4,300
+    digits; relcheck's own exact values may be longer, e.g. a long simulation)."""
+    n = int(n)
+    if n.bit_length() < 12000:          # < 3,613 digits: within the interpreter's limit
+        return str(n)
+    if n < 0:
+        return "-" + int_text(-n)
+    k = int(n.bit_length() * 0.30103) // 2      # split at 10^k, about half the digits
+    hi, lo = divmod(n, 10 ** k)
+    return int_text(hi) + int_text(lo).rjust(k, "0")
+
+
+def approx_text(q, digits: int = 6) -> str:
+    """``q`` to ``digits`` significant digits, for any size (no float overflow, no
+    int → str limit): ``1.5e+500``, ``0.333333``."""
+    q = Fraction(q)
+    if q == 0:
+        return "0"
+    try:
+        f = float(q)
+        if f != 0 and math.isfinite(f) and abs(f) >= 1e-300:
+            return f"{f:.{digits}g}"
+    except OverflowError:
+        pass
+    a = abs(q)
+    e = int((a.numerator.bit_length() - a.denominator.bit_length()) * 0.30103)
+    scaled = a / Fraction(10) ** e
+    while scaled >= 10:
+        scaled, e = scaled / 10, e + 1
+    while scaled < 1:
+        scaled, e = scaled * 10, e - 1
+    return f"{'-' if q < 0 else ''}{float(scaled):.{digits}g}e{e:+d}"
+
+
+def _digits(q: Fraction) -> int:
+    return int((q.numerator.bit_length() + q.denominator.bit_length()) * 0.30103) + 1
+
+
 def fmt(q: Fraction | int, digits: int = 6) -> str:
     """Human rendering of an exact rational: ``0.032`` when the decimal is exact and
-    short, else ``p/q (≈decimal)``.  Display only."""
+    short, else ``p/q (≈decimal)``; beyond about 120 digits only ``≈decimal`` with the
+    size of the exact value.  Display only."""
     q = Fraction(q)
+    if _digits(q) > _SHOWN_DIGITS:
+        return f"≈{approx_text(q, digits)} (exact value of about {_digits(q)} digits)"
     if q.denominator == 1:
         return str(q.numerator)
     d = q.denominator
@@ -98,10 +147,10 @@ def fmt(q: Fraction | int, digits: int = 6) -> str:
         s = s[:-places] + "." + s[-places:]
         s = s.rstrip("0").rstrip(".")
         return ("-" if q < 0 else "") + s
-    return f"{q.numerator}/{q.denominator} (≈{float(q):.{digits}g})"
+    return f"{q.numerator}/{q.denominator} (≈{approx_text(q, digits)})"
 
 
 def to_json_number(q: Fraction) -> str:
-    """Exact textual form used in JSON outputs (``"4/125"`` or ``"3"``)."""
+    """Exact textual form used in JSON outputs (``"4/125"`` or ``"3"``), for any size."""
     q = Fraction(q)
-    return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
+    return int_text(q.numerator) if q.denominator == 1 else f"{int_text(q.numerator)}/{int_text(q.denominator)}"

@@ -26,12 +26,18 @@ transition on the measured output or a blocking controller raise
 from __future__ import annotations
 
 import csv
+import functools
 import io
 from dataclasses import dataclass, field
 from fractions import Fraction
 
 from ..model.errors import RelcheckError, UsageError
+from ..model.numbers import int_text
 from ..obligations.replay import plant_output
+
+MAX_STEPS = 10_000          # --steps (docs: the exact state grows with every step)
+MAX_SEED = 2 ** 64 - 1
+EXACT_CELL_CHARS = 200      # trace.csv: exact p/q only up to this length (else left empty)
 
 
 class MonitorViolation(RelcheckError):
@@ -81,36 +87,68 @@ class Trace:
         """Number of losses per channel."""
         return [sum(1 for r in self.steps if r.losses[c]) for c in range(len(self.channels))]
 
-    def to_csv(self) -> str:
-        """One row per step (time 1..N): exact values (fractions as ``p/q``) and float
-        columns; deterministic."""
-        steps = self.steps
+    def csv_header(self) -> list:
         n = len(self.records[0].xi)
-        m = len(steps[0].u) if steps else 0
+        m = len(self.records[1].u) if len(self.records) > 1 else 0
         ny = len(self.records[0].y)
-        head = (["time", "controller_state_before", "input_index"]
+        return (["time", "controller_state_before", "input_index"]
                 + [f"u{i + 1}" for i in range(m)] + [f"u{i + 1}_float" for i in range(m)]
                 + ["edge_map", "mode"] + [f"loss_{c + 1}" for c in range(len(self.channels))]
                 + [f"xi{i + 1}" for i in range(n)] + [f"xi{i + 1}_float" for i in range(n)]
                 + ["y_c", "y_c_float"] + [f"y{i + 1}" for i in range(ny)]
                 + ["controller_state", "observer_candidates", "controller_candidates"])
+
+    @staticmethod
+    def csv_row(r) -> list:
+        return ([r.time, r.q_from, r.input_index]
+                + [exact_cell(x) for x in r.u] + [float_cell(x) for x in r.u]
+                + [r.edge_map, r.mode] + [int(b) for b in r.losses]
+                + [exact_cell(x) for x in r.xi] + [float_cell(x) for x in r.xi]
+                + ([exact_cell(r.y_c), float_cell(r.y_c)] if r.y_c is not None else ["", ""])
+                + [exact_cell(x) for x in r.y]
+                + [r.q, r.n_observer, r.n_controller])
+
+    def write_csv(self, f) -> None:
+        """Stream the CSV to the text file ``f``, one row per step (time 1..N): exact
+        values (fractions as ``p/q``, left empty beyond 200 characters: the exact state
+        grows with every step) and float columns; deterministic.  Linear in the steps."""
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(self.csv_header())
+        for r in self.steps:
+            w.writerow(self.csv_row(r))
+
+    def to_csv(self) -> str:
+        """:meth:`write_csv` into a string."""
         buf = io.StringIO()
-        w = csv.writer(buf, lineterminator="\n")
-        w.writerow(head)
-        for r in steps:
-            w.writerow([r.time, r.q_from, r.input_index]
-                       + [str(x) for x in r.u] + [repr(float(x)) for x in r.u]
-                       + [r.edge_map, r.mode] + [int(b) for b in r.losses]
-                       + [str(x) for x in r.xi] + [repr(float(x)) for x in r.xi]
-                       + ([str(r.y_c), repr(float(r.y_c))] if r.y_c is not None else ["", ""])
-                       + [str(x) for x in r.y]
-                       + [r.q, r.n_observer, r.n_controller])
+        self.write_csv(buf)
         return buf.getvalue()
+
+
+def exact_cell(x) -> str:
+    """``p/q`` (or ``p``) of an exact value when at most 200 characters long, else ``""``
+    (never a 4,300-digit ``int → str``: the length is known from the bit lengths first)."""
+    x = Fraction(x)
+    if (x.numerator.bit_length() + x.denominator.bit_length()) * 0.30103 > EXACT_CELL_CHARS + 2:
+        return ""
+    text = int_text(x.numerator) if x.denominator == 1 else f"{int_text(x.numerator)}/{int_text(x.denominator)}"
+    return text if len(text) <= EXACT_CELL_CHARS else ""
+
+
+def float_cell(x) -> str:
+    """The nearest double of an exact value (``inf`` beyond the double range)."""
+    try:
+        return repr(float(x))
+    except OverflowError:
+        return "inf" if x > 0 else "-inf"
 
 
 # ------------------------------------------------------------------------ channel
 def _bit_modes(plant) -> bool:
-    ms = plant.modes
+    return _bit_mode_names(tuple(plant.modes))
+
+
+@functools.lru_cache(maxsize=16)
+def _bit_mode_names(ms: tuple) -> bool:
     return (len({len(m) for m in ms}) == 1 and all(set(m) <= {"0", "1"} for m in ms)
             and set(ms[0]) <= {"0"} and len(ms[0]) > 0)
 
@@ -164,21 +202,22 @@ def edge_weights(plant, edges, p: float) -> list:
 
 
 # ------------------------------------------------------------------------ the loop
-def _continuous_output(plant, xi):
+def _output_row(plant):
+    """The first row of the first quantized output rule (y_c = C[0]·ξ), or None."""
     for m in plant.modes:
         out = plant.outputs[m]
         if out.kind == "quantized":
-            return sum((c * x for c, x in zip(out.C[0], xi)), Fraction(0))
+            return out.C[0]
     return None
 
 
 def _fmt_vec(v) -> str:
     """Exact when short, else ≈ 10 significant digits (the exact values are in trace.csv)."""
-    from ..model.numbers import fmt
+    from ..model.numbers import approx_text, fmt
     out = []
     for x in v:
         t = fmt(Fraction(x))
-        out.append(t if len(t) <= 24 else f"≈{float(x):.10g}")
+        out.append(t if len(t) <= 24 else f"≈{approx_text(x, 10)}")
     return "(" + ", ".join(out) + ")"
 
 
@@ -249,8 +288,10 @@ def simulate(design, controller, steps: int = 60, seed: int = 0, dropout_rate: f
     """Run the closed loop for ``steps`` steps; raise :class:`MonitorViolation` when the
     plant leaves the certified relation (its ``trace`` ends with the violating step)."""
     import numpy as np
-    if steps < 0:
-        raise UsageError(f"--steps must be ≥ 0 (got {steps})")
+    if isinstance(steps, bool) or not isinstance(steps, int) or not 0 <= steps <= MAX_STEPS:
+        raise UsageError(f"--steps must be an integer in [0, {MAX_STEPS}] (got {steps!r})")
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed <= MAX_SEED:
+        raise UsageError(f"--seed must be an integer in [0, 2^64) (got {seed!r})")
     if not 0.0 <= dropout_rate <= 1.0:
         raise UsageError(f"--dropout-rate must lie in [0, 1] (got {dropout_rate})")
     K, plant = controller, design.plant
@@ -260,9 +301,13 @@ def simulate(design, controller, steps: int = 60, seed: int = 0, dropout_rate: f
     mode, xi = s0.mode, _draw_initial(rng, s0)
     q = _initial_state(K, plant, mode, xi)
 
+    yc_row = _output_row(plant)
+    weights = {}                 # per mode: the channel's edge probabilities (computed once)
+
     def record(t, **kw):
         cands, b = K.states[q]
-        return StepRecord(time=t, mode=mode, xi=xi, y=plant_output(plant, mode, xi), y_c=_continuous_output(plant, xi),
+        y_c = sum((c * x for c, x in zip(yc_row, xi)), Fraction(0)) if yc_row is not None else None
+        return StepRecord(time=t, mode=mode, xi=xi, y=plant_output(plant, mode, xi), y_c=y_c,
                           q=q, n_observer=len(K.observer.beliefs[b]), n_controller=len(cands), **kw)
 
     trace = Trace(design.title, seed, dropout_rate, channel_labels(plant))
@@ -289,7 +334,10 @@ def simulate(design, controller, steps: int = 60, seed: int = 0, dropout_rate: f
         edges = plant.edges_from(mode)
         if not edges:
             fail(t, f"the plant has no edge from mode {mode}")
-        e = edges[int(rng.choice(len(edges), p=edge_weights(plant, edges, dropout_rate)))]
+        ws = weights.get(mode)
+        if ws is None:
+            ws = weights[mode] = edge_weights(plant, edges, dropout_rate)
+        e = edges[int(rng.choice(len(edges), p=ws))]
         amap = plant.maps[e.map]
         xi = amap.apply(xi, u, _draw_w(rng, amap))
         mode = e.target

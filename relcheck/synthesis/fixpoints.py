@@ -788,9 +788,9 @@ def _controller_from_json(data, grid, path: str) -> ControllerAutomaton:
         if not isinstance(s, dict) or set(s) - {"mode", "point"} or "mode" not in s or "point" not in s:
             raise err(p, "must be an object {mode, point}", value=s)
         mode = s["mode"]
-        if mode not in plant.modes:
+        if not plant.has_mode(mode):
             raise err(f"{p}.mode", "names an unknown mode", value=mode,
-                      expected="one of " + ", ".join(plant.modes))
+                      expected="one of " + ", ".join(plant.modes[:12]) + (", …" if len(plant.modes) > 12 else ""))
         pt = vector(s["point"], f"{p}.point", lat.n)
         k = []
         for ax, (x, e) in enumerate(zip(pt, lat.eta)):
@@ -866,14 +866,13 @@ def _controller_from_json(data, grid, path: str) -> ControllerAutomaton:
                                str(data.get("abstraction", "")), note)
 
 
+MAX_AUTOMATON_BYTES = 256 * 2 ** 20
+
+
 def load_controller(path, grid) -> ControllerAutomaton:
-    """Read an explicit Ŝ_C from a JSON file (decimals kept exact)."""
-    import json
-    from pathlib import Path
-    from ..model.errors import DesignFileError
-    try:
-        text = Path(path).read_text("utf-8")
-        data = json.loads(text, parse_float=str)
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
-        raise DesignFileError(str(path), f"cannot read the controller: {e}") from None
+    """Read an explicit Ŝ_C from a JSON file (decimals kept exact).  The file is read as
+    untrusted input: a regular file of at most 256 MiB, JSON within the caps of
+    :func:`relcheck.io.inputfile.load_json` (nesting depth, value count, number length)."""
+    from ..io.inputfile import load_json
+    data = load_json(path, MAX_AUTOMATON_BYTES, "controller automaton (JSON)")
     return ControllerAutomaton.from_json(data, grid, "controller")

@@ -12,6 +12,7 @@ absorb the disturbance.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
@@ -21,6 +22,51 @@ from .grid import Lattice, round_int_array
 from .finite import FiniteSystem
 
 _INT64_SAFE = 2 ** 62
+
+# Peak memory of _build_table (tracemalloc, numpy buffers included; docs/design-format.md,
+# *Resource budget*), measured on 14 shapes (n = 1..4, 1..30 modes, 1..8 inputs, 1..5
+# edges per mode, 10⁴..10⁶ cells): peak ≈ 97 B × T + 29 B × n·C, T = C·U·E the bound on
+# the transitions before duplicates and blocked pairs are removed.  The constants below
+# are those rounded up (the estimate was 12-25 % above every measured peak).
+BYTES_PER_TRANSITION = 104
+BYTES_PER_CELL_AXIS = 32
+BYTES_PER_PAIR = 16           # the finite system's offset table, per (state, input)
+
+
+@dataclass(frozen=True)
+class TableEstimate:
+    """What building the transition table of one grid abstraction costs (an upper
+    bound): ``cells`` per mode × ``modes``, ``inputs`` abstract inputs, ``edges`` mode
+    edges in all; ``transitions`` ≤ cells · inputs · edges."""
+
+    name: str
+    cells: int
+    modes: int
+    inputs: int
+    edges: int
+    n: int
+
+    @property
+    def transitions(self) -> int:
+        return self.cells * self.inputs * self.edges
+
+    @property
+    def bytes(self) -> int:
+        return (BYTES_PER_TRANSITION * self.transitions + BYTES_PER_CELL_AXIS * self.n * self.cells
+                + BYTES_PER_PAIR * self.cells * self.modes * self.inputs + 2 ** 20)
+
+
+def table_estimate(design: Design, name: str) -> TableEstimate:
+    """The memory bound of :func:`_build_table` for the abstraction ``name`` (exact
+    integers; nothing is allocated)."""
+    spec = design.abstractions[name]
+    p = design.plant
+    return TableEstimate(name, Lattice.of(spec).size, len(p.modes), len(spec.inputs), len(p.edges), p.n)
+
+
+def used_abstractions(design: Design) -> tuple[str, ...]:
+    """The abstractions the pipeline uses: those of the c- and o-relations (sorted)."""
+    return tuple(sorted({design.relations[r].abstraction for r in ("c", "o") if r in design.relations}))
 
 
 class GridSystem:
@@ -89,7 +135,7 @@ class GridSystem:
         return self.lattice.size
 
     def state_id(self, mode: str, k) -> int:
-        return self.plant.modes.index(mode) * self.ncells + self.lattice.index_of(k)
+        return self.plant.mode_index(mode) * self.ncells + self.lattice.index_of(k)
 
     def state_of(self, sid: int) -> tuple[str, tuple[int, ...]]:
         got = self._state_cache.get(sid)
@@ -127,13 +173,18 @@ def successor_indices(Amap: AffineMap, u, lat: Lattice, kgrid, ties: str) -> lis
             for aj, kj in zip(a, kgrid):
                 if aj:
                     T += aj * kj
-            out.append(round_int_array(T, D, ties))
+            k = round_int_array(T, D, ties)
         else:  # exact big integers (object arrays): slow but never wrong
             T = np.full(kgrid[0].shape, b, dtype=object)
             for aj, kj in zip(a, kgrid):
                 if aj:
                     T = T + aj * kj.astype(object)
-            out.append(round_int_array(T, D, ties).astype(np.int64))
+            k = round_int_array(T, D, ties)
+        # a successor index beyond the lattice only matters as "outside the domain": clip it
+        # to one step outside (exact comparisons), so that it fits int64 (η = 1e-19 with
+        # an input of 10 gives k ≈ 5·10¹⁹)
+        lo, hi = lat.k_lo[i] - 1, lat.k_hi[i] + 1
+        out.append(np.minimum(np.maximum(k, lo), hi).astype(np.int64))
     return out
 
 
@@ -166,7 +217,7 @@ def _build_table(design: Design, name: str):
                 for i in range(lat.n):
                     ok &= (kp[i] >= lat.k_lo[i]) & (kp[i] <= lat.k_hi[i])
                     flat += (kp[i] - lat.k_lo[i]) * strides[i]
-                tgt = plant.modes.index(e.target)
+                tgt = plant.mode_index(e.target)
                 succ.append(tgt * ncells + flat)
                 oks.append(ok)
             all_ok = np.logical_and.reduce(oks)
@@ -181,13 +232,19 @@ def _build_table(design: Design, name: str):
     src = np.concatenate(src_parts)
     inp = np.concatenate(inp_parts)
     dst = np.concatenate(dst_parts)
-    # remove duplicate transitions (two edges may round to the same state)
-    key = (src * nU + inp) * (len(plant.modes) * ncells) + dst
-    key, first = np.unique(key, return_index=True)
-    src, inp, dst = src[first], inp[first], dst[first]
-    init = np.array(sorted({plant.modes.index(m) * ncells + lat.index_of(lat.round_point(p))
-                            for m, p in spec.initial}), dtype=np.int64)
     nstates = len(plant.modes) * ncells
+    # remove duplicate transitions (two edges may round to the same state)
+    if nstates * nU * nstates < 2 ** 63:
+        key = (src * nU + inp) * nstates + dst
+        key, first = np.unique(key, return_index=True)
+    else:                         # the packed key would overflow int64: sort the triples
+        order = np.lexsort((dst, inp, src))
+        src, inp, dst = src[order], inp[order], dst[order]
+        first = np.flatnonzero(np.concatenate(([True], (np.diff(src) != 0) | (np.diff(inp) != 0)
+                                               | (np.diff(dst) != 0))))
+    src, inp, dst = src[first], inp[first], dst[first]
+    init = np.array(sorted({plant.mode_index(m) * ncells + lat.index_of(lat.round_point(p))
+                            for m, p in spec.initial}), dtype=np.int64)
 
     def state_label(sid, _lat=lat, _n=ncells, _modes=plant.modes):
         m, c = divmod(int(sid), _n)
