@@ -4,13 +4,38 @@ from __future__ import annotations
 import json
 
 from ..model.errors import RelcheckError
+from .budget import over_budget, require, size_text, tables_for
 from .exits import EXIT
 from ..pipeline.progress import Progress
 from ..io.loader import load_design
 from ..io.report import results_table, write_smt2
-from ..obligations.catalogue import BY_ID, run_obligations
+from ..obligations.catalogue import BY_ID, CATALOGUE, run_obligations
 from ..obligations.context import CheckContext, Options
-from ..obligations.result import combine
+from ..obligations.result import UNKNOWN, Result, combine
+
+TABLE_ONLY = "side.uniform-input-r"     # reads Û(x̂) from the c-abstraction's table under every engine
+
+
+def _budgeted(d, args) -> tuple[list[str] | None, Result | None]:
+    """The obligations to run within the memory budget.  With ``--engine symbolic`` no
+    relation step builds a table; only side.uniform-input-r reads the c-abstraction's
+    table, and when that does not fit it is reported unknown (never holds) instead of
+    refusing the run.  Otherwise a design over budget is refused before any work."""
+    mm = getattr(args, "max_memory", None)
+    selected = [o.id for o in CATALOGUE if not args.only or o.id in args.only]
+    if args.engine == "symbolic":
+        got = over_budget(d, tables_for("check", d, "symbolic", selected), mm)
+        if got is None:
+            return args.only, None
+        _, need, have, why = got
+        skipped = Result(TABLE_ONLY, BY_ID[TABLE_ONLY].reference, "", UNKNOWN, engine="exact", route="not run",
+                         reason=f"not run: it reads the enabled inputs from the c-abstraction's transition table, "
+                                f"about {size_text(need)}, beyond the memory budget of {size_text(have)} ({why})")
+        return [i for i in selected if i != TABLE_ONLY], skipped
+    require(d, tables_for("check", d, args.engine, selected), mm,
+            "Coarsen η, or run `relcheck check --engine symbolic`, which builds no transition table for the "
+            "relation steps.")
+    return args.only, None
 
 
 def run(args) -> int:
@@ -19,11 +44,17 @@ def run(args) -> int:
         bad = [i for i in args.only if i not in BY_ID]
         if bad:
             raise RelcheckError(f"--only: unknown obligation id {bad[0]!r}; known: {', '.join(BY_ID)}")
+    only, skipped = _budgeted(d, args)
     ctx = CheckContext(d, Options(timeout_s=args.timeout, engine=args.engine, keep_smt2=bool(args.smt2)))
     prog = Progress(not args.quiet and not args.json)
     prog("building abstractions", stage="check")
     ctx.grids
-    results = run_obligations(ctx, args.only, progress=lambda i: prog(i))
+    results = run_obligations(ctx, only, progress=lambda i: prog(i)) if only != [] else []
+    if skipped is not None:
+        skipped.statement = BY_ID[TABLE_ONLY].render(ctx)
+        order = [o.id for o in CATALOGUE]
+        results.append(skipped)
+        results.sort(key=lambda r: order.index(r.id))
     params = {}
     if args.tightest:
         from ..obligations.tightest import tightest_parameters

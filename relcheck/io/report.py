@@ -1,19 +1,23 @@
 """Reports: the terminal table, SMT-LIB2 files, report.json and report.md."""
 from __future__ import annotations
 
+import hashlib
 import os
 import re
 from pathlib import Path
 
+from .safe_text import md_code, md_fence, md_text, one_line
 
 
 def results_table(results) -> str:
+    """The terminal table of ``results`` (every cell through :func:`safe_text.one_line`:
+    a counterexample summary quotes design data)."""
     rows = [("obligation", "verdict", "queries", "time", "note")]
     for r in results:
-        note = r.counterexample.summary if r.counterexample else (r.reason or r.route)
+        note = one_line(r.counterexample.summary if r.counterexample else (r.reason or r.route))
         if len(note) > 90:
             note = note[:87] + "..."
-        rows.append((r.id, r.verdict, str(r.queries), f"{r.seconds * 1000:.0f} ms", note))
+        rows.append((one_line(r.id), r.verdict, str(r.queries), f"{r.seconds * 1000:.0f} ms", note))
     w = [max(len(row[i]) for row in rows) for i in range(4)]
     out = []
     for n, row in enumerate(rows):
@@ -96,13 +100,23 @@ def _is_paper(d) -> bool:
     return d.source == "mizoguchi-ushio-2016"
 
 
+def smt2_digests(r) -> list[str]:
+    """SHA-256 (hex) of each SMT-LIB file body :func:`write_smt2` writes for ``r``, in the
+    order of :func:`smt2_paths`: the text relcheck decided, so that a re-solver can refuse
+    a file that differs from it (:func:`relcheck.pipeline.crosscheck.cross_check_written`)."""
+    if not r.smt2:
+        return []
+    return [hashlib.sha256(body.encode("utf-8")).hexdigest() for body in _smt2_bodies(r)]
+
+
 def certification_json(cert) -> dict:
     from ..smt import query as smt
     d = cert.design
     res = []
     for r in cert.results:
         j = r.to_json()
-        j["smt2"] = [f"smt2/{p}" for p in smt2_paths(r)]
+        j["smt2"] = [f"smt2/{p}" for p in smt2_paths(r)] if r.smt2 else []
+        j["smt2_sha256"] = smt2_digests(r)
         res.append(j)
     return {
         "schema": SCHEMA,
@@ -129,17 +143,24 @@ def _md_cex(ce) -> str:
     body = _json.dumps(ce.to_json(), indent=1, ensure_ascii=False)
     if len(body) > 4000:
         body = body[:4000] + "\n…"
-    return f"**Counterexample** (replayed exactly: {'yes' if ce.replayed else 'no'}): {ce.summary}\n\n```json\n{body}\n```\n"
+    return (f"**Counterexample** (replayed exactly: {'yes' if ce.replayed else 'no'}): {md_text(ce.summary)}\n\n"
+            + md_fence(body, "json"))
 
 
 def certification_markdown(cert, figures=()) -> str:
+    """report.md.  Every design-derived string (title, reference, basis, statements,
+    reasons, counterexample summaries and data) goes through the Markdown escapers of
+    :mod:`relcheck.io.safe_text`: no heading, raw HTML or code-fence escape can come from
+    the design."""
     from ..smt import query as smt
     d = cert.design
-    L = ["# relcheck proof-obligation report", "", f"**Design:** {d.title}  ", f"**Reference:** {d.reference}  ",
-         f"**Verdict:** **{cert.verdict}** — {cert.basis}  ", f"**Solver:** {smt.solver_name()}; total time {cert.seconds:.2f} s", "",
+    T = md_text
+    L = ["# relcheck proof-obligation report", "", f"**Design:** {T(d.title)}  ", f"**Reference:** {T(d.reference)}  ",
+         f"**Verdict:** **{T(cert.verdict)}** — {T(cert.basis)}  ",
+         f"**Solver:** {T(smt.solver_name())}; total time {cert.seconds:.2f} s", "",
          "## Summary", "", "| obligation | paper | verdict | queries | time |", "|---|---|---|---|---|"]
     for r in cert.results:
-        L.append(f"| `{r.id}` | {r.reference} | **{r.verdict}** | {r.queries} | {r.seconds * 1000:.0f} ms |")
+        L.append(f"| {md_code(r.id)} | {T(r.reference)} | **{T(r.verdict)}** | {r.queries} | {r.seconds * 1000:.0f} ms |")
     s = cert.sizes
     if s:
         paper = _is_paper(d)
@@ -159,27 +180,28 @@ def certification_markdown(cert, figures=()) -> str:
     if cert.parameters:
         L += ["", "## Parameters", "", "| relation | claimed κ | tightest κ (claimed β) | smallest β that can hold | route |", "|---|---|---|---|---|"]
         for role, p in cert.parameters.items():
-            L.append(f"| {role} | {p['claimed_kappa']} | {p['tightest_kappa_text']} | {p['smallest_beta_text']} | {p.get('route', '')} |")
+            L.append(f"| {T(role)} | {T(p['claimed_kappa'])} | {T(p['tightest_kappa_text'])} | {T(p['smallest_beta_text'])} "
+                     f"| {T(p.get('route', ''))} |")
     ex = cert.extra
     if "thm4_every_epsilon" in ex:
         L += ["", "## Beyond the band", "",
-              f"thm4.closed-loop for every ε1 ≥ κ, ε2 ≥ κ' (not only the reachable band): **{ex['thm4_every_epsilon']['verdict']}**.  ",
-              f"thm2.observer for every ε ≥ κ': **{ex.get('thm2_every_epsilon', {}).get('verdict', 'not run')}**."]
+              f"thm4.closed-loop for every ε1 ≥ κ, ε2 ≥ κ' (not only the reachable band): **{T(ex['thm4_every_epsilon']['verdict'])}**.  ",
+              f"thm2.observer for every ε ≥ κ': **{T(ex.get('thm2_every_epsilon', {}).get('verdict', 'not run'))}**."]
         ce = ex["thm4_every_epsilon"].get("counterexample")
         if ce:
-            L.append(f"\nOutside the band: {ce['summary']}")
+            L.append(f"\nOutside the band: {T(ce['summary'])}")
     L += ["", "## Obligations", ""]
     for r in cert.results:
-        L += [f"### `{r.id}` — {r.verdict}", "", f"*{r.reference}*", ""]
+        L += [f"### {md_code(r.id)} — {T(r.verdict)}", "", f"*{T(r.reference)}*", ""]
         if r.statement:
-            L += [f"Statement: {r.statement}", ""]
-        L += [f"Evidence: engine {r.engine or '—'}; route: {r.route or '—'}; {r.queries} queries; {r.seconds * 1000:.1f} ms.", ""]
+            L += [f"Statement: {T(r.statement)}", ""]
+        L += [f"Evidence: engine {T(r.engine or '—')}; route: {T(r.route or '—')}; {r.queries} queries; {r.seconds * 1000:.1f} ms.", ""]
         if r.reason:
-            L += [f"Note: {r.reason}", ""]
+            L += [f"Note: {T(r.reason)}", ""]
         if r.counterexample:
             L.append(_md_cex(r.counterexample))
     if figures:
-        L += ["## Figures", ""] + [f"![{Path(f).stem}](figures/{Path(f).name})" for f in figures] + [""]
+        L += ["## Figures", ""] + [f"![{T(Path(f).stem)}](figures/{_safe(Path(f).name)})" for f in figures] + [""]
     L += ["## Decisions relied on", ""] + [f"- **{t}**: {c}" for t, c in DECISIONS] + [""]
     return "\n".join(L)
 

@@ -93,10 +93,12 @@ def _longest_run(text: str, ch: str) -> int:
 
 def md_code(text) -> str:
     """An inline code span holding ``text`` literally (one line; CommonMark: a fence of
-    more backticks than the longest run inside, padded with spaces)."""
+    more backticks than the longest run inside, padded with a space when the text starts
+    or ends with a backtick)."""
     s = one_line(text)
     fence = "`" * (_longest_run(s, "`") + 1)
-    return f"{fence} {s} {fence}"
+    pad = " " if s.startswith("`") or s.endswith("`") or not s.strip() else ""
+    return f"{fence}{pad}{s}{pad}{fence}"
 
 
 def md_fence(body: str, info: str = "") -> str:

@@ -21,13 +21,23 @@ needed) and, unless asked not to, with z3 from the text, and compares:
 - per query, a decided cvc5 answer that differs from z3's answer on the same text is a
   disagreement whatever the verdict;
 - a cvc5 ``unknown`` (timeout) or a script cvc5 cannot read is *undecided*: never counted
-  as agreement.
+  as agreement;
+- a text that is not as relcheck writes it (:func:`header_problem`: a command inside the
+  comment header, a second ``; expected status:`` line) is refused, not re-solved, and
+  counts as a disagreement.
+
+The cross-check re-solves exactly the text relcheck decided.  In memory
+(:func:`cross_check`) these are the texts the run kept; for a written certification
+(:func:`cross_check_written`) a file is re-solved only when its SHA-256 is the one
+report.json recorded for it (``smt2_sha256``, docs/report-schema.md); a changed,
+missing or unrecorded file is a disagreement.
 
 :func:`cross_check` returns a JSON-ready dict (``agree`` is ``True`` only when nothing
 disagrees and nothing that a verdict rests on is undecided).
 """
 from __future__ import annotations
 
+import hashlib
 import re
 import time
 
@@ -124,15 +134,120 @@ def _regenerate(cert):
     return run_obligations(ctx)
 
 
+def text_sha256(text: str) -> str:
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+_QUERY_LINE = re.compile(r"^;\s*relcheck query\b", re.M)
+_SET_STATUS = re.compile(r"^\(set-info :status (\w+)\)", re.M)
+
+
+def header_problem(text: str) -> str | None:
+    """What is wrong with the comment header of a query text, or None.
+
+    :meth:`relcheck.smt.query.Query.to_smt2` opens every query with comment lines: one
+    ``; relcheck query <id>`` and one ``; expected status: <s>`` before any command, and
+    a ``(set-info :status <s>)`` that agrees.  A text with a command inside that header
+    (a name that smuggled a line break: ``(assert false)``), a second expected-status
+    line or a status that disagrees is not a query relcheck wrote, and is never re-solved
+    as if it were."""
+    lines = text.split("\n")
+    head = []
+    for line in lines:
+        if not line.startswith(";"):
+            break
+        head.append(line)
+    if not head or not _QUERY_LINE.match(head[0]):
+        return "it does not begin with `; relcheck query`"
+    if len(_QUERY_LINE.findall(text)) != 1:
+        return "it has more than one `; relcheck query` line"
+    if len(_EXPECTED.findall(text)) != 1:
+        return "it has no single `; expected status:` line"
+    if not any(_EXPECTED.match(h) for h in head):
+        return "its `; expected status:` line comes after a command"
+    st = _SET_STATUS.search(text)        # relcheck's own, right after the header (z3 adds one of its own later)
+    if st and expected_status(text) != UNKNOWN and st.group(1) != expected_status(text):
+        return "its (set-info :status) disagrees with its expected status"
+    return None
+
+
+def _check_obligation(oid: str, verdict: str, texts, tms: int, z3: bool, disagreements: list, undecided: list,
+                      refused: int = 0) -> dict:
+    """Re-solve the query ``texts`` of one obligation (see the module docstring) and
+    return its entry; ``refused`` queries were not re-solved (their text is not the one
+    relcheck decided) and count against agreement."""
+    counts = {SAT: 0, UNSAT: 0, UNKNOWN: 0, ERROR: refused}
+    as_expected = opposite = 0
+    rejected = refused
+    for i, text in enumerate(texts):
+        exp = expected_status(text)
+        where = {"obligation": oid, "index": i, "query": query_name(text), "expected": exp}
+        problem = header_problem(text)
+        if problem is not None:
+            counts[ERROR] += 1
+            rejected += 1
+            disagreements.append({**where, "why": f"the query text is not as relcheck writes it: {problem}; not re-solved"})
+            continue
+        status, note = solve_cvc5(text, tms)
+        counts[status] += 1
+        where["cvc5"] = status
+        zs = None
+        if z3:
+            zs = solve_z3(text, tms)
+            where["z3"] = zs
+        if status in (SAT, UNSAT):
+            if status == exp:
+                as_expected += 1
+            elif status == _opposite(exp):
+                opposite += 1
+            if zs in (SAT, UNSAT) and zs != status:
+                disagreements.append({**where, "why": "cvc5 and z3 answer differently on the same text"})
+            elif verdict == "holds" and status == _opposite(exp):
+                disagreements.append({**where, "why": "holds was reported but cvc5 finds the query "
+                                                      f"{status} (expected {exp})"})
+        else:
+            undecided.append({**where, "note": note})
+    n = len(texts) + refused
+    if rejected:                  # some text is not the one relcheck decided: never "agrees"
+        agrees = False
+    elif verdict == "holds":
+        agrees = as_expected == n
+    elif verdict == "violated":
+        agrees = opposite >= 1
+        if not agrees and counts[UNKNOWN] + counts[ERROR] == 0:
+            disagreements.append({"obligation": oid, "why": "violated was reported but cvc5 answers every "
+                                                            "query with its expected status"})
+    else:
+        agrees = None
+    return {"verdict": verdict, "queries": n, "cvc5": counts, "agrees": agrees}
+
+
+def _summary(per: dict, disagreements: list, undecided: list, n: int, source: str, z3: bool, timeout_s, t0) -> dict:
+    decided = [v["agrees"] for v in per.values() if v["verdict"] in ("holds", "violated")]
+    return {
+        "solver": solver_name(), "available": True, "source": source, "queries": n,
+        "agree": bool(decided) and all(decided) and not disagreements,
+        "obligations": per, "disagreements": disagreements, "undecided": undecided[:50],
+        "undecided_count": len(undecided), "z3_resolved": z3,
+        "timeout_s": timeout_s, "seconds": round(time.perf_counter() - t0, 3),
+    }
+
+
+def _unavailable() -> dict:
+    return {"solver": "cvc5", "available": False, "agree": None,
+            "reason": "cvc5 is not installed (pip install cvc5); nothing was cross-checked"}
+
+
 def cross_check(cert, *, timeout_s: float | None = None, z3: bool = True) -> dict:
     """Re-solve every kept query of ``cert`` (a :class:`relcheck.pipeline.certify.Certification`
     or a list of :class:`~relcheck.obligations.result.Result`) with cvc5 and compare (see
     the module docstring).  When ``cert`` is a certification that kept no query, the
-    relation obligations are re-run with their queries kept."""
+    relation obligations are re-run with their queries kept.  Each obligation's entry
+    records the SHA-256 of the texts it re-solved (``smt2_sha256``, as report.json does
+    for the written files)."""
     t0 = time.perf_counter()
     if not available():
-        return {"solver": "cvc5", "available": False, "agree": None,
-                "reason": "cvc5 is not installed (pip install cvc5); nothing was cross-checked"}
+        return _unavailable()
     results = _results_of(cert)
     source = "queries kept by the run"
     if hasattr(cert, "results") and not any(r.smt2 for r in results):
@@ -150,45 +265,70 @@ def cross_check(cert, *, timeout_s: float | None = None, z3: bool = True) -> dic
     for r in results:
         if not r.smt2:
             continue
-        counts = {SAT: 0, UNSAT: 0, UNKNOWN: 0, ERROR: 0}
-        as_expected = opposite = 0
-        for i, text in enumerate(r.smt2):
-            n += 1
-            exp = expected_status(text)
-            status, note = solve_cvc5(text, tms)
-            counts[status] += 1
-            where = {"obligation": r.id, "index": i, "query": query_name(text), "expected": exp, "cvc5": status}
-            zs = None
-            if z3:
-                zs = solve_z3(text, tms)
-                where["z3"] = zs
-            if status in (SAT, UNSAT):
-                if status == exp:
-                    as_expected += 1
-                elif status == _opposite(exp):
-                    opposite += 1
-                if zs in (SAT, UNSAT) and zs != status:
-                    disagreements.append({**where, "why": "cvc5 and z3 answer differently on the same text"})
-                elif r.verdict == "holds" and status == _opposite(exp):
-                    disagreements.append({**where, "why": "holds was reported but cvc5 finds the query "
-                                                          f"{status} (expected {exp})"})
-            else:
-                undecided.append({**where, "note": note})
-        if r.verdict == "holds":
-            agrees = as_expected == len(r.smt2)
-        elif r.verdict == "violated":
-            agrees = opposite >= 1
-            if not agrees and counts[UNKNOWN] + counts[ERROR] == 0:
-                disagreements.append({"obligation": r.id, "why": "violated was reported but cvc5 answers every "
-                                                                 "query with its expected status"})
-        else:
-            agrees = None
-        per[r.id] = {"verdict": r.verdict, "queries": len(r.smt2), "cvc5": counts, "agrees": agrees}
-    decided = [v["agrees"] for v in per.values() if v["verdict"] in ("holds", "violated")]
-    return {
-        "solver": solver_name(), "available": True, "source": source, "queries": n,
-        "agree": bool(decided) and all(decided) and not disagreements,
-        "obligations": per, "disagreements": disagreements, "undecided": undecided[:50],
-        "undecided_count": len(undecided), "z3_resolved": z3,
-        "timeout_s": timeout_s, "seconds": round(time.perf_counter() - t0, 3),
-    }
+        n += len(r.smt2)
+        per[r.id] = _check_obligation(r.id, r.verdict, list(r.smt2), tms, z3, disagreements, undecided)
+        per[r.id]["smt2_sha256"] = [text_sha256(t) for t in r.smt2]
+    return _summary(per, disagreements, undecided, n, source, z3, timeout_s, t0)
+
+
+MAX_REPORT_BYTES = 256 * 2 ** 20
+MAX_QUERY_FILE_BYTES = 256 * 2 ** 20
+_SMT2_PATH = re.compile(r"smt2/[A-Za-z0-9_.-]+/(?:[0-9]{4,}|all)\.smt2")
+
+
+def cross_check_written(outdir, *, timeout_s: float = 60.0, z3: bool = True) -> dict:
+    """Re-solve the SMT-LIB files of a written certification (``outdir/report.json`` and
+    ``outdir/smt2/``) with cvc5, but only files whose SHA-256 is the one report.json
+    recorded for them (``smt2_sha256``): a file that was changed after relcheck decided
+    it, is missing, or has no recorded digest is a disagreement and is not re-solved."""
+    import json
+    from pathlib import Path
+    from ..io.inputfile import read_capped
+    t0 = time.perf_counter()
+    if not available():
+        return _unavailable()
+    out = Path(outdir)
+    raw = read_capped(out / "report.json", MAX_REPORT_BYTES, "report.json")
+    try:
+        doc = json.loads(raw.decode("utf-8"))
+        if not isinstance(doc, dict):
+            raise ValueError("not a JSON object")
+    except (ValueError, RecursionError) as e:
+        from ..model.errors import DesignFileError
+        raise DesignFileError("", f"{out / 'report.json'}: not a relcheck report ({e})") from None
+    tms = max(1, int(timeout_s * 1000))
+    per, disagreements, undecided, n = {}, [], [], 0
+    for o in doc.get("obligations", []):
+        paths, digests = o.get("smt2") or [], o.get("smt2_sha256")
+        if not paths:
+            continue
+        oid, verdict = str(o.get("id", "")), str(o.get("verdict", ""))
+        texts, refused = [], 0
+        if not isinstance(digests, list) or len(digests) != len(paths):
+            disagreements.append({"obligation": oid, "why": "report.json records no SHA-256 for these files; "
+                                                            "not re-solved (nothing shows they are what relcheck decided)"})
+            per[oid] = _check_obligation(oid, verdict, [], tms, z3, disagreements, undecided, refused=len(paths))
+            continue
+        for rel, want in zip(paths, digests):
+            where = {"obligation": oid, "file": str(rel)}
+            if not isinstance(rel, str) or not _SMT2_PATH.fullmatch(rel):
+                disagreements.append({**where, "why": "not a path relcheck writes; not re-solved"})
+                refused += 1
+                continue
+            try:
+                raw = read_capped(out / rel, MAX_QUERY_FILE_BYTES, "SMT-LIB file")
+            except OSError as e:
+                disagreements.append({**where, "why": f"cannot read it ({e}); not re-solved"})
+                refused += 1
+                continue
+            got = hashlib.sha256(raw).hexdigest()
+            if got != want:
+                disagreements.append({**where, "why": f"the written file differs from the query relcheck decided "
+                                                      f"(sha256 {got[:16]}…, recorded {str(want)[:16]}…); not re-solved"})
+                refused += 1
+                continue
+            body = raw.decode("utf-8")
+            texts += body[:-1].split("\n(reset)\n") if rel.endswith("/all.smt2") else [body]
+        n += len(texts) + refused
+        per[oid] = _check_obligation(oid, verdict, texts, tms, z3, disagreements, undecided, refused=refused)
+    return _summary(per, disagreements, undecided, n, f"files written in {out}", z3, timeout_s, t0)
