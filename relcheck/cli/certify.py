@@ -6,22 +6,29 @@ from pathlib import Path
 
 from ..model.errors import UsageError
 from ..io.outdir import prepare_out
+from .budget import require, tables_for
 from .exits import EXIT
 from ..pipeline.progress import Progress
 from ..io.loader import load_design
 from ..io.report import write_certification, results_table
+from ..io.safe_text import one_line
 from ..obligations.context import Options
 from ..pipeline.certify import certify
 
 
+WAY_OUT = ("Coarsen η of that abstraction (halving η on one axis halves its cells); "
+           "`relcheck check --engine symbolic` checks the relations without building the tables.")
+
+
 def run(args) -> int:
     d = load_design(args.design)
+    require(d, tables_for("certify", d), getattr(args, "max_memory", None), WAY_OUT)
     out = prepare_out(args.out, args.force) if args.out else None
     prog = Progress(not args.quiet)
     if args.jobs is None:
         from ..pipeline.executor import default_jobs
         args.jobs = default_jobs()
-    if args.jobs < 1:
+    if args.jobs < 1:                      # the parser refuses it; here for callers of run()
         raise UsageError(f"--jobs must be ≥ 1 (got {args.jobs})")
     cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=out is not None), progress=prog, jobs=args.jobs,
                    figures_dir=None if out is None else Path(out) / "figures")
@@ -44,7 +51,7 @@ def run(args) -> int:
         print(f"\nsizes: Ŝ {s['c_abstraction_states']} states, Š {s['o_abstraction_states']}, Ŝ_C {s['spec_states']}, "
               f"observer {s['observer_states']}{' (paper: 10)' if paper else ''}, "
               f"controller {s['controller_states']}{' (paper: 27)' if paper else ''}")
-    print(f"verdict: {cert.verdict} — {cert.basis}")
+    print(f"verdict: {cert.verdict} — {one_line(cert.basis)}")
     code = EXIT[cert.verdict]
     if args.strict and code == 0 and any(r.verdict == "violated" for r in cert.results):
         code = 1

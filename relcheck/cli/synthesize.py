@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 
 from ..model.errors import UsageError
+from .budget import require, tables_for
 from .exits import EXIT
 from ..io.loader import load_design
 from ..io.report import atomic_write, results_table
@@ -21,6 +22,9 @@ from ..systems.spec import band_candidates, band_region
 
 def run(args) -> int:
     d = load_design(args.design)
+    require(d, tables_for("synthesize", d), getattr(args, "max_memory", None),
+            "Coarsen η of the c-abstraction (halving η on one axis halves its cells); "
+            "`relcheck check --engine symbolic` checks the relations without building the table.")
     if d.controller.specification is None:
         raise UsageError("the design has no [controller.specification]")
     ctx = CheckContext(d)
