@@ -140,7 +140,7 @@ def build_parser():
     _design_arg(m)
     m.add_argument("--steps", type=_int_in(0, MAX_STEPS, "--steps"), default=60,
                    help=f"closed-loop steps, 0 ≤ N ≤ {MAX_STEPS} (the exact plant state grows with every step)")
-    m.add_argument("--seed", type=_int_in(0, MAX_SEED, "--seed"), default=0, help=f"0 ≤ S ≤ 2^64 − 1")
+    m.add_argument("--seed", type=_int_in(0, MAX_SEED, "--seed"), default=0, help="0 ≤ S ≤ 2^64 − 1")
     m.add_argument("--dropout-rate", type=_probability, default=0.2, metavar="P")
     m.add_argument("--out", metavar="DIR", default=None)
     m.add_argument("--force", action="store_true")

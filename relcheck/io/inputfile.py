@@ -47,7 +47,7 @@ def read_capped(path, cap: int, what: str = "design file", missing_hint: str | N
         raise DesignFileError("", f"cannot read {name}: {e.strerror}") from None
     if not stat.S_ISREG(st.st_mode):
         raise DesignFileError("", f"{name} is {_kind(st.st_mode)}, not a {what}",
-                              hint=f"give the path of a regular file")
+                              hint="give the path of a regular file")
     flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0) | getattr(os, "O_NOCTTY", 0)
     try:
         fd = os.open(path, flags)
