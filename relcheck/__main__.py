@@ -8,7 +8,8 @@ def _interrupted_early(signum, frame):      # Ctrl-C before main() took over: no
     os._exit(130)
 
 
-signal.signal(signal.SIGINT, _interrupted_early)
+if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:    # a background job keeps ignoring it
+    signal.signal(signal.SIGINT, _interrupted_early)
 from .cli.main import main  # noqa: E402  (after the handler, on purpose)
 
 raise SystemExit(main())

@@ -64,18 +64,49 @@ def test_check_json_has_the_documented_keys():
     assert ce["replayed"] is True
 
 
-def test_check_tiny_timeout_is_unknown_exit_3():
-    """output-aligned's output condition holds, but proving it (unsat, integer rounding)
-    takes tens of milliseconds: with a 1 ms budget it is unknown, never holds."""
-    design = CASES / "output-aligned.toml"
-    rc, out, err = run("check", design, "--only", "o.output-consistency", "--timeout", "1e-6", "--json")
-    assert rc == 3, (out, err)
+@pytest.fixture
+def solver_says_unknown(monkeypatch):
+    """Every solver query answers unknown (as after a timeout), whatever the machine's
+    speed: the deterministic form of "a tiny --timeout"."""
+    from relcheck.smt import query as smt
+
+    def check(self):
+        self.reason = "timeout (forced by the test)"
+        return smt.UNKNOWN
+    monkeypatch.setattr(smt.Query, "check", check)
+
+
+def test_check_unknown_solver_is_unknown_exit_3(solver_says_unknown, capsys):
+    """output-aligned's output condition holds; when the solver answers unknown it is
+    unknown (exit 3) with the solver's reason, never holds (in process, so the patched
+    solver is the one the command uses)."""
+    from relcheck.cli.main import main
+    rc = main(["check", str(CASES / "output-aligned.toml"), "--only", "o.output-consistency", "--engine", "symbolic",
+               "--json"])
+    out = capsys.readouterr().out
+    assert rc == 3, out
     doc = json.loads(out)
     [o] = doc["obligations"]
-    assert o["verdict"] == "unknown" and "timeout" in o["reason"]
+    assert o["verdict"] == "unknown" and "forced" in o["reason"] and o["counterexample"] is None
     assert doc["verdict"] == "unknown"
-    rc, out, err = run("check", design, "--only", "o.output-consistency", "--json")
-    assert rc == 0 and json.loads(out)["obligations"][0]["verdict"] == "holds"
+
+
+def test_check_tiny_timeout_is_unknown_exit_3():
+    """A 1 µs budget (1 ms after rounding) on a violated step: whether the solver finds
+    the counterexample in time depends on the machine, so the answer may be unknown (exit
+    3, with the timeout as reason) or violated with an exactly replayed counterexample
+    (exit 1); never holds.  The normal run is violated."""
+    design = CASES / "kappa-small.toml"
+    rc, out, err = run("check", design, "--only", "c.acasr.step", "--engine", "symbolic", "--timeout", "1e-6", "--json")
+    doc = json.loads(out)
+    [o] = doc["obligations"]
+    assert o["verdict"] != "holds" and doc["verdict"] != "holds"
+    if o["verdict"] == "unknown":
+        assert rc == 3 and "timeout" in o["reason"], (out, err)
+    else:
+        assert rc == 1 and o["verdict"] == "violated" and o["counterexample"]["replayed"] is True
+    rc, out, err = run("check", design, "--only", "c.acasr.step", "--engine", "symbolic", "--json")
+    assert rc == 1 and json.loads(out)["obligations"][0]["verdict"] == "violated"
 
 
 def test_show_paper_sizes():
@@ -247,7 +278,6 @@ def test_certify_violated_exit_1(write):
 
 def _timed_out_are_never_holds(doc):
     timed_out = [o for o in doc["obligations"] if "timeout" in (o.get("reason") or "")]
-    assert timed_out, "the tiny timeout did not bite"
     for o in timed_out:
         if "decided by the explicit engine" in o["reason"]:
             # auto: the symbolic engine timed out and the exact per-cell engine decided;
@@ -263,33 +293,41 @@ def _timed_out_are_never_holds(doc):
 
 
 def test_certify_tiny_timeout_is_unknown_never_holds(tmp_path):
-    """The paper's closed-loop queries take milliseconds: a 1 ms timeout leaves
-    thm4.closed-loop undecided, so the verdict is unknown (exit 3)."""
+    """The paper with a 1 ms budget per query: whatever timed out is unknown (or decided
+    by the exact engine), never holds; the verdict is certified only when thm4.closed-loop
+    itself was decided within the budget (how much finishes depends on the machine)."""
     out = tmp_path / "out"
     rc, stdout, err = run("certify", "--timeout", "1e-6", "--quiet", "--out", out)
-    assert rc == 3, (stdout, err)
     doc = json.loads((out / "report.json").read_text(encoding="utf-8"))
-    assert doc["verdict"] == "unknown"
     _timed_out_are_never_holds(doc)
     t4 = next(o for o in doc["obligations"] if o["id"] == "thm4.closed-loop")
-    assert t4["verdict"] == "unknown" and "timeout" in t4["reason"]
-
-
-def test_certify_tiny_timeout_on_small_names_the_undecided_hypotheses(tmp_path):
-    """On the small design the closed-loop queries finish within 1 ms, so thm4 is decided
-    directly although some hypotheses timed out; the basis names them as unknown."""
-    out = tmp_path / "out"
-    rc, stdout, err = run("certify", SMALL, "--timeout", "1e-6", "--quiet", "--out", out)
-    doc = json.loads((out / "report.json").read_text(encoding="utf-8"))
-    timed_out = _timed_out_are_never_holds(doc)
-    t4 = next(o for o in doc["obligations"] if o["id"] == "thm4.closed-loop")
-    if t4["verdict"] == "holds":
-        assert rc == 0 and doc["verdict"] == "certified"
-        for o in timed_out:
-            if o["verdict"] == "unknown":
-                assert f"{o['id']} (unknown)" in doc["basis"]
+    if doc["verdict"] == "certified":
+        assert rc == 0 and t4["verdict"] == "holds"
     else:
-        assert rc == 3 and t4["verdict"] == "unknown"
+        assert rc == 3 and doc["verdict"] == "unknown" and t4["verdict"] != "holds", (stdout, err)
+
+
+def test_certify_names_the_undecided_hypotheses(monkeypatch):
+    """The solver answers unknown on c.acasr.step's queries only (deterministic, in
+    process): thm4.closed-loop is decided directly and the basis names c.acasr.step as
+    unknown."""
+    from relcheck.io.loader import load_design
+    from relcheck.obligations.context import Options
+    from relcheck.pipeline.certify import certify
+    from relcheck.smt import query as smt
+    real = smt.Query.check
+
+    def check(self):
+        if self.name.startswith("c.acasr.step"):
+            self.reason = "timeout (forced by the test)"
+            return smt.UNKNOWN
+        return real(self)
+    monkeypatch.setattr(smt.Query, "check", check)
+    cert = certify(load_design(SMALL), Options(engine="symbolic"), tightest=False, jobs=1)
+    step = cert.result("c.acasr.step")
+    assert step.verdict == "unknown" and "forced" in step.reason
+    assert cert.result("thm4.closed-loop").verdict == "holds"
+    assert cert.verdict == "certified" and "c.acasr.step (unknown)" in cert.basis
 
 
 # --------------------------------------------------------------- atomic report.json

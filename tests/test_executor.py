@@ -102,32 +102,62 @@ def test_figure_worker_draws_every_figure_of_a_2d_design(tmp_path):
     assert names == ["belief-sizes.png", "output-condition.png", "winning-domain.png"]
 
 
+#: Where certify is interrupted: ``imports`` while the interpreter loads numpy (seen in
+#: ``-X importtime`` lines on stderr: a submodule of numpy is done, numpy is not), then
+#: the progress lines ``[  t s] stage: item`` certify prints at each stage.
+CTRL_C_STAGES = {"imports": " numpy._core", "abstractions": "] abstractions:", "obligations": "] obligations:",
+                 "synthesis": "] synthesis:", "output feedback": "] output feedback:", "closed loop": "] closed loop:"}
+
+
+def _lines(stream, q):
+    for line in iter(stream.readline, ""):
+        q.put(line)
+    q.put(None)
+
+
 @needs_fork
-@pytest.mark.parametrize("after", [0.4, 2.0])
-def test_ctrl_c_stops_certify_and_its_workers(tmp_path, after):
-    """Ctrl-C (SIGINT to the whole process group) at any stage: exit 130, no traceback, no
-    process left behind, no report.json (the forked helpers ignore SIGINT and are killed by
-    the parent; the pool workers are terminated)."""
+@pytest.mark.parametrize("stage", list(CTRL_C_STAGES))
+def test_ctrl_c_stops_certify_and_its_workers(tmp_path, stage):
+    """Ctrl-C (SIGINT to the whole process group) at each stage, start-up imports
+    included: exit 130 with "relcheck: interrupted", no traceback (not even z3's at
+    interpreter exit), no process left behind, no report.json.  The signal is sent when
+    the stage's line appears on stderr, never after a fixed delay."""
+    import queue
     import signal
     import subprocess
     import sys
-    import time
+    import threading
     out = tmp_path / "out"
-    p = subprocess.Popen([sys.executable, "-m", "relcheck.cli", "certify", "--out", str(out)],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+    p = subprocess.Popen([sys.executable, "-X", "importtime", "-m", "relcheck.cli", "certify", "--out", str(out)],
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True,
                          preexec_fn=_default_sigint)
-    time.sleep(after)
-    os.killpg(p.pid, signal.SIGINT)
+    q: queue.Queue = queue.Queue()
+    threading.Thread(target=_lines, args=(p.stderr, q), daemon=True).start()
+    seen, eof = [], False
     try:
-        _, err = p.communicate(timeout=60)
-    except subprocess.TimeoutExpired:
+        while True:
+            line = q.get(timeout=120)
+            if line is None:
+                eof = True
+                break
+            seen.append(line)
+            if CTRL_C_STAGES[stage] in line:
+                os.killpg(p.pid, signal.SIGINT)
+                break
+        p.wait(timeout=60)
+    except (queue.Empty, subprocess.TimeoutExpired):
         os.killpg(p.pid, signal.SIGKILL)
-        pytest.fail("certify hung after Ctrl-C")
+        pytest.fail(f"certify hung at stage {stage}")
+    while not eof:                      # the rest of stderr (the reader thread ends at EOF)
+        line = q.get(timeout=30)
+        eof = line is None
+        seen += [] if eof else [line]
+    err = "".join(line for line in seen if not line.startswith("import time:"))
     if p.returncode == 0:
-        pytest.skip("certify finished before the interrupt")
+        pytest.skip(f"certify finished before the interrupt at {stage}")
     assert p.returncode == 130, err
-    assert "Traceback" not in err and "interrupted" in err
-    time.sleep(0.5)
+    assert "Traceback" not in err and "Exception ignored" not in err, err
+    assert err.rstrip().endswith("relcheck: interrupted"), err
     import shutil
     if shutil.which("pgrep"):
         left = subprocess.run(["pgrep", "-g", str(p.pid)], capture_output=True, text=True).stdout.split()

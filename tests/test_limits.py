@@ -48,16 +48,14 @@ def test_query_timeout_is_unknown():
 def test_tiny_real_timeout_never_changes_a_verdict(name):
     """Options(timeout_s=1e-6) (1 ms per query): every obligation is either unknown (with
     the timeout as its reason) or has its normal verdict; never a holds it does not have.
-    output-aligned's output condition (unsat, tens of ms) is always cut short."""
+    (How much finishes within 1 ms depends on the machine; that an unknown solver answer
+    always becomes unknown is checked deterministically below, with a forced unknown.)"""
     res = run_obligations(CheckContext(load_design(name), Options(timeout_s=1e-6)))
     for r in res:
         assert r.verdict in ("unknown", normal(name)[r.id]), (r.id, r.verdict)
         if r.verdict == "unknown":
             assert "timeout" in r.reason or "canceled" in r.reason, r.reason
             assert r.counterexample is None
-    if name.endswith("output-aligned.toml"):
-        by = {r.id: r.verdict for r in res}
-        assert normal(name)["o.output-consistency"] == "holds" and by["o.output-consistency"] == "unknown"
 
 
 @pytest.fixture
@@ -306,3 +304,75 @@ def test_fuzz_harness_round_trips_the_shipped_designs():
         orig = load_design(name)
         assert again.plant == orig.plant and again.relations == orig.relations
         assert again.abstractions == orig.abstractions and again.controller == orig.controller
+
+
+# ================================================================ memory budget
+def _grid_design(side, modes, inputs, fan, n=2):
+    """A design with ``side``ⁿ cells per mode, ``modes`` modes in a ring with ``fan``
+    edges each, ``inputs`` abstract inputs (built in code: no file)."""
+    from fractions import Fraction as F
+    from relcheck.model.design import AffineMap, Box, Design, Edge, GridAbstraction, InitialState, InputSet, Output, Plant
+    names = tuple(f"m{i}" for i in range(modes))
+    A = tuple(tuple(F(1, 2) if i == j else F(0) for j in range(n)) for i in range(n))
+    plant = Plant(n=n, modes=names, maps={"f": AffineMap(A=A, B=tuple((F(1),) for _ in range(n)))},
+                  edges=tuple(Edge(names[i], names[(i + k) % modes], "f") for i in range(modes) for k in range(fan)),
+                  inputs=InputSet.finite([(F(j, 10 * inputs),) for j in range(inputs)]),
+                  outputs={m: Output.constant([0]) for m in names},
+                  initial=(InitialState(names[0], point=(F(0),) * n),))
+    eta = F(1, 2 * (side - 1))
+    ga = GridAbstraction("c", eta=(eta,) * n, domain=Box((F(0),) * n, (F(1),) * n), inputs=plant.inputs.values,
+                         initial=((names[0], (F(0),) * n),))
+    return Design("memory", plant, {"c": ga}, {})
+
+
+@pytest.mark.parametrize("side,modes,inputs,fan,n", [(100, 1, 1, 1, 2), (60, 4, 2, 2, 2), (40, 3, 3, 3, 2),
+                                                      (20000, 2, 2, 2, 1), (12, 3, 2, 2, 3)])
+def test_table_estimate_bounds_the_measured_peak(side, modes, inputs, fan, n):
+    """The estimate (docs/design-format.md, *Resource budget*) is above the builder's
+    tracemalloc peak (numpy's buffers are traced) and within 2× of it: the constants are
+    neither unsafe nor so loose that they refuse designs that fit."""
+    import gc
+    import tracemalloc
+    from relcheck.systems.abstraction import _build_table, table_estimate
+    d = _grid_design(side, modes, inputs, fan, n)
+    est = table_estimate(d, "c")
+    assert est.cells == side ** n and est.transitions == side ** n * inputs * modes * fan
+    gc.collect()
+    tracemalloc.start()
+    try:
+        system, _, _ = _build_table(d, "c")
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert system.n_transitions <= est.transitions
+    assert peak <= est.bytes <= 2 * peak + 2 ** 21, (peak, est.bytes)
+
+
+def test_budget_sizes_and_the_available_memory():
+    import argparse
+    from relcheck.cli.budget import available_memory, budget, parse_size
+    assert parse_size("512M") == 512 * 2 ** 20 and parse_size("1.5GiB") == 3 * 2 ** 29
+    assert parse_size("2GB") == 2 * 10 ** 9 and parse_size("1000") == 1000 and parse_size(" 4 g ") == 4 * 2 ** 30
+    for bad in ("", "0", "-1G", "lots", "1e9", "4X", "nan", "9" * 30):
+        with pytest.raises(argparse.ArgumentTypeError):
+            parse_size(bad)
+    avail, source = available_memory()
+    assert avail > 0 and source
+    assert budget(12345) == (12345, "--max-memory")
+    b, why = budget(None)
+    assert b == avail * 3 // 4 and "available memory" in why
+
+
+def test_memory_over_budget_is_refused_before_any_work(monkeypatch):
+    """Nothing is built when the estimate is over the budget: the refusal names the
+    numbers and the way out."""
+    from relcheck.cli.budget import require
+    from relcheck.systems import abstraction
+    monkeypatch.setattr(abstraction, "_build_table", lambda *a: pytest.fail("a table was built"))
+    d = _grid_design(1000, 4, 2, 2)
+    with pytest.raises(LimitExceeded) as ei:
+        require(d, ["c"], 10 * 2 ** 20, "Coarsen η.")
+    msg = str(ei.value)
+    assert "1,000,000 cells × 4 modes × 2 inputs × 8 edges" in msg and "10.0 MiB (--max-memory)" in msg
+    assert msg.endswith("Coarsen η.") and ei.value.exit_code == 2
+    require(d, ["c"], 2 ** 40, "")        # fits: no error, still nothing built

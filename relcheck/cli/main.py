@@ -225,8 +225,10 @@ def main(argv=None) -> int:
     hard_exit = argv is None
     try:
         try:
-            if hard_exit:     # from here on Ctrl-C is a KeyboardInterrupt (the __main__ modules
-                signal.signal(signal.SIGINT, signal.default_int_handler)   # install an early handler)
+            # from here on Ctrl-C is a KeyboardInterrupt (the __main__ modules install an
+            # early handler); a SIGINT ignored from the start (a background job) stays ignored
+            if hard_exit and signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
+                signal.signal(signal.SIGINT, signal.default_int_handler)
             code = _run(argv)
         finally:
             if hard_exit:     # the work is done (or failing): a late Ctrl-C changes nothing
