@@ -38,7 +38,7 @@ def run(args) -> int:
             prog("cvc5", stage="cross-check")
             cert.extra["cross_check"] = cross_check(cert)
         if out is not None:
-            prog(f"writing {out}", stage="report")
+            prog(f"writing {one_line(out)}", stage="report")
             write_certification(cert, out)
     except BaseException:      # Ctrl-C or an error: the figure worker (still drawing) goes too
         if getattr(cert, "figure_worker", None) is not None:

@@ -229,6 +229,9 @@ def main(argv=None) -> int:
             # early handler); a SIGINT ignored from the start (a background job) stays ignored
             if hard_exit and signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
                 signal.signal(signal.SIGINT, signal.default_int_handler)
+            if hard_exit:     # the last line of defence: nothing printed can drive the terminal
+                from ..io.safe_text import TerminalWriter
+                sys.stdout, sys.stderr = TerminalWriter(sys.stdout), TerminalWriter(sys.stderr)
             code = _run(argv)
         finally:
             if hard_exit:     # the work is done (or failing): a late Ctrl-C changes nothing

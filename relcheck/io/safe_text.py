@@ -12,6 +12,7 @@ sink                   escaper
 terminal (one line)    :func:`one_line` — ANSI sequences removed, other control and
                        invisible format characters shown as ``\\xNN`` / ``\\uNNNN``
 terminal (a block)     :func:`terminal` — the same, newlines and tabs kept
+                       (:class:`TerminalWriter`: a stream that applies it)
 SMT-LIB ``;`` comment  :func:`comment_line` — :func:`one_line`: no line break can end
                        the comment
 Markdown + HTML text   :func:`md_text` — one line; ``& < >`` as entities, Markdown
@@ -107,3 +108,22 @@ def md_fence(body: str, info: str = "") -> str:
     s = terminal(body)
     fence = "`" * max(3, _longest_run(s, "`") + 1)
     return f"{fence}{info}\n{s}\n{fence}\n"
+
+
+class TerminalWriter:
+    """A text stream that passes everything through :func:`terminal` before writing to
+    ``stream``: the command line wraps standard output and error in it, so that no ESC
+    or other control character reaches the terminal even from a string no escaper saw."""
+
+    def __init__(self, stream):
+        self._stream = stream
+
+    def write(self, text) -> int:
+        self._stream.write(terminal(text))
+        return len(text)
+
+    def flush(self):
+        self._stream.flush()
+
+    def __getattr__(self, name):          # fileno, isatty, encoding, buffer, ...
+        return getattr(self._stream, name)

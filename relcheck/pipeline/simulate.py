@@ -163,7 +163,8 @@ def channel_labels(plant) -> list:
     out = []
     for c in range(len(plant.modes[0])):
         set_modes = [m for m in plant.modes if m[c] == "1"]
-        into = [e for e in plant.edges if e.target in set_modes]
+        in_set = set(set_modes)
+        into = [e for e in plant.edges if e.target in in_set]
         sensor = bool(set_modes) and all(plant.outputs[m].kind == "constant" for m in set_modes)
         actuator = bool(into) and all(all(b == 0 for row in plant.maps[e.map].B for b in row) for e in into)
         name = "plant→controller" if sensor and not actuator else "controller→plant" if actuator and not sensor \
