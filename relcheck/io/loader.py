@@ -16,7 +16,7 @@ from pathlib import Path
 from ..model.design import (DOMAIN_SEMANTICS, NORMS, SPEC_KINDS, TIE_RULES, AffineMap, Box, ControllerSpec,
                             Design, DMap, Edge, GridAbstraction, InitialState, InputMatching, InputSet,
                             LinearConstraint, Output, Plant, Region, Relation, Specification)
-from ..model.errors import DesignFileError
+from ..model.errors import DesignError, DesignFileError  # noqa: F401  (DesignError: re-exported, loader.DesignError)
 from ..model.numbers import fmt
 from .inputfile import read_capped
 from .toml_values import (MAX_DEPTH, MAX_LIST, _Table, _box, _depth, _derr, _matrix, _name, _num,
