@@ -139,18 +139,18 @@ def text_sha256(text: str) -> str:
 
 
 _QUERY_LINE = re.compile(r"^;\s*relcheck query\b", re.M)
-_SET_STATUS = re.compile(r"^\(set-info :status (\w+)\)", re.M)
 
 
 def header_problem(text: str) -> str | None:
     """What is wrong with the comment header of a query text, or None.
 
     :meth:`relcheck.smt.query.Query.to_smt2` opens every query with comment lines: one
-    ``; relcheck query <id>`` and one ``; expected status: <s>`` before any command, and
-    a ``(set-info :status <s>)`` that agrees.  A text with a command inside that header
-    (a name that smuggled a line break: ``(assert false)``), a second expected-status
-    line or a status that disagrees is not a query relcheck wrote, and is never re-solved
-    as if it were."""
+    ``; relcheck query <id>`` and one ``; expected status: <s>``, before any command.  A
+    text with a command inside that header (a name that smuggled a line break:
+    ``(assert false)``) or a second expected-status or query line is not a query relcheck
+    wrote, and is never re-solved as if it were.  (``(set-info :status …)`` is not
+    compared: it records the solver's answer, which differs from the expected status
+    exactly when the obligation is violated.)"""
     lines = text.split("\n")
     head = []
     for line in lines:
@@ -165,9 +165,6 @@ def header_problem(text: str) -> str | None:
         return "it has no single `; expected status:` line"
     if not any(_EXPECTED.match(h) for h in head):
         return "its `; expected status:` line comes after a command"
-    st = _SET_STATUS.search(text)        # relcheck's own, right after the header (z3 adds one of its own later)
-    if st and expected_status(text) != UNKNOWN and st.group(1) != expected_status(text):
-        return "its (set-info :status) disagrees with its expected status"
     return None
 
 
