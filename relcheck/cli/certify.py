@@ -6,21 +6,28 @@ import sys
 
 from ..model.errors import UsageError
 from ..io.outdir import OutputDir
+from .budget import require, tables_for
 from .exits import EXIT
 from ..pipeline.progress import Progress
 from ..io.loader import load_design
 from ..io.report import write_certification, results_table
+from ..io.safe_text import one_line
 from ..obligations.context import Options
 from ..pipeline.certify import certify
 
 
+WAY_OUT = ("Coarsen η of that abstraction (halving η on one axis halves its cells); "
+           "`relcheck check --engine symbolic` checks the relations without building the tables.")
+
+
 def run(args) -> int:
     d = load_design(args.design)
+    require(d, tables_for("certify", d), getattr(args, "max_memory", None), WAY_OUT)
     prog = Progress(not args.quiet)
     if args.jobs is None:
         from ..pipeline.executor import default_jobs
         args.jobs = default_jobs()
-    if args.jobs < 1:
+    if args.jobs < 1:                      # the parser refuses it; here for callers of run()
         raise UsageError(f"--jobs must be ≥ 1 (got {args.jobs})")
     # --out is locked and staged before the work starts (relcheck.io.outdir, docs/output.md)
     od = OutputDir(args.out, force=args.force, command="certify", protect=[args.design]) \
@@ -37,7 +44,7 @@ def run(args) -> int:
                 prog("cvc5", stage="cross-check")
                 cert.extra["cross_check"] = cross_check(cert)
             if od is not None:
-                prog(f"writing {args.out}", stage="report")
+                prog(f"writing {one_line(args.out)}", stage="report")
                 write_certification(cert, od.staging, run_id=od.run_id)
                 od.commit()
         except BaseException:
@@ -56,7 +63,7 @@ def _summary(cert, d, args) -> int:
               f"observer {s['observer_states']}{' (paper: 10)' if paper else ''}, "
               f"controller {s['controller_states']}{' (paper: 27)' if paper else ''}"
               + (f", deployed {s['deployed_controller_states']}" if s.get("deployed_controller_states") is not None else ""))
-    print(f"verdict: {cert.verdict} — {cert.basis}")
+    print(f"verdict: {cert.verdict} — {one_line(cert.basis)}")
     code = EXIT[cert.verdict]
     if args.strict and code == 0 and any(r.verdict == "violated" for r in cert.results):
         code = 1

@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 
 from ..model.errors import UsageError
+from .budget import require, tables_for
 from .exits import EXIT
 from ..io.loader import load_design
 from ..io.outdir import check_output_file, publish_file
@@ -22,6 +23,9 @@ from ..systems.spec import band_candidates, band_region
 
 def run(args) -> int:
     d = load_design(args.design)
+    require(d, tables_for("synthesize", d), getattr(args, "max_memory", None),
+            "Coarsen η of the c-abstraction (halving η on one axis halves its cells); "
+            "`relcheck check --engine symbolic` checks the relations without building the table.")
     force = getattr(args, "force", False)
     if args.out:
         check_output_file(args.out, force=force)        # refused before the work starts

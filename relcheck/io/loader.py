@@ -13,208 +13,23 @@ from fractions import Fraction
 from importlib import resources
 from pathlib import Path
 
-from ..model.design import (DOMAIN_SEMANTICS, NORMS, SPEC_KINDS, TIE_RULES, AffineMap, Box, MapRadius,
-                     ControllerSpec, Design, DMap, Edge, GridAbstraction, InitialState,
-                     InputMatching, InputSet, LinearConstraint, Output, Plant, Region,
-                     Relation, Specification)
-from ..model.errors import DesignError, DesignFileError
-from ..model.numbers import fmt, parse_number, toml_float
+from ..model.design import (DOMAIN_SEMANTICS, NORMS, SPEC_KINDS, TIE_RULES, AffineMap, Box, ControllerSpec, MapRadius,
+                            Design, DMap, Edge, GridAbstraction, InitialState, InputMatching, InputSet,
+                            LinearConstraint, Output, Plant, Region, Relation, Specification)
+from ..model.errors import DesignError, DesignFileError  # noqa: F401  (DesignError: re-exported, loader.DesignError)
+from ..model.numbers import fmt
+from .inputfile import read_capped
+from .toml_values import (MAX_DEPTH, MAX_LIST, _Table, _box, _depth, _derr, _matrix, _name, _num,
+                          _one_of, _parse_float, _point_or_box, _vec_or_scalar, _vector, count_text)
 
 EMBEDDED = {"mizoguchi-ushio-2016": "mizoguchi-ushio-2016.toml",
             "quantized-inputs": "quantized-inputs.toml"}
 DEFAULT_DESIGN = "mizoguchi-ushio-2016"
 FORMAT_VERSION = 1
 MAX_DIM = 16
-MAX_LIST = 100000
-MAX_CELLS = 10 ** 8          # lattice cells of one grid abstraction (per mode)
+MAX_INDEX = 2 ** 62          # |k| of a lattice point 2ηk, and cells × modes (int64 headroom)
 MAX_FILE_BYTES = 64 * 2 ** 20
-
-
-def _plain(v):
-    """Value as shown in an error message: exact numbers as ``0.005`` (not
-    ``Fraction(1, 200)``), booleans as TOML spells them."""
-    if isinstance(v, bool):
-        return _Shown("true" if v else "false")
-    if isinstance(v, Fraction):
-        return _Shown(fmt(v))
-    if isinstance(v, list):
-        return [_plain(x) for x in v]
-    if isinstance(v, tuple):
-        return tuple(_plain(x) for x in v)
-    if isinstance(v, dict):
-        return {k: _plain(x) for k, x in v.items()}
-    return v
-
-
-class _Shown(str):
-    """A value rendered for an error message: a ``str`` (JSON-friendly) whose repr has
-    no quotes, so the message reads ``(got [0.5, 0])``."""
-
-    def __repr__(self):
-        return str.__str__(self)
-
-
-class _BadFloat:
-    """A TOML float literal that has no exact finite value (``nan``, ``inf``, an
-    exponent beyond the documented range).  Parsing keeps it as this marker so that
-    the validator reports it with its key path instead of a bare TOML error."""
-
-    __slots__ = ("text", "reason")
-
-    def __init__(self, text: str, reason: str):
-        self.text, self.reason = text, reason
-
-    def __repr__(self):
-        return self.text
-
-
-def _parse_float(text: str):
-    try:
-        return toml_float(text)
-    except ValueError as e:
-        return _BadFloat(text, str(e))
-
-
-def _derr(path: str, message: str, *, value=None, source=None, **kw) -> DesignError:
-    return DesignError(path, message, value=_plain(value), source=source, **kw)
-
-
-class _Table:
-    """A TOML table being validated: tracks which keys were read, so that unknown
-    keys are reported with their path."""
-
-    def __init__(self, data, path: str, source: str):
-        if not isinstance(data, dict):
-            raise _derr(path, "must be a table", value=data, expected="a TOML table",
-                              source=source)
-        self.data, self.path, self.source, self.used = data, path, source, set()
-
-    def sub(self, key: str) -> str:
-        return f"{self.path}.{key}" if self.path else key
-
-    def err(self, key: str | None, msg: str, **kw) -> DesignError:
-        return _derr(self.sub(key) if key else self.path, msg, source=self.source, **kw)
-
-    def has(self, key: str) -> bool:
-        return key in self.data
-
-    def get(self, key: str, default=None, required: bool = False):
-        self.used.add(key)
-        if key not in self.data:
-            if required:
-                raise self.err(key, "missing required key", hint=f"add `{key} = ...` to [{self.path or 'top level'}]")
-            return default
-        return self.data[key]
-
-    def table(self, key: str, required: bool = False) -> "_Table | None":
-        v = self.get(key, None, required)
-        if v is None:
-            return None
-        return _Table(v, self.sub(key), self.source)
-
-    def number(self, key: str, default=None, required: bool = False) -> Fraction | None:
-        v = self.get(key, default, required)
-        if v is None:
-            return None
-        return _num(v, self.sub(key), self.source)
-
-    def string(self, key: str, default=None, required=False, choices=None) -> str | None:
-        v = self.get(key, default, required)
-        if v is None:
-            return None
-        if not isinstance(v, str):
-            raise self.err(key, "must be a string", value=v)
-        if choices is not None and v not in choices:
-            raise self.err(key, "unknown value", value=v, expected="one of " + ", ".join(map(repr, choices)))
-        return v
-
-    def finish(self):
-        unknown = sorted(set(self.data) - self.used)
-        if unknown:
-            raise self.err(unknown[0], "unknown key", value=self.data[unknown[0]],
-                           hint="check the spelling against docs/design-format.md")
-
-
-def _num(v, path, source) -> Fraction:
-    if isinstance(v, _BadFloat):
-        raise _derr(path, f"not an exact number: {v.reason}", value=v,
-                    expected="a finite integer, decimal or fraction", source=source)
-    if isinstance(v, str) and not set(v) <= _NUMBER_CHARS:
-        raise _derr(path, "not an exact number: text that is not a number literal (relcheck never "
-                    "evaluates expressions)", value=v,
-                    expected="an integer, a decimal (0.032) or a fraction string (\"1/3\")", source=source)
-    try:
-        return parse_number(v)
-    except ValueError as e:
-        why = str(e)
-        if why.startswith("not a number"):
-            why = why[len("not a number"):].lstrip(": ")
-        why = why if why.startswith("(") else ": " + why
-        raise _derr(path, f"not an exact number{' ' if why.startswith('(') else ''}{why}", value=v,
-                          expected="an integer, a decimal (0.032) or a fraction string (\"1/3\")",
-                          source=source) from None
-
-
-_NUMBER_CHARS = set("0123456789+-./eE_ \t\n\r\f\v")
-
-
-def _entries(k: int) -> str:
-    return f"{k} entry" if k == 1 else f"{k} entries"
-
-
-def _vector(v, path, source, n=None) -> tuple[Fraction, ...]:
-    if not isinstance(v, list):
-        raise _derr(path, "must be a list of numbers", value=v, source=source)
-    if n is not None and len(v) != n:
-        raise _derr(path, f"has length {len(v)}", value=v, expected=f"length {n}", source=source)
-    if len(v) > MAX_LIST:
-        raise _derr(path, "list too long", expected=f"at most {MAX_LIST} entries", source=source)
-    return tuple(_num(x, f"{path}[{i}]", source) for i, x in enumerate(v))
-
-
-def _vec_or_scalar(v, path, source, n=None) -> tuple[Fraction, ...]:
-    """A vector, or a bare number meaning a 1-vector (only allowed when ``n`` is 1 or
-    unknown)."""
-    if isinstance(v, list):
-        return _vector(v, path, source, n)
-    if n is not None and n != 1:
-        raise _derr(path, f"a single number is a 1-vector here, but vectors have {n} entries",
-                    value=v, expected=f"a list of {n} numbers", source=source)
-    return (_num(v, path, source),)
-
-
-def _matrix(v, path, source, rows=None, cols=None) -> tuple[tuple[Fraction, ...], ...]:
-    if not isinstance(v, list) or not v or not all(isinstance(r, list) for r in v):
-        raise _derr(path, "must be a non-empty list of rows", value=v,
-                          expected="a matrix such as [[1, 0], [0, 1]]", source=source)
-    if rows is not None and len(v) != rows:
-        raise _derr(path, f"has {len(v)} rows", value=v, expected=f"{rows} rows", source=source)
-    width = cols if cols is not None else len(v[0])
-    out = []
-    for i, r in enumerate(v):
-        if len(r) != width:
-            raise _derr(f"{path}[{i}]", f"row has {_entries(len(r))}", value=r,
-                        expected=f"{_entries(width)} (one per column)", source=source)
-        out.append(_vector(r, f"{path}[{i}]", source))
-    return tuple(out)
-
-
-def _box(t: _Table, n: int) -> Box:
-    lo = _vector(t.get("lo", required=True), t.sub("lo"), t.source, n)
-    hi = _vector(t.get("hi", required=True), t.sub("hi"), t.source, n)
-    for i, (a, b) in enumerate(zip(lo, hi)):
-        if a > b:
-            raise t.err("hi", f"hi[{i}] < lo[{i}]", value=[a, b], expected="lo ≤ hi")
-    t.finish()
-    return Box(lo, hi)
-
-
-def _point_or_box(t: _Table, n: int):
-    if t.has("point") == t.has("box"):
-        raise t.err(None, "give exactly one of `point` and `box`", value=sorted(t.data))
-    if t.has("point"):
-        return _vector(t.get("point"), t.sub("point"), t.source, n), None
-    return None, _box(t.table("box"), n)
+MAX_MODES = 100000
 
 
 # ----------------------------------------------------------------------------- plant
@@ -224,62 +39,12 @@ def _plant(t: _Table) -> Plant:
         raise t.err("dimension", f"must be an integer between 1 and {MAX_DIM} (a TOML integer such as 2, not 2.0)"
                     if not isinstance(n, int) or isinstance(n, bool) else f"must lie between 1 and {MAX_DIM}",
                     value=n, expected=f"an integer 1 ≤ n ≤ {MAX_DIM}")
-    modes = t.get("modes", ["default"])
-    if (not isinstance(modes, list) or not modes or not all(isinstance(m, str) and m for m in modes)):
-        raise t.err("modes", "must be a non-empty list of names", value=modes)
-    if len(set(modes)) != len(modes):
-        raise t.err("modes", "mode names repeat", value=modes)
-    modes = tuple(modes)
+    modes = _modes(t)
+    mode_set = frozenset(modes)
 
     inputs = _inputs(t.table("inputs", required=True))
-    m = inputs.dim
-
-    maps_t = t.table("maps", required=True)
-    maps = {name: _map(maps_t.table(name), n, m) for name in maps_t.data}
-    maps_t.finish()
-    if not maps:
-        raise maps_t.err(None, "at least one map is needed", hint="add [plant.maps.NAME] with A and B")
-
-    edges_v = t.get("edges")
-    if edges_v is None:
-        if len(modes) == 1 and len(maps) == 1:
-            edges = (Edge(modes[0], modes[0], next(iter(maps))),)
-        else:
-            raise t.err("edges", "missing required key",
-                        hint="list the mode transitions as [[plant.edges]] with from, to and map")
-    else:
-        if not isinstance(edges_v, list) or not edges_v:
-            raise t.err("edges", "must be a non-empty array of tables", value=edges_v)
-        edges, seen = [], set()
-        for i, ev in enumerate(edges_v):
-            et = _Table(ev, f"plant.edges[{i}]", t.source)
-            src = et.string("from", required=True)
-            to = et.get("to", required=True)
-            to = [to] if isinstance(to, str) else to
-            if not isinstance(to, list) or not to or not all(isinstance(x, str) for x in to):
-                raise et.err("to", "must be a mode name or a list of mode names", value=to)
-            mp = et.string("map", required=True)
-            when = _guard(et, inputs) if et.has("when") else None
-            et.finish()
-            for name, key in [(src, "from")] + [(x, "to") for x in to]:
-                if name not in modes:
-                    raise et.err(key, "names an unknown mode", value=name,
-                                 expected="one of " + ", ".join(modes), hint="declare it in plant.modes")
-            if mp not in maps:
-                raise et.err("map", "names an unknown map", value=mp,
-                             expected="one of " + ", ".join(sorted(maps)))
-            for tgt in to:
-                e = Edge(src, tgt, mp, when)
-                if e not in seen:         # repeated edges are merged (a set: linear in the edges)
-                    seen.add(e)
-                    edges.append(e)
-        edges = tuple(edges)
-    for mode in modes:
-        if not any(e.source == mode for e in edges):
-            raise t.err("edges", f"mode {mode!r} has no outgoing edge", value=mode,
-                        hint="every mode needs a successor: add an edge from it (the plant is non-blocking)")
-    if any(e.when is not None for e in edges):
-        _check_switched(t, modes, edges, inputs)
+    maps = _maps(t, n, inputs.dim)
+    edges = _edges(t, modes, mode_set, maps, inputs)
 
     outputs = _outputs(t, n, modes)
 
@@ -291,8 +56,8 @@ def _plant(t: _Table) -> Plant:
     for i, iv in enumerate(init_v):
         it = _Table(iv, f"plant.initial[{i}]", t.source)
         mode = it.string("mode", default=modes[0] if len(modes) == 1 else None, required=len(modes) > 1)
-        if mode not in modes:
-            raise it.err("mode", "names an unknown mode", value=mode, expected="one of " + ", ".join(modes))
+        if mode not in mode_set:
+            raise it.err("mode", "names an unknown mode", value=mode, expected=_one_of(modes))
         p, b = _point_or_box(it, n)
         it.finish()
         initial.append(InitialState(mode, p, b))
@@ -310,6 +75,82 @@ def _plant(t: _Table) -> Plant:
     t.finish()
     return Plant(n=n, modes=modes, maps=maps, edges=edges, inputs=inputs, outputs=outputs,
                  initial=tuple(initial), domain=domain)
+
+
+def _modes(t: _Table) -> tuple[str, ...]:
+    """plant.modes: distinct names (docs/design-format.md, *Names*), at most MAX_MODES."""
+    modes = t.get("modes", ["default"])
+    if not isinstance(modes, list) or not modes:
+        raise t.err("modes", "must be a non-empty list of names", value=modes)
+    if len(modes) > MAX_MODES:
+        raise t.err("modes", f"{len(modes)} modes", expected=f"at most {MAX_MODES}")
+    for i, mname in enumerate(modes):
+        _name(mname, f"{t.sub('modes')}[{i}]", "mode", t.source)
+    if len(set(modes)) != len(modes):
+        seen = set()
+        dup = next(m for m in modes if m in seen or seen.add(m))
+        raise t.err("modes", "mode names repeat", value=dup)
+    return tuple(modes)
+
+
+def _maps(t: _Table, n: int, m: int) -> dict:
+    """plant.maps: named affine maps ξ' = A ξ + B u + c + E w (discrete or sampled)."""
+    maps_t = t.table("maps", required=True)
+    maps = {}
+    for name in maps_t.data:
+        _name(name, maps_t.path, "map", t.source)
+        maps[name] = _map(maps_t.table(name), n, m)
+    maps_t.finish()
+    if not maps:
+        raise maps_t.err(None, "at least one map is needed", hint="add [plant.maps.NAME] with A and B")
+    return maps
+
+
+def _edges(t: _Table, modes, mode_set, maps, inputs: InputSet) -> tuple[Edge, ...]:
+    """plant.edges, duplicates merged (an insertion-ordered dict: O(E)); every mode needs
+    an outgoing edge, and with input guards every (mode, input) an edge it enables."""
+    edges_v = t.get("edges")
+    if edges_v is None:
+        if len(modes) == 1 and len(maps) == 1:
+            edges = (Edge(modes[0], modes[0], next(iter(maps))),)
+        else:
+            raise t.err("edges", "missing required key",
+                        hint="list the mode transitions as [[plant.edges]] with from, to and map")
+    else:
+        if not isinstance(edges_v, list) or not edges_v:
+            raise t.err("edges", "must be a non-empty array of tables", value=edges_v)
+        if len(edges_v) > MAX_LIST:
+            raise t.err("edges", f"{len(edges_v)} edge tables", expected=f"at most {MAX_LIST}")
+        edges = {}                     # insertion-ordered set: O(1) duplicate test
+        for i, ev in enumerate(edges_v):
+            et = _Table(ev, f"plant.edges[{i}]", t.source)
+            src = et.string("from", required=True)
+            to = et.get("to", required=True)
+            to = [to] if isinstance(to, str) else to
+            if not isinstance(to, list) or not to or not all(isinstance(x, str) for x in to):
+                raise et.err("to", "must be a mode name or a list of mode names", value=to)
+            mp = et.string("map", required=True)
+            when = _guard(et, inputs) if et.has("when") else None
+            et.finish()
+            for name, key in [(src, "from")] + [(x, "to") for x in to]:
+                if name not in mode_set:
+                    raise et.err(key, "names an unknown mode", value=name,
+                                 expected=_one_of(modes), hint="declare it in plant.modes")
+            if mp not in maps:
+                raise et.err("map", "names an unknown map", value=mp, expected=_one_of(sorted(maps)))
+            for tgt in to:
+                edges.setdefault(Edge(src, tgt, mp, when), None)
+            if len(edges) > MAX_LIST:
+                raise et.err("to", f"more than {MAX_LIST} mode edges", expected=f"at most {MAX_LIST} edges in all")
+        edges = tuple(edges)
+    sources = {e.source for e in edges}
+    for mode in modes:
+        if mode not in sources:
+            raise t.err("edges", f"mode {mode!r} has no outgoing edge", value=mode,
+                        hint="every mode needs a successor: add an edge from it (the plant is non-blocking)")
+    if any(e.when is not None for e in edges):
+        _check_switched(t, modes, edges, inputs)
+    return edges
 
 
 def _map(mt: _Table, n: int, m: int) -> AffineMap:
@@ -424,6 +265,7 @@ def _outputs(t: _Table, n: int, modes) -> dict:
     if not isinstance(v, list) or not v:
         raise t.err("outputs", "must be an array of tables", value=v)
     outputs = {}
+    mode_set = frozenset(modes)
     p = None
     for i, ov in enumerate(v):
         ot = _Table(ov, f"plant.outputs[{i}]", t.source)
@@ -450,14 +292,14 @@ def _outputs(t: _Table, n: int, modes) -> dict:
         elif p != dim:
             raise ot.err(None, f"output dimension {dim} differs from {p}", hint="all modes share Y")
         for mname in ms:
-            if mname not in modes:
-                raise ot.err("modes", "names an unknown mode", value=mname, expected="one of " + ", ".join(modes))
+            if mname not in mode_set:
+                raise ot.err("modes", "names an unknown mode", value=mname, expected=_one_of(modes))
             if mname in outputs:
                 raise ot.err("modes", "mode already has an output", value=mname)
             outputs[mname] = out
     missing = [m for m in modes if m not in outputs]
     if missing:
-        raise t.err("outputs", "modes without an output map", value=missing,
+        raise t.err("outputs", "modes without an output map", value=missing[:12],
                     hint="every mode needs H: add it to some [[plant.outputs]] modes list")
     return outputs
 
@@ -486,13 +328,20 @@ def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
         if lo[i] > hi[i]:
             raise t.err("hi", f"hi[{i}] < lo[{i}]", value=[lo[i], hi[i]], expected="lo ≤ hi")
         k0, k1 = _lattice_values(lo[i], hi[i], eta[i])
+        if max(abs(k0), abs(k1)) > MAX_INDEX:
+            raise t.err("eta", f"the lattice index k of the points 2ηk reaches {count_text(max(abs(k0), abs(k1)))} "
+                        f"on axis {i}", value=[eta[i], lo[i], hi[i]], expected="|k| ≤ 2^62 (about 4.6·10^18)",
+                        hint="coarsen η or move [lo, hi] nearer to 0")
         cells *= max(k1 - k0 + 1, 0)
         if k0 > k1:
             raise t.err("hi", f"the domain holds no lattice point on axis {i}",
                         value=[lo[i], hi[i]], hint="widen [lo, hi] or refine η")
-    if cells > MAX_CELLS:
-        raise t.err("eta", f"the lattice has {cells} cells per mode", value=list(eta),
-                    expected=f"at most {MAX_CELLS}", hint="coarsen η or shrink [lo, hi]")
+    if cells * len(plant.modes) > MAX_INDEX:
+        # a sanity cap only (state ids stay int64); the memory a command needs is
+        # estimated before it starts (relcheck.systems.abstraction.table_bytes)
+        raise t.err("eta", f"the lattice has {count_text(cells)} cells per mode × {len(plant.modes)} modes",
+                    value=list(eta), expected="at most 2^62 states (about 4.6·10^18)",
+                    hint="coarsen η or shrink [lo, hi]")
     ties = t.string("ties", default="half-up", choices=TIE_RULES)
     ood = t.string("out_of_domain", default="block", choices=DOMAIN_SEMANTICS)
     inp = t.get("inputs", "plant")
@@ -550,7 +399,7 @@ def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
         for i, iv in enumerate(init_v):
             it = _Table(iv, f"{t.sub('initial')}[{i}]", t.source)
             mode = it.string("mode", required=True)
-            if mode not in plant.modes:
+            if not plant.has_mode(mode):
                 raise it.err("mode", "names an unknown mode", value=mode)
             p = _vector(it.get("point", required=True), it.sub("point"), t.source, n)
             it.finish()
@@ -625,6 +474,13 @@ def _relation(name: str, t: _Table, design_abs: dict, plant: Plant) -> Relation:
     if offset < 0:
         raise t.err("offset", "the radius offset must be ≥ 0", value=offset)
     inp = t.get("inputs", "identity")
+    if inp == "nearest" and kind == "acASR" and plant.inputs.kind == "box":
+        # the acASR matches each abstract input with plant inputs: with a box U there is
+        # no finite set to pick the nearest from (relcheck.systems.relations.candidates)
+        raise t.err("inputs", "the nearest matching needs a finite set to choose from, but this acASR relates "
+                    "abstract inputs to the plant's box input set", value=inp,
+                    expected='"identity" or a table with pairs',
+                    hint='use inputs = "identity" (or pairs) here; "nearest" belongs on the acSR (plant → abstraction)')
     if inp in ("identity", "nearest"):
         matching = InputMatching(inp)
     elif isinstance(inp, dict):
@@ -634,7 +490,7 @@ def _relation(name: str, t: _Table, design_abs: dict, plant: Plant) -> Relation:
         bm = it.table("by_mode")
         if bm is not None:
             for mode in bm.data:
-                if mode not in plant.modes:
+                if not plant.has_mode(mode):
                     raise bm.err(mode, "names an unknown mode", value=mode)
                 by_mode[mode] = _pairs(bm.get(mode), bm.sub(mode), t.source, plant.m)
             bm.finish()
@@ -684,7 +540,7 @@ def _region(v, path, source, plant: Plant) -> Region:
             cons.append(LinearConstraint(tuple(Fraction(int(j == i)) for j in range(plant.n)), b.lo[i], b.hi[i]))
     modes = t.get("modes")
     if modes is not None:
-        if not isinstance(modes, list) or not all(isinstance(x, str) and x in plant.modes for x in modes):
+        if not isinstance(modes, list) or not all(isinstance(x, str) and plant.has_mode(x) for x in modes):
             raise t.err("modes", "must list known mode names", value=modes)
         modes = tuple(modes)
     t.finish()
@@ -725,7 +581,14 @@ def parse_design(text: str, source: str = "<string>") -> Design:
         raise DesignFileError("", f"malformed TOML: {e}", source=source,
                               hint="fix the syntax at the line and column given") from None
     except ValueError as e:
-        raise DesignFileError("", f"malformed TOML number: {e}", source=source) from None
+        why = str(e)
+        if "Exceeds the limit" in why:          # tomllib's int(): never show Python's hint
+            why = "an integer literal of more than 4300 digits (numbers have at most 200)"
+        raise DesignFileError("", f"malformed TOML number: {why}", source=source) from None
+    except RecursionError:
+        raise DesignFileError("", "malformed TOML: arrays or tables nested too deeply", source=source) from None
+    if _depth(data) > MAX_DEPTH:
+        raise DesignFileError("", f"arrays or tables nested more than {MAX_DEPTH} levels deep", source=source)
     top = _Table(data, "", source)
     version = top.get("format", FORMAT_VERSION)
     if type(version) is not int or version != FORMAT_VERSION:
@@ -734,13 +597,15 @@ def parse_design(text: str, source: str = "<string>") -> Design:
     reference = top.string("reference", default="")
     plant = _plant(top.table("plant", required=True))
     abs_t = top.table("abstractions", required=True)
-    abstractions = {name: _abstraction(name, abs_t.table(name), plant) for name in abs_t.data}
+    abstractions = {_name(name, abs_t.path, "abstraction", abs_t.source): _abstraction(name, abs_t.table(name), plant)
+                    for name in abs_t.data}
     abs_t.finish()
     if not abstractions:
         raise abs_t.err(None, "at least one abstraction is needed")
     rel_t = top.table("relations", required=True)
     relations = {}
     for name in rel_t.data:
+        _name(name, rel_t.path, "relation", rel_t.source)
         relations[name] = _relation(name, rel_t.table(name), abstractions, plant)
     rel_t.finish()
     for role, kind in (("c", "acASR"), ("o", "acSR")):
@@ -780,23 +645,8 @@ def load_design(spec: str | Path | None = None) -> Design:
     name = str(spec)
     if name in EMBEDDED:
         return parse_design(_embedded_text(name), source=name)
-    path = Path(name)
-    if not path.exists():
-        raise DesignFileError("", f"design file not found: {name}", source=None,
-                              hint="give a path to a .toml design or an embedded name: " + ", ".join(EMBEDDED))
-    if path.is_dir():
-        raise DesignFileError("", f"{name} is a directory, not a design file", source=None)
-    try:
-        size = path.stat().st_size
-    except OSError as e:
-        raise DesignFileError("", f"cannot read {name}: {e.strerror}", source=None) from None
-    if size > MAX_FILE_BYTES:
-        raise DesignFileError("", f"{name} is too large for a design file ({size} bytes)", source=name,
-                              expected=f"at most {MAX_FILE_BYTES} bytes")
-    try:
-        raw = path.read_bytes()
-    except OSError as e:
-        raise DesignFileError("", f"cannot read {name}: {e.strerror}", source=None) from None
+    raw = read_capped(name, MAX_FILE_BYTES, "design file",
+                      missing_hint="give a path to a .toml design or an embedded name: " + ", ".join(EMBEDDED))
     if b"\x00" in raw:
         raise DesignFileError("", "not a text file (it contains NUL bytes)", source=name,
                               hint="a design file is UTF-8 TOML text")
