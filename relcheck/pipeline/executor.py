@@ -1,15 +1,60 @@
-"""One small executor interface for independent work (``--jobs N``).
+"""One executor interface for independent work (``--jobs N``, ``--executor``).
 
-An executor maps a picklable function over picklable items.  ``SerialExecutor`` runs in
-the process; ``ForkExecutor`` runs chunks in N worker processes forked from this one, so
-that the (large, unpicklable) shared state — the built controller, the observer — is
-inherited rather than sent.  A distributed engine (Dask, for instance) can implement the
-same ``map`` to run the same work across machines without touching the obligations.
+An executor maps a pure function over items (:meth:`Executor.map`): the function is
+module-level (picklable by reference), each item is picklable data that carries its own
+inputs, and the results come back in item order, a :class:`TaskFailed` marker in place of
+each task that raised (or whose worker was lost beyond the retries): the caller turns a
+marker into unknown for its obligation, never into holds.
+
+- :class:`SerialExecutor` runs in this process;
+- :class:`ForkExecutor` runs in N worker processes forked from this one;
+- :class:`relcheck.pipeline.dask_executor.DaskExecutor` runs on a Dask distributed
+  cluster (a ``LocalCluster`` or a scheduler at an address), across machines.
+
+The older form ``run(fn, items, state)`` serves the work that still inherits large,
+unpicklable state (the built controller, the observer) through fork: ``fn`` reads it with
+:func:`shared`.  Only the serial and fork executors can do that; the Dask executor runs
+such work in a local fork pool (counted apart in :meth:`describe`) until the work is
+split into self-contained shards.
 """
 from __future__ import annotations
 
 import multiprocessing as mp
-from typing import Callable, Iterable
+from dataclasses import dataclass
+from typing import Callable, Iterable, Protocol
+
+KINDS = ("serial", "fork", "dask")
+
+
+@dataclass(frozen=True)
+class TaskFailed:
+    """In place of a task's result: the task raised (``error`` is the exception's type)
+    or its worker was lost more often than the executor retries."""
+
+    reason: str
+    error: str = ""
+
+    def __str__(self):
+        return self.reason
+
+
+class Executor(Protocol):
+    kind: str          # "serial" | "fork" | "dask"
+    jobs: int          # workers
+
+    def map(self, fn: Callable, items: Iterable) -> list:
+        """``[fn(i) for i in items]`` (or :class:`TaskFailed` per failed item), in item order."""
+
+    def run(self, fn: Callable, items: Iterable, state: dict) -> list:
+        """``map`` for functions that read inherited ``state`` with :func:`shared`
+        (exceptions propagate)."""
+
+    def describe(self) -> dict:
+        """For report.json (``extra.executor``): kind, scheduler, workers, tasks."""
+
+    def close(self) -> None:
+        """Release the workers (a context manager does it on leaving)."""
+
 
 _SHARED = {}
 
@@ -19,41 +64,110 @@ def shared(key):
     return _SHARED[key]
 
 
-class SerialExecutor:
+class _Base:
+    """Counting and the context-manager protocol shared by the executors."""
+
+    kind = "serial"
+    jobs = 1
+    tasks = 0
+
+    def describe(self) -> dict:
+        return {"kind": self.kind, "scheduler": None, "workers": self.jobs, "tasks": self.tasks}
+
+    def close(self) -> None:
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+def guarded(fn: Callable, item):
+    """``fn(item)``, or the :class:`TaskFailed` marker of the exception it raised
+    (Ctrl-C and exits still propagate)."""
+    try:
+        return fn(item)
+    except Exception as e:
+        return failure(e)
+
+
+def failure(e: BaseException) -> TaskFailed:
+    return TaskFailed(f"{type(e).__name__}: {e}", type(e).__name__)
+
+
+class _Guard:
+    """``guarded(fn, ·)`` as a picklable callable (for a worker pool)."""
+
+    def __init__(self, fn):
+        self.fn = fn
+
+    def __call__(self, item):
+        return guarded(self.fn, item)
+
+
+class SerialExecutor(_Base):
+    kind = "serial"
     jobs = 1
 
     def run(self, fn: Callable, items: Iterable, state: dict):
         _SHARED.update(state)
         try:
-            return [fn(i) for i in items]
+            out = [fn(i) for i in items]
+            self.tasks += len(out)
+            return out
         finally:
             for k in state:
                 _SHARED.pop(k, None)
 
+    def map(self, fn: Callable, items: Iterable) -> list:
+        out = [guarded(fn, i) for i in items]
+        self.tasks += len(out)
+        return out
 
-class ForkExecutor:
+
+class ForkExecutor(_Base):
+    kind = "fork"
+
     def __init__(self, jobs: int):
         self.jobs = jobs
 
     def run(self, fn: Callable, items: Iterable, state: dict):
         items = list(items)
         if len(items) <= 1:
-            return SerialExecutor().run(fn, items, state)
-        _SHARED.update(state)
-        try:
-            ctx = mp.get_context("fork")
-            # Ctrl-C goes to the whole process group: the workers ignore it, this process
-            # gets KeyboardInterrupt and leaving the ``with`` terminates them
-            with ctx.Pool(self.jobs, initializer=_ignore_sigint) as pool:
-                res = pool.map_async(fn, items, chunksize=1)
-                while True:        # short waits: a Ctrl-C taken by another thread still gets here
-                    try:
-                        return res.get(timeout=0.2)
-                    except mp.TimeoutError:
-                        pass
-        finally:
-            for k in state:
-                _SHARED.pop(k, None)
+            out = SerialExecutor().run(fn, items, state)
+        else:
+            _SHARED.update(state)
+            try:
+                out = _pool_map(fn, items, self.jobs)
+            finally:
+                for k in state:
+                    _SHARED.pop(k, None)
+        self.tasks += len(items)
+        return out
+
+    def map(self, fn: Callable, items: Iterable) -> list:
+        """The tasks in forked workers.  A worker that dies (killed, out of memory) is not
+        survived here: the pool waits for it (the Dask executor reschedules instead)."""
+        items = list(items)
+        out = [guarded(fn, i) for i in items] if len(items) <= 1 else _pool_map(_Guard(fn), items, self.jobs)
+        self.tasks += len(items)
+        return out
+
+
+def _pool_map(fn, items, jobs):
+    ctx = mp.get_context("fork")
+    # Ctrl-C goes to the whole process group: the workers ignore it, this process gets
+    # KeyboardInterrupt and leaving the ``with`` terminates them
+    with ctx.Pool(min(jobs, len(items)), initializer=_ignore_sigint) as pool:
+        res = pool.map_async(fn, items, chunksize=1)
+        while True:        # short waits: a Ctrl-C taken by another thread still gets here
+            try:
+                return res.get(timeout=0.2)
+            except mp.TimeoutError:
+                pass
 
 
 def _ignore_sigint():
@@ -189,10 +303,32 @@ def default_jobs(cap: int = 4) -> int:
     return max(1, min(cap, n))
 
 
-def make_executor(jobs: int | None):
-    if not jobs or jobs <= 1 or "fork" not in mp.get_all_start_methods():
+def make_executor(jobs: int | None, kind: str | None = None, scheduler: str | None = None, **dask_options):
+    """The executor for ``--jobs`` / ``--executor`` / ``--scheduler``.  ``kind`` None:
+    fork with ``jobs`` > 1 where fork exists, else serial.  ``"dask"``: a
+    :class:`relcheck.pipeline.dask_executor.DaskExecutor` on ``scheduler`` (an address such
+    as ``tcp://10.0.0.5:8786``), or on a ``LocalCluster`` of ``jobs`` workers (default: the
+    usable cores) that it closes on :meth:`Executor.close`."""
+    from ..model.errors import UsageError
+    if kind not in (None,) + KINDS:
+        raise UsageError(f"--executor: unknown executor {kind!r}; known: {', '.join(KINDS)}")
+    if scheduler is not None and kind != "dask":
+        raise UsageError("--scheduler needs --executor dask")
+    if kind == "dask":
+        from .dask_executor import DaskExecutor
+        return DaskExecutor(scheduler=scheduler, workers=jobs, **dask_options)
+    if kind == "serial" or not jobs or jobs <= 1 or "fork" not in mp.get_all_start_methods():
         return SerialExecutor()
     return ForkExecutor(jobs)
+
+
+def usable_cores() -> int:
+    """The cores this process may run on (its CPU affinity)."""
+    import os
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
 
 
 def chunks(n: int, parts: int) -> list[range]:

@@ -1,0 +1,156 @@
+"""The Dask distributed executor (``--executor dask [--scheduler tcp://HOST:PORT]``).
+
+:meth:`DaskExecutor.map` sends pure tasks (a module-level function, items that carry
+their own inputs: an SMT-LIB2 script, a design's TOML text) to the workers of a Dask
+cluster and gathers the results in item order:
+
+- without a scheduler address it starts a ``distributed.LocalCluster`` of worker
+  *processes* (one thread each: z3 releases the GIL only partly), sized to the usable
+  cores, and closes it in :meth:`close` (a ``with`` block closes it on an error or Ctrl-C
+  too);
+- a worker lost mid-run: the scheduler reschedules its tasks on the other workers (Dask's
+  default; the tasks are pure, so running one twice gives the same answer).  A task whose
+  workers keep dying (``distributed.scheduler.allowed-failures``) comes back as a
+  :class:`relcheck.pipeline.executor.TaskFailed` marker;
+- a task that raises is retried ``retries`` times (a transient failure of a machine) and
+  then comes back as a ``TaskFailed`` marker with the exception's text: the caller makes
+  its obligation unknown with that reason, never holds.
+
+dask and distributed are an optional extra (``relcheck[dask]``), imported here only.
+"""
+from __future__ import annotations
+
+import logging
+import uuid
+from typing import Callable, Iterable
+
+from ..model.errors import UsageError
+from .executor import TaskFailed, _Base, default_jobs, failure, make_executor, usable_cores
+
+INSTALL = "install relcheck[dask] (pip install 'relcheck[dask]')"
+
+
+def _distributed():
+    try:
+        import distributed
+    except ImportError:
+        raise UsageError(f"--executor dask needs dask and distributed: {INSTALL}") from None
+    return distributed
+
+
+class DaskExecutor(_Base):
+    """Pure tasks on a Dask cluster; see the module docstring.  ``workers``: the size of
+    the ``LocalCluster`` started without ``scheduler`` (default: the usable cores);
+    ``local_jobs``: the local fork pool of :meth:`run` (inherited-state work)."""
+
+    kind = "dask"
+
+    def __init__(self, scheduler: str | None = None, workers: int | None = None, *, retries: int = 1,
+                 connect_timeout_s: float = 30.0, wait_workers_s: float = 60.0, local_jobs: int | None = None):
+        dist = _distributed()
+        self.retries, self.local_tasks, self.tasks = retries, 0, 0
+        self.cluster = self.client = None
+        self._pending, self._closed = None, False
+        self._local = make_executor(local_jobs if local_jobs is not None else default_jobs())
+        try:
+            if scheduler is None:
+                n = workers or usable_cores()
+                if n < 1:
+                    raise UsageError(f"--jobs must be ≥ 1 (got {n})")
+                self.cluster = dist.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                                 dashboard_address=":0", silence_logs=logging.ERROR)
+                self.client = dist.Client(self.cluster, set_as_default=False)
+            else:
+                self.client = _connect(dist, scheduler, connect_timeout_s, wait_workers_s)
+            self.scheduler = self.client.scheduler.address
+            self.jobs = self._workers()
+        except BaseException:
+            self.close()
+            raise
+
+    def _workers(self) -> int:
+        return len(self.client.scheduler_info(n_workers=-1).get("workers", {})) or 1
+
+    def map(self, fn: Callable, items: Iterable) -> list:
+        items = list(items)
+        if not items:
+            return []
+        dist = _distributed()
+        token = uuid.uuid4().hex[:10]
+        name = getattr(fn, "__name__", "task")
+        keys = [f"relcheck-{name}-{token}-{i}" for i in range(len(items))]
+        futures = self.client.map(fn, items, key=keys, retries=self.retries, pure=False)
+        self._pending = futures
+        try:
+            with self.client.as_current():
+                _wait_all(dist, futures)
+            done = [f for f in futures if f.status == "finished"]
+            values = dict(zip((f.key for f in done), self.client.gather(done))) if done else {}
+            out = [values[f.key] if f.key in values else _failed(f) for f in futures]
+        finally:
+            self._pending = None
+            self.client.cancel(futures)          # releases them (a no-op for finished ones)
+        self.tasks += len(items)
+        self.jobs = self._workers()
+        return out
+
+    def run(self, fn: Callable, items: Iterable, state: dict):
+        """Inherited-state work cannot travel: it runs in the local fork pool."""
+        items = list(items)
+        out = self._local.run(fn, items, state)
+        self.local_tasks += len(items)
+        return out
+
+    def describe(self) -> dict:
+        return {"kind": self.kind, "scheduler": getattr(self, "scheduler", None), "workers": getattr(self, "jobs", 0),
+                "tasks": self.tasks, "local_cluster": self.cluster is not None, "local_tasks": self.local_tasks,
+                "retries": self.retries}
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        for what, f in (("cancel", lambda: self._pending and self.client.cancel(self._pending)),
+                        ("client", lambda: self.client and self.client.close(timeout=10)),
+                        ("cluster", lambda: self.cluster and self.cluster.close(timeout=10))):
+            try:
+                f()
+            except Exception:    # closing after a lost scheduler: nothing left to release
+                logging.getLogger(__name__).debug("closing the Dask %s failed", what, exc_info=True)
+
+
+def _connect(dist, scheduler, connect_timeout_s, wait_workers_s):
+    try:
+        client = dist.Client(scheduler, timeout=f"{connect_timeout_s}s", set_as_default=False)
+    except (OSError, ValueError, TypeError) as e:       # TimeoutError is an OSError
+        raise UsageError(f"--scheduler {scheduler}: cannot connect to a Dask scheduler ({type(e).__name__}: {e}); "
+                         "start one with `dask scheduler` and give its address, e.g. tcp://HOST:8786") from None
+    try:
+        client.wait_for_workers(1, timeout=wait_workers_s)
+    except (OSError, TimeoutError):
+        client.close()
+        raise UsageError(f"--scheduler {scheduler}: no worker connected within {wait_workers_s:g} s; "
+                         f"start workers with `dask worker {scheduler}`") from None
+    return client
+
+
+def _wait_all(dist, futures):
+    """Wait in short slices: a Ctrl-C taken by another thread still reaches this one."""
+    while True:
+        try:
+            dist.wait(futures, timeout=0.2)
+            return
+        except TimeoutError:
+            pass
+
+
+def _failed(future) -> TaskFailed:
+    if future.status == "cancelled":
+        return TaskFailed("the task was cancelled (scheduler lost or restarted)", "CancelledError")
+    try:
+        e = future.exception()
+    except BaseException as e2:        # the exception itself cannot be read back
+        return failure(e2)
+    if type(e).__name__ == "KilledWorker":
+        return TaskFailed(f"worker lost: {e}", "KilledWorker")
+    return failure(e)
