@@ -12,19 +12,26 @@ from ..io.loader import load_design
 from ..io.report import write_certification, results_table
 from ..obligations.context import Options
 from ..pipeline.certify import certify
+from ..pipeline.executor import make_executor
 
 
 def run(args) -> int:
     d = load_design(args.design)
     out = prepare_out(args.out, args.force) if args.out else None
     prog = Progress(not args.quiet)
+    workers = args.jobs                       # --executor dask: the LocalCluster's size (None: the usable cores)
     if args.jobs is None:
         from ..pipeline.executor import default_jobs
         args.jobs = default_jobs()
     if args.jobs < 1:
         raise UsageError(f"--jobs must be ≥ 1 (got {args.jobs})")
-    cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=out is not None), progress=prog, jobs=args.jobs,
-                   figures_dir=None if out is None else Path(out) / "figures")
+    if args.executor == "serial":
+        args.jobs = 1
+    with make_executor(workers if args.executor == "dask" else args.jobs, kind=args.executor,
+                       scheduler=args.scheduler, local_jobs=args.jobs) as ex:
+        cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=out is not None), progress=prog, jobs=args.jobs,
+                       figures_dir=None if out is None else Path(out) / "figures", executor=ex)
+    cert.extra["executor"] = ex.describe()
     if args.cross_check:
         from ..pipeline.crosscheck import cross_check
         prog("cvc5", stage="cross-check")

@@ -110,13 +110,13 @@ class _Relations:
 
 
 def certify(design, options: Options | None = None, progress=None, tightest: bool = True, jobs: int = 1,
-            figures_dir=None) -> Certification:
+            figures_dir=None, executor=None) -> Certification:
     """The whole pipeline (see the module docstring); ``jobs`` worker processes for the
     independent work (the tightest κ in the background, the closed-loop queries, and with
     ``figures_dir`` the report's figures, drawn there by a forked worker)."""
     pending: list = []           # forked helpers: the relation obligations, the figure worker
     try:
-        cert = _certify(design, options, progress, tightest, jobs, pending, figures_dir)
+        cert = _certify(design, options, progress, tightest, jobs, pending, figures_dir, executor)
     except BaseException:        # an error or Ctrl-C: stop the helpers, do not wait for them
         for helper in pending:
             helper.cancel()
@@ -127,14 +127,14 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
     return cert
 
 
-def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir=None) -> Certification:
+def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir=None, executor=None) -> Certification:
     from ..obligations import closed_loop as cl
     from .output_feedback import output_feedback
     from ..obligations.finite import check_restrictive_rc, check_spec_asr
     from ..obligations.thm1 import composed_reachable, thm1_state_feedback
     from ..synthesis.fixpoints import build_sc, load_controller, synthesize_spec
     from .executor import make_executor
-    ex = make_executor(jobs)
+    ex = executor or make_executor(jobs)       # executor: relcheck.pipeline.executor.Executor (--executor)
     t0 = time.perf_counter()
     say = progress or (lambda *a, **k: None)
     ctx = CheckContext(design, options or Options())
@@ -199,7 +199,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         thm1()
         if cert.figure_worker is not None:
             cert.figure_worker.send_beliefs(K, cert)
-    K, closed = output_feedback(ctx, cert.sc, jobs=jobs, say=say, on_controller=built)
+    K, closed = output_feedback(ctx, cert.sc, jobs=jobs, say=say, on_controller=built, executor=ex)
     cert.results += closed.values()
     t4 = closed["thm4.closed-loop"]
     if t4.verdict == HOLDS:

@@ -33,7 +33,7 @@ ORDER = ("ctrl.nonblocking", "thm2.observer", "thm3.bold-rc", "thm4.closed-loop"
 FEW = 16          # added observer states checked without the worker pool
 
 
-def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None):
+def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, executor=None):
     """Build the observer and the controller on ``sc`` and decide their obligations.
     ``on_controller(K)`` is called as soon as the controller is built.  Returns
     ``(controller, {obligation id: Result})`` in the order of :data:`ORDER`."""
@@ -42,7 +42,7 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None):
     from ..obligations import closed_loop as cl
     from ..obligations import nonblocking, thm3
     say = say or (lambda *a, **k: None)
-    ex = make_executor(jobs)
+    ex = executor or make_executor(jobs)
     obs = make_observer(ctx)
     with Timer() as t_close:
         obs.initial_beliefs()
