@@ -1,4 +1,4 @@
-"""The relcheck command line: show, check, synthesize, certify, simulate.
+"""The relcheck command line: show, check, synthesize, certify, simulate, sweep.
 
 Exit codes: 0 holds/certified, 1 violated, 3 unknown, 2 bad input or usage (one clear
 message, no traceback), 4 internal error (a solver model that does not replay).
@@ -10,6 +10,7 @@ import importlib
 import sys
 
 from ..model.errors import InternalError, RelcheckError
+from . import sweep as sweep_cli          # light: its handler imports the pipeline lazily
 
 
 class _Parser(argparse.ArgumentParser):
@@ -32,6 +33,13 @@ def _positive(s):
     if not v > 0:
         raise argparse.ArgumentTypeError(f"must be positive: {s!r}")
     return v
+
+
+def _executor_args(p):
+    p.add_argument("--executor", choices=("serial", "fork", "dask"), default=None,
+                   help="where independent work runs (default: fork with --jobs > 1); dask needs relcheck[dask]")
+    p.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="a Dask scheduler, e.g. tcp://HOST:8786 (with --executor dask; default: a LocalCluster)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -70,9 +78,12 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--jobs", type=int, default=None, metavar="N",
                    help="worker processes for the closed-loop queries (default: the usable cores, at most 4; "
                         "1: all in this process)")
+    _executor_args(c)
     c.add_argument("--strict", action="store_true", help="exit 1 on any violated hypothesis too")
     c.add_argument("--cross-check", choices=("cvc5",), help="re-solve the written queries with cvc5")
     c.add_argument("--quiet", action="store_true")
+
+    sweep_cli.add_parser(sub, _design_arg, _positive, _executor_args)
 
     m = sub.add_parser("simulate", help="simulate the certified closed loop with random dropouts")
     _design_arg(m)
@@ -84,7 +95,7 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
-COMMANDS = {name: f"relcheck.cli.{name}" for name in ("show", "check", "synthesize", "certify", "simulate")}
+COMMANDS = {name: f"relcheck.cli.{name}" for name in ("show", "check", "synthesize", "certify", "simulate", "sweep")}
 
 
 def main(argv=None) -> int:

@@ -1,0 +1,55 @@
+"""``relcheck sweep``: certify or check every combination of design settings."""
+from __future__ import annotations
+
+import sys
+
+from ..io.outdir import prepare_out
+from ..model.errors import UsageError
+from ..pipeline.progress import Progress
+from .exits import EXIT
+
+
+def add_parser(sub, design_arg, positive, executor_args):
+    w = sub.add_parser("sweep", help="certify or check every combination of design settings (--set KEY=V1,V2,…)")
+    design_arg(w)
+    w.add_argument("--set", action="append", required=True, metavar="KEY=V1,V2,…",
+                   help="a dotted key path of the design and its values, e.g. abstractions.o.eta=1/10,1/20 (repeatable)")
+    w.add_argument("--command", choices=("certify", "check"), default="certify")
+    w.add_argument("--out", metavar="DIR", help="write sweep.md, sweep.csv, sweep.json, sweep.png")
+    w.add_argument("--force", action="store_true", help="write into a non-empty --out directory")
+    w.add_argument("--timeout", type=positive, default=60.0, metavar="S", help="per-query timeout in seconds")
+    w.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="combinations in parallel (default: the usable cores; with dask: the LocalCluster's workers)")
+    executor_args(w)
+    w.add_argument("--no-tightest", action="store_true", help="skip the tightest-κ search per combination")
+    w.add_argument("--quiet", action="store_true")
+    return w
+
+
+def run(args) -> int:
+    from ..pipeline.executor import default_jobs, make_executor
+    from ..pipeline.sweep import exit_verdict, execute, parse_set, plan
+    from ..pipeline.sweep_table import markdown, write_sweep
+    settings = [parse_set(s) for s in args.set]
+    source, jobs = plan(args.design, settings, command=args.command, timeout_s=args.timeout,
+                        tightest=not args.no_tightest)           # every variant validated before anything runs
+    if args.jobs is not None and args.jobs < 1:
+        raise UsageError(f"--jobs must be ≥ 1 (got {args.jobs})")
+    out = prepare_out(args.out, args.force) if args.out else None
+    prog = Progress(not args.quiet)
+    n_jobs = args.jobs if args.jobs is not None else (None if args.executor == "dask" else default_jobs())
+    with make_executor(n_jobs, kind=args.executor or "fork", scheduler=args.scheduler) as ex:
+        prog(f"{len(jobs)} combinations on {ex.kind} ({ex.jobs} worker(s))", stage="sweep")
+        sweep = execute(source, jobs, ex, settings)
+    if out is not None:
+        files, note = write_sweep(out, sweep)
+        prog(f"wrote {', '.join(f.name for f in files)} in {out}", stage="sweep")
+        if note:
+            print(f"relcheck: {note}", file=sys.stderr)
+    print(markdown(sweep), end="")
+    errors = [r for r in sweep.rows if r.get("error") == "InternalError"]
+    if errors:
+        print(f"relcheck: INTERNAL ERROR (please report) in combination {errors[0]['index'] + 1}: "
+              f"{errors[0]['reason']}", file=sys.stderr)
+        return 4
+    return EXIT[exit_verdict(sweep)]
