@@ -131,7 +131,31 @@ def _connect(dist, scheduler, connect_timeout_s, wait_workers_s):
         client.close()
         raise UsageError(f"--scheduler {scheduler}: no worker connected within {wait_workers_s:g} s; "
                          f"start workers with `dask worker {scheduler}`") from None
+    try:
+        _same_relcheck(client, scheduler)
+    except BaseException:
+        client.close()
+        raise
     return client
+
+
+def _same_relcheck(client, scheduler):
+    """The scheduler (which unpickles the tasks) and every worker (which runs them) have
+    this relcheck version: a shard must be decided by the same code everywhere."""
+    from importlib.metadata import version          # run remotely too: the standard library's
+    mine = version("relcheck")
+    try:
+        where = {"the scheduler": client.run_on_scheduler(version, "relcheck")}
+    except Exception as e:
+        where = {"the scheduler": e}
+    where.update({f"worker {w}": v for w, v in client.run(version, "relcheck", on_error="return").items()})
+    where = {k: f"no relcheck ({type(v).__name__}: {v})" if isinstance(v, BaseException) else f"relcheck {v}"
+             for k, v in where.items()}
+    bad = {k: v for k, v in where.items() if v != f"relcheck {mine}"}
+    if bad:
+        k, v = next(iter(bad.items()))
+        raise UsageError(f"--scheduler {scheduler}: {k} has {v}, this process relcheck {mine}; install the same "
+                         f"relcheck[dask] on the scheduler and every worker")
 
 
 def _wait_all(dist, futures):
@@ -154,3 +178,4 @@ def _failed(future) -> TaskFailed:
     if type(e).__name__ == "KilledWorker":
         return TaskFailed(f"worker lost: {e}", "KilledWorker")
     return failure(e)
+

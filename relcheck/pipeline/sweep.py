@@ -157,7 +157,7 @@ def plan(spec, settings: list[Setting], *, command: str = "certify", timeout_s: 
         data = copy.deepcopy(base)
         assignment = []
         for s, k in zip(settings, combo):
-            _assign(data, s.key, s.values[k])
+            _assign(data, s.key, s.values[k], source)
             assignment.append((s.key, s.texts[k]))
         label = ", ".join(f"{k}={v}" for k, v in assignment)
         vsource = f"{source} [{label}]"
@@ -167,7 +167,7 @@ def plan(spec, settings: list[Setting], *, command: str = "certify", timeout_s: 
     return source, jobs
 
 
-def _assign(data: dict, key: str, value):
+def _assign(data: dict, key: str, value, source: str = ""):
     """Set the dotted ``key`` in the TOML data: every table on the way must exist (a table
     is named by its key, an entry of an array of tables by its index); the last part may
     be new (the loader then says whether the format knows it)."""
@@ -178,26 +178,34 @@ def _assign(data: dict, key: str, value):
         if isinstance(node, list):
             if not p.isdigit() or int(p) >= len(node):
                 raise DesignError(".".join(path + [p]), f"{where} is an array of {len(node)} entries: address one by "
-                                  f"its index 0…{len(node) - 1}", hint=f"e.g. {'.'.join(path)}.0.{parts[-1]}")
+                                  f"its index 0…{len(node) - 1}", hint=f"e.g. {'.'.join(path)}.0.{parts[-1]}", source=source)
             node = node[int(p)]
         elif isinstance(node, dict):
-            if p not in node or not isinstance(node[p], (dict, list)):
-                known = ", ".join(k for k, v in node.items() if isinstance(v, (dict, list)))
+            if p in node and not _is_table(node[p]):
+                raise DesignError(".".join(path + [p]), "is a value, not a table", value=node[p], source=source,
+                                  hint=f"set it as {'.'.join(path + [p])}=V1,V2,…")
+            if p not in node:
+                known = ", ".join(k for k, v in node.items() if _is_table(v))
                 raise DesignError(".".join(path + [p]), "no such table in the design",
-                                  hint=f"tables in {where}: {known or 'none'} (docs/design-format.md)")
+                                  hint=f"tables in {where}: {known or 'none'} (docs/design-format.md)", source=source)
             node = node[p]
         path.append(p)
     last = parts[-1]
     if isinstance(node, list):
         if not last.isdigit() or int(last) >= len(node):
-            raise DesignError(key, f"{'.'.join(path)} is a list of {len(node)} entries: address one by its index")
+            raise DesignError(key, f"{'.'.join(path)} is a list of {len(node)} entries: address one by its index", source=source)
         node[int(last)] = value
     elif isinstance(node, dict):
         if isinstance(node.get(last), dict):
-            raise DesignError(key, "is a table; set one of its keys", hint=f"e.g. {key}.{next(iter(node[last]), 'KEY')}")
+            raise DesignError(key, "is a table; set one of its keys", hint=f"e.g. {key}.{next(iter(node[last]), 'KEY')}", source=source)
         node[last] = value
     else:
-        raise DesignError(".".join(path), "is a value, not a table", value=node)
+        raise DesignError(".".join(path), "is a value, not a table", value=node, source=source)
+
+
+def _is_table(v) -> bool:
+    """A table or an array of tables (what a KEY path can go through)."""
+    return isinstance(v, dict) or (isinstance(v, list) and bool(v) and all(isinstance(x, dict) for x in v))
 
 
 # ------------------------------------------------------------------------- TOML text

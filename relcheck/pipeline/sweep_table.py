@@ -42,13 +42,14 @@ def markdown(sweep: Sweep) -> str:
     best = coarsest(sweep)
     head = [f"# relcheck sweep: {sweep.design}", "",
             f"`relcheck {sweep.command}` on {len(sweep.rows)} combinations of "
-            + ", ".join(f"`{k}`" for k in keys) + f"; {n_pass} {PASS[sweep.command]}.", ""]
+            + ", ".join(f"`{k}`" for k in keys) + f": {PASS[sweep.command]} in {n_pass} of {len(sweep.rows)}.", ""]
+    what = "is certified" if sweep.command == "certify" else "holds"
     if best:
-        head += [f"**Coarsest combination that is {PASS[sweep.command]}:** "
+        head += [f"**Coarsest combination that {what}:** "
                  + ", ".join(f"`{k}={best['values'][k]}`" for k in keys)
                  + f" (Ŝ {best['c_states']} states, Š {best['o_states']} states).", ""]
     else:
-        head += [f"**No combination is {PASS[sweep.command]}.**", ""]
+        head += [f"**No combination {what}.**", ""]
     cols = ["#", "verdict"] + [f"`{k}`" for k in keys] + [t for c, t in COLUMNS[1:]] + ["not holding / reason"]
     lines = ["| " + " | ".join(cols) + " |", "|" + "|".join("---" for _ in cols) + "|"]
     for r in ranked(sweep):

@@ -1,0 +1,424 @@
+"""The executor interface on Dask distributed (relcheck.pipeline.dask_executor) and the
+SMT shards (relcheck.smt.task): the same answers on serial, fork and Dask executors; a
+LocalCluster; a scheduler and two workers started as separate processes with the
+``dask scheduler`` / ``dask worker`` commands; a worker killed mid-run; a task that raises.
+
+Every test is bounded (an alarm per test, timeouts on every wait) and tears down what it
+started (clusters, scheduler and worker processes) on failure too.
+"""
+import json
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+
+distributed = pytest.importorskip("distributed")
+import psutil  # noqa: E402  (a dependency of distributed)
+
+from relcheck.io.loader import load_design  # noqa: E402
+from relcheck.obligations.context import Options  # noqa: E402
+from relcheck.pipeline.executor import ForkExecutor, SerialExecutor, TaskFailed, make_executor  # noqa: E402
+from relcheck.smt.task import SmtTask, solve_task, solve_tasks  # noqa: E402
+from relcheck.smt.text import Lin, Text, round_to  # noqa: E402
+
+
+CASES = Path(__file__).parent / "designs" / "cases"
+BOUND_S = 90          # per test
+needs_fork = pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
+
+
+@pytest.fixture(autouse=True)
+def _deadline():
+    """Every test in this file ends within BOUND_S (an alarm raises in the main thread;
+    the executors wait in short slices, so it gets through)."""
+    def expired(signum, frame):
+        raise TimeoutError(f"the test ran longer than {BOUND_S} s")
+    old = signal.signal(signal.SIGALRM, expired)
+    signal.alarm(BOUND_S)
+    yield
+    signal.alarm(0)
+    signal.signal(signal.SIGALRM, old)
+
+
+def _wait_for(cond, timeout, what):
+    """Wait for an event (a file, a process state), polling; fail after ``timeout``."""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        v = cond()
+        if v:
+            return v
+        time.sleep(0.05)
+    pytest.fail(f"timed out after {timeout} s waiting for {what}")
+
+
+# ------------------------------------------------------------------------- the shards
+def _declared(script: str) -> tuple:
+    return tuple(re.findall(r"\(declare-(?:fun|const) (\S+)", script))
+
+
+def _hand_built():
+    """Scripts whose answers are known by construction (not from the solver)."""
+    t = Text()
+    x, y = t.real("x"), t.real("y")
+    t.add(t.cmp(x * 3, "=", 1), t.cmp(y, "=", x + Fraction(2, 7)))
+    line = SmtTask("hand/line", t.script(), ("x", "y"))
+    t = Text()
+    t.int("k")
+    t.add(round_to(t, "k", Lin.const(Fraction(5, 2)), "half-up"))
+    rnd = SmtTask("hand/round", t.script(), ("k",))
+    t = Text()
+    z = t.real("z")
+    t.add(t.cmp(z, ">=", 1), t.cmp(z, "<=", 0))
+    empty = SmtTask("hand/empty", t.script(), ("z",))
+    return [(line, "sat", {"x": Fraction(1, 3), "y": Fraction(13, 21)}),
+            (rnd, "sat", {"k": Fraction(3)}), (empty, "unsat", {})]
+
+
+@pytest.fixture(scope="module")
+def shards():
+    """Real queries of the pipeline (certify-small: thm2, thm4 and the relation checks;
+    kappa-small: violated steps, so sat) with the verdicts of their obligations, and the
+    hand-built scripts."""
+    from relcheck.obligations.catalogue import run_obligations
+    from relcheck.obligations.context import CheckContext
+    from relcheck.pipeline.certify import certify
+    cert = certify(load_design(CASES / "certify-small.toml"), Options(keep_smt2=True), tightest=False, jobs=1)
+    results = list(cert.results)
+    results += run_obligations(CheckContext(load_design(CASES / "kappa-small.toml"), Options(keep_smt2=True)))
+    real = []
+    for r in results:
+        for i, text in enumerate(r.smt2):
+            real.append((r.id, r.verdict, SmtTask(f"{r.id}/{len(real)}", text, _declared(text))))
+    assert {"thm2.observer", "thm4.closed-loop"} <= {oid for oid, _, _ in real}
+    return {"real": real, "hand": _hand_built()}
+
+
+def _all_tasks(shards):
+    return [t for _, _, t in shards["real"]] + [t for t, _, _ in shards["hand"]]
+
+
+@pytest.fixture(scope="module")
+def serial_answers(shards):
+    return [a.decision() for a in solve_tasks(None, _all_tasks(shards))]
+
+
+# ----------------------------------------------------------------------- the clusters
+@pytest.fixture(scope="module")
+def local_dask():
+    ex = make_executor(2, kind="dask")          # a LocalCluster of 2 worker processes
+    try:
+        yield ex
+    finally:
+        ex.close()
+
+
+def _dask_cli():
+    exe = Path(sys.executable).with_name("dask")
+    return str(exe) if exe.exists() else shutil.which("dask")
+
+
+@pytest.fixture(scope="module")
+def cli_cluster(tmp_path_factory):
+    """``dask scheduler`` and two ``dask worker`` processes on 127.0.0.1, as a user starts
+    them; each in its own process group, killed at the end."""
+    dask = _dask_cli()
+    if dask is None:
+        pytest.skip("the dask command is not installed")
+    d = tmp_path_factory.mktemp("dask-cli")
+    sfile = d / "scheduler.json"
+    procs = []
+
+    # the scheduler unpickles the tasks and the workers run them: both import this file's
+    # task classes (RaiseOn, Gated), as a user's cluster imports relcheck
+    paths = [str(Path(__file__).parent)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(paths)}
+
+    def start(*args, log):
+        with open(d / log, "wb") as f:
+            procs.append(subprocess.Popen([dask, *args], stdout=f, stderr=subprocess.STDOUT, cwd=d, env=env,
+                                          start_new_session=True))
+
+    def ready():
+        if any(p.poll() is not None for p in procs):
+            pytest.fail("a dask process exited at start-up: " + (d / "scheduler.log").read_text()[-2000:])
+        try:
+            return json.loads(sfile.read_text())["address"]
+        except (OSError, ValueError, KeyError):
+            return None
+    try:
+        start("scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file", str(sfile),
+              log="scheduler.log")
+        address = _wait_for(ready, 60, "the scheduler's address file")
+        for i in range(2):
+            start("worker", address, "--host", "127.0.0.1", "--nthreads", "1", "--nworkers", "1", "--no-dashboard",
+                  "--name", f"w{i}", "--local-directory", str(d / f"w{i}"), log=f"worker{i}.log")
+        with distributed.Client(address, timeout="30s", set_as_default=False) as c:
+            c.wait_for_workers(2, timeout=60)
+        yield address
+    finally:
+        for p in procs:
+            _stop(p)
+
+
+def _stop(p):
+    """Stop a process group this test started: SIGTERM, then SIGKILL."""
+    for sig, wait in ((signal.SIGTERM, 15), (signal.SIGKILL, 15)):
+        if p.poll() is not None:
+            break
+        try:
+            os.killpg(p.pid, sig)
+        except ProcessLookupError:
+            break
+        try:
+            p.wait(timeout=wait)
+        except subprocess.TimeoutExpired:
+            continue
+    try:                       # the group's other members (the nanny's worker) too
+        os.killpg(p.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+# --------------------------------------------------------------------------- the tests
+def test_hand_built_answers_are_exact(shards):
+    """The solver's values equal those known by construction; unsat has no values."""
+    for task, status, values in shards["hand"]:
+        a = solve_task(task)
+        assert a.status == status and a.exact() == values, task.name
+
+
+def test_real_answers_agree_with_their_obligations(serial_answers, shards):
+    """Each query of an obligation that holds has the status its script expects (the
+    header written with it); a violated step obligation has a query that does not (its
+    model is the counterexample the pipeline replayed exactly)."""
+    by = {}
+    for (oid, verdict, task), (name, status, *_rest) in zip(shards["real"], serial_answers):
+        expect = re.search(r"^; expected status: (\w+)", task.script, re.M).group(1)
+        by.setdefault((oid, verdict), []).append(status == expect)
+    assert len(by) >= 8
+    for (oid, verdict), agree in by.items():
+        if verdict == "holds":
+            assert all(agree), oid
+        elif verdict == "violated" and oid.endswith(".step"):
+            assert not all(agree), oid
+
+
+@pytest.mark.parametrize("which", ["serial", "fork", "fork-batched", "dask-local", "dask-local-batched", "dask-cli"])
+def test_the_same_answers_on_every_executor(which, shards, serial_answers, request):
+    """Conformance: every script gives the same status, exact values and reason."""
+    if which.startswith("fork") and not hasattr(os, "fork"):
+        pytest.skip("needs os.fork")
+    ex = {"serial": lambda: SerialExecutor(), "fork": lambda: ForkExecutor(2), "fork-batched": lambda: ForkExecutor(2),
+          "dask-local": lambda: request.getfixturevalue("local_dask"),
+          "dask-local-batched": lambda: request.getfixturevalue("local_dask"),
+          "dask-cli": lambda: None}[which]()
+    tasks = _all_tasks(shards)
+    batch = 7 if which.endswith("batched") else 1
+    if which == "dask-cli":
+        with make_executor(None, kind="dask", scheduler=request.getfixturevalue("cli_cluster")) as ex:
+            got = [a.decision() for a in solve_tasks(ex, tasks, batch=batch)]
+            d = ex.describe()
+        assert d["kind"] == "dask" and d["local_cluster"] is False and d["workers"] == 2 and d["tasks"] == len(tasks)
+    else:
+        before = ex.tasks
+        got = [a.decision() for a in solve_tasks(ex, tasks, batch=batch)]
+        assert ex.tasks - before == -(-len(tasks) // batch)
+    assert got == serial_answers
+
+
+def test_local_cluster_is_sized_and_described(local_dask):
+    d = local_dask.describe()
+    assert d["kind"] == "dask" and d["local_cluster"] is True and d["workers"] == 2
+    assert d["scheduler"].startswith("tcp://127.0.0.1:")
+    pids = set(local_dask.map(_pid, range(8)))
+    assert os.getpid() not in pids and 1 <= len(pids) <= 2
+
+
+def test_a_local_cluster_is_closed_on_leaving_even_after_an_error():
+    with pytest.raises(ZeroDivisionError):
+        with make_executor(1, kind="dask") as ex:
+            cluster = ex.cluster
+            pids = list(ex.client.run(os.getpid).values())          # the worker processes
+            assert len(pids) == 1 and all(psutil.pid_exists(p) for p in pids)
+            1 / 0
+    assert cluster.status.name == "closed"
+    _wait_for(lambda: not any(_alive(p) for p in pids), 30, "the LocalCluster's workers to exit")
+
+
+def _alive(pid):
+    try:
+        return psutil.Process(pid).status() != psutil.STATUS_ZOMBIE
+    except psutil.NoSuchProcess:
+        return False
+
+
+class RaiseOn:
+    """A solve step that fails on one task (an injected bug on the worker)."""
+
+    def __init__(self, name):
+        self.name = name
+
+    def __call__(self, task):
+        if task.name == self.name:
+            raise RuntimeError(f"injected failure on {task.name}")
+        return solve_task(task)
+
+
+@pytest.mark.parametrize("which", ["serial", "fork", "dask-local"])
+def test_a_task_that_raises_is_unknown_with_the_reason(which, shards, request):
+    """The failing task's answer is unknown with the exception as the reason (so its
+    obligation cannot hold); the other answers are unaffected."""
+    if which == "fork" and not hasattr(os, "fork"):
+        pytest.skip("needs os.fork")
+    ex = {"serial": SerialExecutor, "fork": lambda: ForkExecutor(2),
+          "dask-local": lambda: request.getfixturevalue("local_dask")}[which]()
+    tasks = [t for t, _, _ in shards["hand"]]
+    answers = solve_tasks(ex, tasks, solve=RaiseOn("hand/round"))
+    bad = answers[1]
+    assert bad.status == "unknown" and bad.failed
+    assert bad.reason == "task failed: RuntimeError: injected failure on hand/round"
+    assert [a.decision() for a in (answers[0], answers[2])] == [solve_task(tasks[i]).decision() for i in (0, 2)]
+    raw = ex.map(RaiseOn("hand/line"), tasks[:1])
+    assert isinstance(raw[0], TaskFailed) and raw[0].error == "RuntimeError"
+
+
+class Gated:
+    """A solve step that records its start (task name and worker pid) in ``gate`` and
+    blocks until the file ``gate/release`` exists."""
+
+    def __init__(self, gate):
+        self.gate = gate
+
+    def __call__(self, task):
+        Path(self.gate, f"started.{task.name.replace('/', '_')}.{os.getpid()}").touch()
+        end = time.monotonic() + 60
+        while not Path(self.gate, "release").exists():
+            if time.monotonic() > end:
+                raise TimeoutError("never released")
+            time.sleep(0.02)
+        return solve_task(task)
+
+
+def _started(gate):
+    out = {}
+    for p in Path(gate).glob("started.*"):
+        name, pid = p.name[len("started."):].rsplit(".", 1)
+        out.setdefault(name, set()).add(int(pid))
+    return out
+
+
+def test_a_worker_killed_mid_run_is_rescheduled(cli_cluster, shards, tmp_path):
+    """Two tasks start on the two workers; one worker process is killed (SIGKILL) while
+    its task runs; the scheduler reschedules it and the answers are those of a serial run."""
+    tasks = [t for t, _, _ in shards["hand"]] + [t for _, _, t in shards["real"][:3]]
+    expected = [solve_task(t).decision() for t in tasks]
+    gate = tmp_path / "gate"
+    gate.mkdir()
+    got = {}
+    with make_executor(None, kind="dask", scheduler=cli_cluster) as ex:
+        ex.client.wait_for_workers(2, timeout=60)
+        def solve():
+            try:
+                got["a"] = solve_tasks(ex, tasks, solve=Gated(str(gate)))
+            except BaseException as e:       # shown by the main thread
+                got["error"] = e
+        th = threading.Thread(target=solve, daemon=True)
+        th.start()
+
+        def both_running():
+            if "error" in got:
+                raise got["error"]
+            s = _started(gate)
+            return s if len({p for v in s.values() for p in v}) >= 2 else None
+        running = _wait_for(both_running, 60, "tasks running on both workers")
+        victim_task, victim = next((n, min(ps)) for n, ps in sorted(running.items()))
+        os.kill(victim, signal.SIGKILL)          # a worker process (child of a `dask worker` we started)
+        _wait_for(lambda: ex.client.scheduler_info(n_workers=-1)["workers"] and all(
+            w.get("pid") != victim for w in ex.client.scheduler_info(n_workers=-1)["workers"].values()),
+            30, "the scheduler to notice the lost worker")
+        (gate / "release").touch()
+        th.join(timeout=60)
+        assert not th.is_alive(), "the run did not complete after the worker was lost"
+    assert [a.decision() for a in got["a"]] == expected
+    assert len(_started(gate)[victim_task]) >= 2, "the killed worker's task was not run again elsewhere"
+
+
+def _pid(_):
+    return os.getpid()
+
+
+# ------------------------------------------------------------------------ the command
+def _relcheck(*args, timeout=120, env=None):
+    return subprocess.run([sys.executable, "-m", "relcheck.cli", *args], capture_output=True, text=True,
+                          timeout=timeout, env=env)
+
+
+def test_certify_on_a_local_cluster_records_the_executor(tmp_path, small_certify_verdicts):
+    import jsonschema
+    out = tmp_path / "out"
+    p = _relcheck("certify", str(CASES / "certify-small.toml"), "--executor", "dask", "--jobs", "2", "--out", str(out),
+                  "--quiet")
+    assert p.returncode == 0, p.stderr
+    doc = json.loads((out / "report.json").read_text())
+    schema = json.loads((Path(__file__).parent.parent / "relcheck" / "schemas" / "report.schema.json").read_text())
+    jsonschema.validate(doc, schema)
+    ex = doc["extra"]["executor"]
+    assert ex["kind"] == "dask" and ex["local_cluster"] is True and ex["workers"] == 2
+    assert [(o["id"], o["verdict"]) for o in doc["obligations"]] == small_certify_verdicts
+
+
+def test_certify_against_a_running_scheduler(cli_cluster, tmp_path, small_certify_verdicts):
+    out = tmp_path / "out"
+    p = _relcheck("certify", str(CASES / "certify-small.toml"), "--executor", "dask", "--scheduler", cli_cluster,
+                  "--out", str(out), "--quiet")
+    assert p.returncode == 0, p.stderr
+    doc = json.loads((out / "report.json").read_text())
+    ex = doc["extra"]["executor"]
+    assert ex["kind"] == "dask" and ex["scheduler"] == cli_cluster and ex["local_cluster"] is False
+    assert ex["workers"] == 2
+    assert [(o["id"], o["verdict"]) for o in doc["obligations"]] == small_certify_verdicts
+
+
+@pytest.fixture(scope="module")
+def small_certify_verdicts():
+    from relcheck.pipeline.certify import certify
+    cert = certify(load_design(CASES / "certify-small.toml"), tightest=True, jobs=1)
+    return [(r.id, r.verdict) for r in cert.results]
+
+
+def test_without_dask_the_command_says_what_to_install(tmp_path):
+    """relcheck works without dask; asking for it is a usage error (exit 2, one line)."""
+    code = ("import sys; sys.modules['distributed'] = None; from relcheck.cli.main import main; "
+            f"raise SystemExit(main(['certify', {str(CASES / 'certify-small.toml')!r}, '--executor', 'dask', "
+            f"'--out', {str(tmp_path / 'out')!r}]))")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2
+    assert p.stderr.strip().splitlines() == [
+        "relcheck: error: --executor dask needs dask and distributed: install relcheck[dask] "
+        "(pip install 'relcheck[dask]')"]
+    assert not (tmp_path / "out" / "report.json").exists()
+
+
+def test_scheduler_without_dask_executor_is_a_usage_error():
+    p = _relcheck("certify", str(CASES / "certify-small.toml"), "--scheduler", "tcp://127.0.0.1:8786", timeout=60)
+    assert p.returncode == 2 and "--scheduler needs --executor dask" in p.stderr and "Traceback" not in p.stderr
+
+
+def test_an_unreachable_scheduler_is_a_usage_error():
+    from relcheck.model.errors import UsageError
+    from relcheck.pipeline.dask_executor import DaskExecutor
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()                                     # nothing listens there now
+    with pytest.raises(UsageError, match=f"--scheduler tcp://127.0.0.1:{port}: cannot connect"):
+        DaskExecutor(scheduler=f"tcp://127.0.0.1:{port}", connect_timeout_s=2)
