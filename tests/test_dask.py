@@ -422,3 +422,35 @@ def test_an_unreachable_scheduler_is_a_usage_error():
     s.close()                                     # nothing listens there now
     with pytest.raises(UsageError, match=f"--scheduler tcp://127.0.0.1:{port}: cannot connect"):
         DaskExecutor(scheduler=f"tcp://127.0.0.1:{port}", connect_timeout_s=2)
+
+
+@pytest.mark.skipif(not shutil.which("pgrep"), reason="needs pgrep")
+def test_ctrl_c_stops_a_sweep_and_closes_its_local_cluster(tmp_path):
+    """Ctrl-C (SIGINT to the process group) while the workers of a LocalCluster certify:
+    exit 130, no KeyboardInterrupt traceback (the workers ignore SIGINT; a Ctrl-C that
+    Python swallowed in a callback is raised again), nothing written, and every process of
+    the group (the cluster's workers) gone."""
+    out = tmp_path / "out"
+    p = subprocess.Popen([sys.executable, "-m", "relcheck.cli", "sweep", "--set", "relations.c.kappa=0.005,0.006",
+                          "--no-tightest", "--executor", "dask", "--jobs", "2", "--out", str(out)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    try:
+        seen = []
+        for line in p.stderr:            # the event: the tasks are on the workers
+            seen.append(line)
+            if "sweep: 2 combinations on dask" in line:
+                break
+        else:
+            pytest.fail("the sweep ended early: " + "".join(seen)[-2000:])
+        os.killpg(p.pid, signal.SIGINT)
+        _, err = p.communicate(timeout=60)
+    finally:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait(timeout=30)
+    assert p.returncode == 130, err[-3000:]
+    assert "relcheck: interrupted" in err and "KeyboardInterrupt" not in err, err[-3000:]
+    assert not (out / "sweep.md").exists()
+    _wait_for(lambda: not subprocess.run(["pgrep", "-g", str(p.pid)], capture_output=True, text=True).stdout.split(),
+              30, "every process of the interrupted sweep to exit")

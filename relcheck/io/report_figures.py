@@ -130,7 +130,8 @@ class FigureWorker:
         self.outdir.mkdir(parents=True, exist_ok=True)
         sizes_r, sizes_w = os.pipe()        # parent → child: the belief sizes
         paths_r, paths_w = os.pipe()        # child → parent: the result
-        pid = os.fork()
+        from ..pipeline.executor import fork_helper
+        pid = fork_helper()                 # SIGINT blocked across the fork: a Ctrl-C is the parent's
         if pid == 0:                        # the child never returns into the caller's code
             code = 1
             try:

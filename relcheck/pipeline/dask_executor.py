@@ -20,12 +20,15 @@ dask and distributed are an optional extra (``relcheck[dask]``), imported here o
 """
 from __future__ import annotations
 
+import contextlib
 import logging
+import signal
+import threading
 import uuid
 from typing import Callable, Iterable
 
 from ..model.errors import UsageError
-from .executor import TaskFailed, _Base, default_jobs, failure, make_executor, usable_cores
+from .executor import TaskFailed, _Base, default_jobs, failure, interrupts_redelivered, make_executor, usable_cores
 
 INSTALL = "install relcheck[dask] (pip install 'relcheck[dask]')"
 
@@ -52,13 +55,15 @@ class DaskExecutor(_Base):
         self.cluster = self.client = None
         self._pending, self._closed = None, False
         self._local = make_executor(local_jobs if local_jobs is not None else default_jobs())
+        self._interrupts = interrupts_redelivered().__enter__()
         try:
             if scheduler is None:
                 n = workers or usable_cores()
                 if n < 1:
                     raise UsageError(f"--jobs must be ≥ 1 (got {n})")
-                self.cluster = dist.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                                 dashboard_address=":0", silence_logs=logging.ERROR)
+                with _sigint_ignored_by_children():
+                    self.cluster = dist.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                                     dashboard_address=":0", silence_logs=logging.CRITICAL)
                 self.client = dist.Client(self.cluster, set_as_default=False)
             else:
                 self.client = _connect(dist, scheduler, connect_timeout_s, wait_workers_s)
@@ -117,6 +122,23 @@ class DaskExecutor(_Base):
                 f()
             except Exception:    # closing after a lost scheduler: nothing left to release
                 logging.getLogger(__name__).debug("closing the Dask %s failed", what, exc_info=True)
+        self._interrupts.__exit__()
+
+
+@contextlib.contextmanager
+def _sigint_ignored_by_children():
+    """Start the LocalCluster's worker processes with SIGINT ignored (an ignored signal
+    stays ignored in a spawned child): Ctrl-C reaches the whole process group, and it is
+    this process's to handle, by closing the cluster, not the workers' to print
+    tracebacks about.  A Ctrl-C during the start-up (about a second) is lost."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
 
 
 def _connect(dist, scheduler, connect_timeout_s, wait_workers_s):

@@ -161,7 +161,9 @@ def _pool_map(fn, items, jobs):
     ctx = mp.get_context("fork")
     # Ctrl-C goes to the whole process group: the workers ignore it, this process gets
     # KeyboardInterrupt and leaving the ``with`` terminates them
-    with ctx.Pool(min(jobs, len(items)), initializer=_ignore_sigint) as pool:
+    with _sigint_blocked():      # a Ctrl-C while a worker starts waits until it ignores SIGINT
+        pool = ctx.Pool(min(jobs, len(items)), initializer=_ignore_sigint)
+    with pool:
         res = pool.map_async(fn, items, chunksize=1)
         while True:        # short waits: a Ctrl-C taken by another thread still gets here
             try:
@@ -171,8 +173,31 @@ def _pool_map(fn, items, jobs):
 
 
 def _ignore_sigint():
+    """In a forked worker: Ctrl-C is the parent's to handle.  SIGINT may arrive blocked
+    (:func:`_sigint_blocked`): ignored first, then unblocked, so that none is taken here."""
     import signal
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+
+
+class _sigint_blocked:
+    """SIGINT blocked in this thread while forking: a child inherits the mask, so a Ctrl-C
+    between its fork and its :func:`_ignore_sigint` cannot raise KeyboardInterrupt there
+    (it would die without a result); in this process the Ctrl-C is delivered on leaving."""
+
+    def __enter__(self):
+        import signal
+        self.on = hasattr(signal, "pthread_sigmask")
+        if self.on:
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        return self
+
+    def __exit__(self, *exc):
+        import signal
+        if self.on:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+        return False
 
 
 def child_setup():
@@ -188,6 +213,64 @@ def child_setup():
             ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, int(signal.SIGKILL))   # PR_SET_PDEATHSIG
         except Exception:
             pass
+
+
+class interrupts_redelivered:
+    """While active, a Ctrl-C that Python swallowed — its KeyboardInterrupt raised inside a
+    callback whose exceptions are only reported ("Exception ignored in …": a gc callback,
+    ``__del__``, an at-fork hook), which Dask's in-process scheduler makes frequent — is
+    raised again in the main thread instead of being lost (by a helper thread, shortly
+    after, so that it does not land in the reporting hook itself)."""
+
+    def __enter__(self):
+        import sys
+        import threading
+        self.previous, self.pending, self.done = sys.unraisablehook, threading.Event(), False
+
+        def hook(unraisable):
+            if isinstance(unraisable.exc_value, KeyboardInterrupt):
+                self.pending.set()
+            else:
+                self.previous(unraisable)
+
+        def redeliver():
+            import _thread
+            import time
+            while True:
+                self.pending.wait()
+                if self.done:
+                    return
+                self.pending.clear()
+                time.sleep(0.05)                 # the main thread leaves the hook first
+                _thread.interrupt_main()
+        sys.unraisablehook = hook
+        threading.Thread(target=redeliver, name="relcheck-interrupts", daemon=True).start()
+        return self
+
+    def __exit__(self, *exc):
+        import sys
+        sys.unraisablehook = self.previous
+        self.done = True
+        self.pending.set()
+        return False
+
+
+def fork_helper() -> int:
+    """``os.fork()`` for a helper child: SIGINT stays blocked from before the fork until
+    the child has run :func:`child_setup` (Ctrl-C ignored there), so a Ctrl-C at that
+    moment is the parent's alone: the child never dies of it without a result."""
+    import os
+    blocked = _sigint_blocked().__enter__()
+    try:
+        pid = os.fork()
+    except BaseException:
+        blocked.__exit__()
+        raise
+    if pid == 0:
+        child_setup()
+    else:
+        blocked.__exit__()
+    return pid
 
 
 def kill_child(pid):
@@ -217,11 +300,10 @@ class Background:
         self._pid = self._fd = None
         if jobs > 1 and hasattr(os, "fork"):
             r, w = os.pipe()
-            pid = os.fork()
+            pid = fork_helper()
             if pid == 0:                      # the child: compute, send, never return into the caller
                 code = 1
                 try:
-                    child_setup()                 # Ctrl-C is the parent's to handle (it kills us)
                     os.close(r)
                     try:
                         payload, code = _dumps(("ok", fn(key))), 0

@@ -21,6 +21,7 @@ from .query import DEFAULT_TIMEOUT_MS, SAT, UNKNOWN, UNSAT, solve_script, solver
 
 STATUSES = (SAT, UNSAT, UNKNOWN)
 FAILED = "task failed"
+INTERRUPTED = "interrupted from keyboard"      # z3's reason_unknown after a SIGINT during check()
 
 
 @dataclass(frozen=True)
@@ -67,6 +68,8 @@ def solve_task(task: SmtTask) -> SmtAnswer:
     answer wherever it runs)."""
     t0 = time.perf_counter()
     status, values, reason = solve_script(task.script, task.read, task.timeout_ms, task.logic)
+    if status == UNKNOWN and reason == INTERRUPTED:
+        raise KeyboardInterrupt     # z3 takes a Ctrl-C during check() as "cancel": it is the user's
     return SmtAnswer(task.name, status, values, reason, time.perf_counter() - t0, solver_name())
 
 
