@@ -27,6 +27,7 @@ if __package__ in (None, ""):          # python bench/run.py
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
     __package__ = "bench"
 
+from bench import scaleout  # noqa: E402
 from bench.machine import ROOT, load, machine, tree  # noqa: E402
 
 BENCH = Path(__file__).resolve().parent
@@ -53,6 +54,7 @@ def config(quick: bool) -> dict:
             "certify": {"mizoguchi-ushio-2016": 1, "quantized-inputs": 1},
             "repeat": 3, "budget": 10.0, "cap": 120, "cex_cap": 15, "tightest_cap": 20,
             "explicit_cap": 300, "observer_cap": 120, "certify_cap": 300, "side_for": side_for,
+            "dask_certify_repeat": 1,
         }
     return {
         "sym_proof": {"P": [2, 3, "paper", 4, 5, 6, 7, 8, 9, 10, 11, 12], "D2": [2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]},
@@ -65,6 +67,7 @@ def config(quick: bool) -> dict:
         "certify": {"mizoguchi-ushio-2016": 3, "quantized-inputs": 3},
         "repeat": 5, "budget": 20.0, "cap": 180, "cex_cap": 45, "tightest_cap": 45,
         "explicit_cap": 600, "observer_cap": 150, "certify_cap": 400, "side_for": side_for,
+        "dask_certify_repeat": 3,
     }
 
 
@@ -555,7 +558,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench", description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="a short smoke run (a few minutes)")
     ap.add_argument("--out", type=Path, default=None, help="output directory (default bench/, or bench/quick/ with --quick)")
-    ap.add_argument("--only", nargs="*", choices=["engines", "synthesis", "abstraction", "observer", "certify"],
+    ap.add_argument("--only", nargs="*", choices=["engines", "synthesis", "abstraction", "observer", "certify", "dask"],
                     help="run only these groups")
     args = ap.parse_args(argv)
     out = args.out or (BENCH / "quick" if args.quick else BENCH)
@@ -578,15 +581,16 @@ def main(argv=None) -> int:
          "notes": []}
     say(f"relcheck benchmarks ({R['mode']}) on {R['machine'].get('cpu_model')}, {R['machine']['cores_usable']} cores, "
         f"load {R['load_average']['start']}")
-    groups = args.only or ["engines", "synthesis", "abstraction", "observer", "certify"]
+    groups = args.only or ["engines", "synthesis", "abstraction", "observer", "certify", "dask"]
     for gname in groups:
         {"engines": bench_engines, "synthesis": bench_synthesis, "abstraction": bench_abstraction,
-         "observer": bench_observer, "certify": bench_certify}[gname](cfg, R)
+         "observer": bench_observer, "certify": bench_certify,
+         "dask": lambda c, r: scaleout.bench_dask(c, r, sys.modules[__name__])}[gname](cfg, R)
         R["load_average"][f"after_{gname}"] = load()
     R["load_average"]["end"] = load()
     R["finished"] = datetime.now(timezone.utc).isoformat(timespec="seconds")
     R["elapsed_s"] = time.perf_counter() - T0
-    R["targets"] = targets(R)
+    R["targets"] = targets(R) + scaleout.dask_targets(R, sys.modules[__name__])
     (out / "results.json").write_text(json.dumps(R, indent=1, default=str, ensure_ascii=False) + "\n")
     try:
         from bench.plots import plot_all

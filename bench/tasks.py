@@ -268,3 +268,114 @@ def observer(emit, o_eta, repeat=1, budget=60.0):
 
 TASKS = {f.__name__: f for f in (lazy_check, sym_step, sym_tightest, explicit, abstraction, synthesis,
                                  paper_synthesis, paper_obligations, observer)}
+
+
+# ------------------------------------------------------------------ Dask (issue 17)
+def _noop(x):
+    return x
+
+
+def _small_smt_tasks(copies=3):
+    """The real SMT shards of certify-small (relation checks, thm2, thm4: 2–6 KB scripts),
+    ``copies`` times over: small tasks, as the closed-loop shards are."""
+    import re
+    from pathlib import Path
+    from relcheck.io.loader import load_design
+    from relcheck.obligations.context import Options
+    from relcheck.pipeline.certify import certify
+    from relcheck.smt.task import SmtTask
+    d = load_design(Path(__file__).resolve().parent.parent / "tests" / "designs" / "cases" / "certify-small.toml")
+    cert = certify(d, Options(keep_smt2=True), tightest=False, jobs=1)
+    scripts = [t for r in cert.results for t in r.smt2]
+    return [SmtTask(f"s{c}-{i}", t, tuple(re.findall(r"\(declare-(?:fun|const) (\S+)", t)))
+            for c in range(copies) for i, t in enumerate(scripts)]
+
+
+def dask_overhead(emit, workers=2, n_empty=200, repeat=5, budget=20.0):
+    """The per-task overhead of the Dask executor on loopback (a LocalCluster: client,
+    scheduler and worker processes talk TCP over 127.0.0.1): empty tasks (scheduling and
+    transfer only), one-task round trips, and small SMT tasks against the same tasks solved
+    in this process; the fork executor (a pool per map) for comparison."""
+    import statistics
+    from relcheck.pipeline.executor import ForkExecutor, make_executor
+    from relcheck.smt.task import solve_tasks
+    smt = _small_smt_tasks()
+    sizes = sorted(len(t.script) for t in smt)
+    w, c, serial = runs(lambda: solve_tasks(None, smt), repeat, budget)
+    out = {"workers": workers, "smt_tasks": len(smt), "script_bytes_median": sizes[len(sizes) // 2],
+           "serial_smt_s": statistics.median(w)}
+    with make_executor(workers, kind="dask") as ex:
+        ex.map(_noop, range(4 * workers))                  # warm: the workers' imports
+        solve_tasks(ex, smt[:4 * workers])
+        w, c, _ = runs(lambda: ex.map(_noop, range(n_empty)), repeat, budget)
+        out["empty_tasks"] = n_empty
+        out["empty_per_task_s"] = statistics.median(w) / n_empty
+        w, c, _ = runs(lambda: ex.map(_noop, [0]), max(repeat, 20), budget)
+        out["round_trip_s"] = statistics.median(w)
+        w, c, answers = runs(lambda: solve_tasks(ex, smt), repeat, budget)
+        out["dask_smt_s"] = statistics.median(w)
+        w, c, _ = runs(lambda: solve_tasks(ex, smt, batch=10), repeat, budget)
+        out["dask_smt_batch10_s"] = statistics.median(w)
+        out["same_answers"] = [a.decision() for a in answers] == [a.decision() for a in serial]
+        out["executor"] = ex.describe()
+    fx = ForkExecutor(workers)
+    w, c, _ = runs(lambda: fx.map(_noop, range(n_empty)), repeat, budget)
+    out["fork_empty_per_task_s"] = statistics.median(w) / n_empty
+    w, c, _ = runs(lambda: solve_tasks(fx, smt), repeat, budget)
+    out["fork_smt_s"] = statistics.median(w)
+    n = len(smt)
+    # beyond a perfect split of the serial work over the workers, per task
+    out["dask_smt_overhead_per_task_s"] = (out["dask_smt_s"] - out["serial_smt_s"] / workers) / n
+    out["serial_smt_per_task_s"] = out["serial_smt_s"] / n
+    emit({**out, "median_s": out["empty_per_task_s"], "n": repeat})
+
+
+def dask_sweep(emit, workers=2, cap_s=900):
+    """A sweep of 8 combinations of the paper's η' (abstractions.o.eta) and κ'
+    (relations.o.kappa), one after another (serial) and on a LocalCluster of ``workers``."""
+    from relcheck.pipeline.executor import SerialExecutor, make_executor
+    from relcheck.pipeline.sweep import execute, parse_set, plan
+    settings = [parse_set("abstractions.o.eta=0.05,0.04"), parse_set("relations.o.kappa=0.05,0.06,0.08,0.1")]
+    source, jobs = plan(None, settings)
+    t0 = time.perf_counter()
+    serial = execute(source, jobs, SerialExecutor(), settings)
+    t_serial = time.perf_counter() - t0
+    emit({"serial_s": t_serial, "verdicts": [r["verdict"] for r in serial.rows]})
+    t0 = time.perf_counter()
+    with make_executor(workers, kind="dask") as ex:
+        t_start = time.perf_counter() - t0
+        par = execute(source, jobs, ex, settings)
+    t_dask = time.perf_counter() - t0
+    strip = (lambda rows: [{k: v for k, v in r.items() if k != "seconds"} for r in rows])
+    emit({"serial_s": t_serial, "dask_s": t_dask, "dask_cluster_start_s": t_start, "ratio": t_dask / t_serial,
+          "combinations": len(jobs), "workers": workers, "same_rows": strip(serial.rows) == strip(par.rows),
+          "executor": par.executor, "median_s": t_dask, "n": 1})
+
+
+def dask_certify(emit, workers=2, name="mizoguchi-ushio-2016", repeat=3):
+    """``relcheck certify`` (cold, a fresh process) with the fork executor and with
+    ``--executor dask`` on a LocalCluster of ``workers`` (its start included)."""
+    import statistics
+    import subprocess
+    import sys
+    import tempfile
+    out = {}
+    for kind, extra in (("fork", ["--jobs", str(workers)]), ("dask", ["--executor", "dask", "--jobs", str(workers)])):
+        walls = []
+        for _ in range(repeat):
+            with tempfile.TemporaryDirectory() as d:
+                t0 = time.perf_counter()
+                p = subprocess.run([sys.executable, "-m", "relcheck.cli", "certify", name, "--quiet", "--out",
+                                    f"{d}/o", *extra], capture_output=True, text=True, timeout=600)
+                walls.append(time.perf_counter() - t0)
+                if p.returncode not in (0, 1, 3):
+                    raise RuntimeError(p.stderr[-2000:])
+                import json
+                rep = json.loads(open(f"{d}/o/report.json").read())
+        out[kind] = {"median_s": statistics.median(walls), "walls_s": walls, "verdict": rep["verdict"],
+                     "executor": rep["extra"].get("executor")}
+    out["ratio"] = out["dask"]["median_s"] / out["fork"]["median_s"]
+    emit({**out, "median_s": out["dask"]["median_s"], "n": repeat})
+
+
+TASKS.update({f.__name__: f for f in (dask_overhead, dask_sweep, dask_certify)})

@@ -235,17 +235,21 @@ def test_the_same_answers_on_every_executor(which, shards, serial_answers, reque
     assert got == serial_answers
 
 
-def test_local_cluster_is_sized_and_described(local_dask):
-    d = local_dask.describe()
-    assert d["kind"] == "dask" and d["local_cluster"] is True and d["workers"] == 2
-    assert d["scheduler"].startswith("tcp://127.0.0.1:")
-    pids = set(local_dask.map(_pid, range(8)))
+def test_local_cluster_starts_with_the_first_task_and_is_described():
+    with make_executor(2, kind="dask") as ex:
+        d = ex.describe()
+        assert d == {"kind": "dask", "scheduler": None, "workers": 0, "tasks": 0, "local_cluster": True,
+                     "local_tasks": 0, "retries": 1} and ex.jobs == 2 and ex.client is None
+        pids = set(ex.map(_pid, range(8)))
+        d = ex.describe()
     assert os.getpid() not in pids and 1 <= len(pids) <= 2
+    assert d["workers"] == 2 and d["tasks"] == 8 and d["scheduler"].startswith("tcp://127.0.0.1:")
 
 
 def test_a_local_cluster_is_closed_on_leaving_even_after_an_error():
     with pytest.raises(ZeroDivisionError):
         with make_executor(1, kind="dask") as ex:
+            ex.start()
             cluster = ex.cluster
             pids = list(ex.client.run(os.getpid).values())          # the worker processes
             assert len(pids) == 1 and all(psutil.pid_exists(p) for p in pids)
@@ -289,6 +293,21 @@ def test_a_task_that_raises_is_unknown_with_the_reason(which, shards, request):
     assert [a.decision() for a in (answers[0], answers[2])] == [solve_task(tasks[i]).decision() for i in (0, 2)]
     raw = ex.map(RaiseOn("hand/line"), tasks[:1])
     assert isinstance(raw[0], TaskFailed) and raw[0].error == "RuntimeError"
+
+
+def _lying(task):
+    """A broken solve step: sat without the values the task reads, under another name."""
+    from relcheck.smt.task import SmtAnswer
+    return SmtAnswer(task.name + "?", "sat", {}) if task.name.endswith("line") else SmtAnswer(task.name, "sat", {})
+
+
+def test_an_answer_that_does_not_fit_its_task_is_unknown(shards):
+    tasks = [t for t, _, _ in shards["hand"]]
+    answers = solve_tasks(SerialExecutor(), tasks, solve=_lying)
+    assert [a.status for a in answers] == ["unknown"] * 3
+    assert all(a.failed and "malformed answer" in a.reason for a in answers)
+    fine = solve_tasks(SerialExecutor(), tasks)
+    assert [a.status for a in fine] == ["sat", "sat", "unsat"] and not any(a.failed for a in fine)
 
 
 class Gated:
@@ -372,7 +391,10 @@ def test_certify_on_a_local_cluster_records_the_executor(tmp_path, small_certify
     schema = json.loads((Path(__file__).parent.parent / "relcheck" / "schemas" / "report.schema.json").read_text())
     jsonschema.validate(doc, schema)
     ex = doc["extra"]["executor"]
-    assert ex["kind"] == "dask" and ex["local_cluster"] is True and ex["workers"] == 2
+    # the closed-loop chunks still inherit the controller through fork (local_tasks); no
+    # pure task, so the LocalCluster was never started
+    assert ex == {"kind": "dask", "scheduler": None, "workers": 0, "tasks": 0, "local_cluster": True,
+                  "local_tasks": ex["local_tasks"], "retries": 1} and ex["local_tasks"] > 0
     assert [(o["id"], o["verdict"]) for o in doc["obligations"]] == small_certify_verdicts
 
 

@@ -39,6 +39,7 @@ def run(args) -> int:
     prog = Progress(not args.quiet)
     n_jobs = args.jobs if args.jobs is not None else (None if args.executor == "dask" else default_jobs())
     with make_executor(n_jobs, kind=args.executor or "fork", scheduler=args.scheduler) as ex:
+        ex.start()
         prog(f"{len(jobs)} combinations on {ex.kind} ({ex.jobs} worker(s))", stage="sweep")
         sweep = execute(source, jobs, ex, settings)
     if out is not None:

@@ -4,10 +4,10 @@
 their own inputs: an SMT-LIB2 script, a design's TOML text) to the workers of a Dask
 cluster and gathers the results in item order:
 
-- without a scheduler address it starts a ``distributed.LocalCluster`` of worker
-  *processes* (one thread each: z3 releases the GIL only partly), sized to the usable
-  cores, and closes it in :meth:`close` (a ``with`` block closes it on an error or Ctrl-C
-  too);
+- without a scheduler address it starts, with the first task, a ``distributed.LocalCluster``
+  of worker *processes* (one thread each: z3 releases the GIL only partly), sized to the
+  usable cores, and closes it in :meth:`close` (a ``with`` block closes it on an error or
+  Ctrl-C too);
 - a worker lost mid-run: the scheduler reschedules its tasks on the other workers (Dask's
   default; the tasks are pure, so running one twice gives the same answer).  A task whose
   workers keep dying (``distributed.scheduler.allowed-failures``) comes back as a
@@ -41,32 +41,59 @@ def _distributed():
     return distributed
 
 
+def _require_distributed():
+    """Whether distributed can be imported, without importing it (about a second)."""
+    import importlib.util
+    try:
+        found = importlib.util.find_spec("distributed") is not None
+    except (ImportError, ValueError):
+        found = False
+    if not found:
+        raise UsageError(f"--executor dask needs dask and distributed: {INSTALL}")
+
+
 class DaskExecutor(_Base):
-    """Pure tasks on a Dask cluster; see the module docstring.  ``workers``: the size of
-    the ``LocalCluster`` started without ``scheduler`` (default: the usable cores);
+    """Pure tasks on a Dask cluster; see the module docstring.  With ``scheduler`` it
+    connects at once (a bad address is an error before any work); without, the
+    ``LocalCluster`` of ``workers`` processes (default: the usable cores) starts with the
+    first :meth:`map` (or :meth:`start`), so a run that sends no task pays nothing for it.
     ``local_jobs``: the local fork pool of :meth:`run` (inherited-state work)."""
 
     kind = "dask"
 
     def __init__(self, scheduler: str | None = None, workers: int | None = None, *, retries: int = 1,
-                 connect_timeout_s: float = 30.0, wait_workers_s: float = 60.0, local_jobs: int | None = None):
-        dist = _distributed()
-        self.retries, self.local_tasks, self.tasks = retries, 0, 0
-        self.cluster = self.client = None
+                 connect_timeout_s: float = 10.0, wait_workers_s: float = 60.0, local_jobs: int | None = None):
+        _require_distributed()
+        n = workers or usable_cores()
+        if n < 1:
+            raise UsageError(f"--jobs must be ≥ 1 (got {n})")
+        self.retries, self.local_tasks, self.tasks, self.jobs = retries, 0, 0, n
+        self.cluster = self.client = self.scheduler = None
+        self._local_cluster = scheduler is None
         self._pending, self._closed = None, False
         self._local = make_executor(local_jobs if local_jobs is not None else default_jobs())
         self._interrupts = interrupts_redelivered().__enter__()
+        if scheduler is not None:
+            try:
+                self.client = _connect(_distributed(), scheduler, connect_timeout_s, wait_workers_s)
+                self.scheduler = self.client.scheduler.address
+                self.jobs = self._workers()
+            except BaseException:
+                self.close()
+                raise
+
+    def start(self) -> None:
+        """Start the LocalCluster now (idempotent; a connected executor is started)."""
+        if self.client is not None:
+            return
+        if self._closed:
+            raise RuntimeError("the Dask executor is closed")
+        dist = _distributed()
         try:
-            if scheduler is None:
-                n = workers or usable_cores()
-                if n < 1:
-                    raise UsageError(f"--jobs must be ≥ 1 (got {n})")
-                with _sigint_ignored_by_children():
-                    self.cluster = dist.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                                     dashboard_address=":0", silence_logs=logging.CRITICAL)
-                self.client = dist.Client(self.cluster, set_as_default=False)
-            else:
-                self.client = _connect(dist, scheduler, connect_timeout_s, wait_workers_s)
+            with _sigint_ignored_by_children():
+                self.cluster = dist.LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
+                                                 dashboard_address=":0", silence_logs=logging.CRITICAL)
+            self.client = dist.Client(self.cluster, set_as_default=False)
             self.scheduler = self.client.scheduler.address
             self.jobs = self._workers()
         except BaseException:
@@ -80,6 +107,7 @@ class DaskExecutor(_Base):
         items = list(items)
         if not items:
             return []
+        self.start()
         dist = _distributed()
         token = uuid.uuid4().hex[:10]
         name = getattr(fn, "__name__", "task")
@@ -92,9 +120,11 @@ class DaskExecutor(_Base):
             done = [f for f in futures if f.status == "finished"]
             values = dict(zip((f.key for f in done), self.client.gather(done))) if done else {}
             out = [values[f.key] if f.key in values else _failed(f) for f in futures]
+        except BaseException:                    # Ctrl-C, a lost scheduler: stop what is left
+            self.client.cancel(futures)
+            raise
         finally:
-            self._pending = None
-            self.client.cancel(futures)          # releases them (a no-op for finished ones)
+            self._pending = None                 # dropping the futures releases their results
         self.tasks += len(items)
         self.jobs = self._workers()
         return out
@@ -107,8 +137,9 @@ class DaskExecutor(_Base):
         return out
 
     def describe(self) -> dict:
-        return {"kind": self.kind, "scheduler": getattr(self, "scheduler", None), "workers": getattr(self, "jobs", 0),
-                "tasks": self.tasks, "local_cluster": self.cluster is not None, "local_tasks": self.local_tasks,
+        started = self.client is not None or self.scheduler is not None
+        return {"kind": self.kind, "scheduler": self.scheduler, "workers": self.jobs if started else 0,
+                "tasks": self.tasks, "local_cluster": self._local_cluster, "local_tasks": self.local_tasks,
                 "retries": self.retries}
 
     def close(self) -> None:

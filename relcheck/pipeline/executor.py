@@ -52,6 +52,9 @@ class Executor(Protocol):
     def describe(self) -> dict:
         """For report.json (``extra.executor``): kind, scheduler, workers, tasks."""
 
+    def start(self) -> None:
+        """Have the workers ready now (else with the first task)."""
+
     def close(self) -> None:
         """Release the workers (a context manager does it on leaving)."""
 
@@ -73,6 +76,9 @@ class _Base:
 
     def describe(self) -> dict:
         return {"kind": self.kind, "scheduler": None, "workers": self.jobs, "tasks": self.tasks}
+
+    def start(self) -> None:
+        pass
 
     def close(self) -> None:
         pass

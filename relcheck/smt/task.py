@@ -97,8 +97,16 @@ def solve_tasks(executor, tasks, *, batch: int = 1, solve=solve_task) -> list[Sm
         if isinstance(res, TaskFailed):
             out += [SmtAnswer(t.name, UNKNOWN, {}, f"{FAILED}: {res.reason}") for t in members]
         else:
-            out += res if batch > 1 else [res]
+            out += [_checked(t, a) for t, a in zip(members, res if batch > 1 else [res])]
     return out
+
+
+def _checked(task: SmtTask, a) -> SmtAnswer:
+    """An answer that is not one for ``task`` (another relcheck on the worker, a broken
+    solve step) is unknown, never taken as a decision."""
+    ok = (isinstance(a, SmtAnswer) and a.name == task.name and a.status in STATUSES
+          and (a.status != SAT or set(a.values) == set(task.read)))
+    return a if ok else SmtAnswer(task.name, UNKNOWN, {}, f"{FAILED}: malformed answer {a!r:.200}")
 
 
 class _Batched:
