@@ -343,6 +343,7 @@ def dask_sweep(emit, workers=2, cap_s=900):
     emit({"serial_s": t_serial, "verdicts": [r["verdict"] for r in serial.rows]})
     t0 = time.perf_counter()
     with make_executor(workers, kind="dask") as ex:
+        ex.start()                                   # the LocalCluster (else started by the first map)
         t_start = time.perf_counter() - t0
         par = execute(source, jobs, ex, settings)
     t_dask = time.perf_counter() - t0
