@@ -28,7 +28,6 @@ from relcheck.io.loader import load_design  # noqa: E402
 from relcheck.obligations.context import Options  # noqa: E402
 from relcheck.pipeline.executor import ForkExecutor, SerialExecutor, TaskFailed, make_executor  # noqa: E402
 from relcheck.smt.task import SmtTask, solve_task, solve_tasks  # noqa: E402
-from relcheck.smt.text import Lin, Text, round_to  # noqa: E402
 
 
 CASES = Path(__file__).parent / "designs" / "cases"
@@ -66,19 +65,14 @@ def _declared(script: str) -> tuple:
 
 
 def _hand_built():
-    """Scripts whose answers are known by construction (not from the solver)."""
-    t = Text()
-    x, y = t.real("x"), t.real("y")
-    t.add(t.cmp(x * 3, "=", 1), t.cmp(y, "=", x + Fraction(2, 7)))
-    line = SmtTask("hand/line", t.script(), ("x", "y"))
-    t = Text()
-    t.int("k")
-    t.add(round_to(t, "k", Lin.const(Fraction(5, 2)), "half-up"))
-    rnd = SmtTask("hand/round", t.script(), ("k",))
-    t = Text()
-    z = t.real("z")
-    t.add(t.cmp(z, ">=", 1), t.cmp(z, "<=", 0))
-    empty = SmtTask("hand/empty", t.script(), ("z",))
+    """Scripts whose answers are known by construction (not from the solver), written as
+    plain SMT-LIB2: 3x = 1 ∧ y = x + 2/7 (x = 1/3, y = 13/21); k = round-half-up(5/2)
+    (k = 3); 1 ≤ z ≤ 0 (unsat)."""
+    line = SmtTask("hand/line", "(declare-const x Real)\n(declare-const y Real)\n(assert (= (* 3 x) 1))\n"
+                   "(assert (= y (+ x (/ 2 7))))", ("x", "y"))
+    rnd = SmtTask("hand/round", "(declare-const k Int)\n(assert (or (and (< (- (to_real k) 0.5) 2.5) "
+                  "(< 2.5 (+ (to_real k) 0.5))) (= 2.5 (- (to_real k) 0.5))))", ("k",))
+    empty = SmtTask("hand/empty", "(declare-const z Real)\n(assert (>= z 1))\n(assert (<= z 0))", ("z",))
     return [(line, "sat", {"x": Fraction(1, 3), "y": Fraction(13, 21)}),
             (rnd, "sat", {"k": Fraction(3)}), (empty, "unsat", {})]
 
