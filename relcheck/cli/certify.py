@@ -14,6 +14,7 @@ from ..io.report import write_certification, results_table
 from ..io.safe_text import one_line
 from ..obligations.context import Options
 from ..pipeline.certify import certify
+from ..pipeline.executor import make_executor
 
 
 WAY_OUT = ("Coarsen η of that abstraction (halving η on one axis halves its cells); "
@@ -24,6 +25,7 @@ def run(args) -> int:
     d = load_design(args.design)
     require(d, tables_for("certify", d), getattr(args, "max_memory", None), WAY_OUT)
     prog = Progress(not args.quiet)
+    workers = args.jobs                       # --executor dask: the LocalCluster's size (None: the usable cores)
     if args.jobs is None:
         from ..pipeline.executor import default_jobs
         args.jobs = default_jobs()
@@ -37,8 +39,13 @@ def run(args) -> int:
         if od is not None and od.recovered:
             print(f"relcheck: {args.out}: repaired what a killed run left behind ({od.recovered})", file=sys.stderr)
         try:
-            cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=od is not None), progress=prog, jobs=args.jobs,
-                           figures_dir=None if od is None else od.staging / "figures")
+            if args.executor == "serial":
+                args.jobs = 1
+            with make_executor(workers if args.executor == "dask" else args.jobs, kind=args.executor,
+                               scheduler=args.scheduler, local_jobs=args.jobs) as ex:
+                cert = certify(d, Options(timeout_s=args.timeout, keep_smt2=od is not None), progress=prog,
+                               jobs=args.jobs, figures_dir=None if od is None else od.staging / "figures", executor=ex)
+            cert.extra["executor"] = ex.describe()
             if args.cross_check:
                 from ..pipeline.crosscheck import cross_check
                 prog("cvc5", stage="cross-check")

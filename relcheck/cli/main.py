@@ -1,4 +1,4 @@
-"""The relcheck command line: show, check, synthesize, certify, simulate, export-c.
+"""The relcheck command line: show, check, synthesize, certify, simulate, export-c, sweep.
 
 Exit codes: 0 holds/certified, 1 violated, 3 unknown, 2 bad input, usage or environment
 (one clear line, no traceback), 4 internal error (a bug: please report), 130 interrupted
@@ -81,6 +81,13 @@ def _max_memory(p):
                         "memory); a design over it is refused before any work")
 
 
+def _executor_args(p):
+    p.add_argument("--executor", choices=("serial", "fork", "dask"), default=None,
+                   help="where independent work runs (default: fork with --jobs > 1); dask needs relcheck[dask]")
+    p.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="a Dask scheduler, e.g. tcp://HOST:8786 (with --executor dask; default: a LocalCluster)")
+
+
 def build_parser():
     """The argument parser; each command's handler lives in its own module (``COMMANDS``),
     imported only when that command runs (``relcheck show`` never loads the solver)."""
@@ -134,10 +141,14 @@ def build_parser():
                    help="worker processes for the closed-loop queries (default: the usable cores, at most 4; "
                         "1: all in this process; N ≥ 1, and more than the usable cores is clamped to them: "
                         "the results never depend on N)")
+    _executor_args(c)
     c.add_argument("--strict", action="store_true", help="exit 1 on any violated hypothesis too")
     c.add_argument("--cross-check", choices=("cvc5",), help="re-solve the written queries with cvc5")
     c.add_argument("--quiet", action="store_true")
     _max_memory(c)
+
+    from . import sweep as sweep_cli          # light: its handler imports the pipeline lazily
+    sweep_cli.add_parser(sub, _design_arg, _timeout, _executor_args)
 
     m = sub.add_parser("simulate", help="simulate the certified closed loop with random dropouts")
     _design_arg(m)
@@ -159,7 +170,7 @@ def build_parser():
     return p
 
 
-COMMANDS = {name: f"relcheck.cli.{name}" for name in ("show", "check", "synthesize", "certify", "simulate")}
+COMMANDS = {name: f"relcheck.cli.{name}" for name in ("show", "check", "synthesize", "certify", "simulate", "sweep")}
 COMMANDS["export-c"] = "relcheck.cli.export_c"
 
 

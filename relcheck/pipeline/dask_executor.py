@@ -1,0 +1,234 @@
+"""The Dask distributed executor (``--executor dask [--scheduler tcp://HOST:PORT]``).
+
+:meth:`DaskExecutor.map` sends pure tasks (a module-level function, items that carry
+their own inputs: an SMT-LIB2 script, a design's TOML text) to the workers of a Dask
+cluster and gathers the results in item order:
+
+- without a scheduler address it starts, with the first task, a ``distributed.LocalCluster``
+  of worker *processes* (one thread each: z3 releases the GIL only partly), sized to the
+  usable cores, and closes it in :meth:`close` (a ``with`` block closes it on an error or
+  Ctrl-C too);
+- a worker lost mid-run: the scheduler reschedules its tasks on the other workers (Dask's
+  default; the tasks are pure, so running one twice gives the same answer).  A task whose
+  workers keep dying (``distributed.scheduler.allowed-failures``) comes back as a
+  :class:`relcheck.pipeline.executor.TaskFailed` marker;
+- a task that raises is retried ``retries`` times (a transient failure of a machine) and
+  then comes back as a ``TaskFailed`` marker with the exception's text: the caller makes
+  its obligation unknown with that reason, never holds.
+
+dask and distributed are an optional extra (``relcheck[dask]``), imported here only.
+"""
+from __future__ import annotations
+
+import contextlib
+import logging
+import signal
+import threading
+import uuid
+from typing import Callable, Iterable
+
+from ..model.errors import UsageError
+from .executor import TaskFailed, _Base, default_jobs, failure, interrupts_redelivered, make_executor, usable_cores
+
+INSTALL = "install relcheck[dask] (pip install 'relcheck[dask]')"
+
+
+def _distributed():
+    try:
+        import distributed
+    except ImportError:
+        raise UsageError(f"--executor dask needs dask and distributed: {INSTALL}") from None
+    return distributed
+
+
+def _require_distributed():
+    """Whether distributed can be imported, without importing it (about a second)."""
+    import importlib.util
+    try:
+        found = importlib.util.find_spec("distributed") is not None
+    except (ImportError, ValueError):
+        found = False
+    if not found:
+        raise UsageError(f"--executor dask needs dask and distributed: {INSTALL}")
+
+
+class DaskExecutor(_Base):
+    """Pure tasks on a Dask cluster; see the module docstring.  With ``scheduler`` it
+    connects at once (a bad address is an error before any work); without, the
+    ``LocalCluster`` of ``workers`` processes (default: the usable cores) starts with the
+    first :meth:`map` (or :meth:`start`), so a run that sends no task pays nothing for it.
+    ``local_jobs``: the local fork pool of :meth:`run` (inherited-state work)."""
+
+    kind = "dask"
+
+    def __init__(self, scheduler: str | None = None, workers: int | None = None, *, retries: int = 1,
+                 connect_timeout_s: float = 10.0, wait_workers_s: float = 60.0, local_jobs: int | None = None):
+        _require_distributed()
+        n = workers or usable_cores()
+        if n < 1:
+            raise UsageError(f"--jobs must be ≥ 1 (got {n})")
+        self.retries, self.local_tasks, self.tasks, self.jobs = retries, 0, 0, n
+        self.cluster = self.client = self.scheduler = None
+        self._local_cluster = scheduler is None
+        self._pending, self._closed = None, False
+        self._local = make_executor(local_jobs if local_jobs is not None else default_jobs())
+        self._interrupts = interrupts_redelivered().__enter__()
+        if scheduler is not None:
+            try:
+                self.client = _connect(_distributed(), scheduler, connect_timeout_s, wait_workers_s)
+                self.scheduler = self.client.scheduler.address
+                self.jobs = self._workers()
+            except BaseException:
+                self.close()
+                raise
+
+    def start(self) -> None:
+        """Start the LocalCluster now (idempotent; a connected executor is started)."""
+        if self.client is not None:
+            return
+        if self._closed:
+            raise RuntimeError("the Dask executor is closed")
+        dist = _distributed()
+        try:
+            with _sigint_ignored_by_children():
+                self.cluster = dist.LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
+                                                 dashboard_address=":0", silence_logs=logging.CRITICAL)
+            self.client = dist.Client(self.cluster, set_as_default=False)
+            self.scheduler = self.client.scheduler.address
+            self.jobs = self._workers()
+        except BaseException:
+            self.close()
+            raise
+
+    def _workers(self) -> int:
+        return len(self.client.scheduler_info(n_workers=-1).get("workers", {})) or 1
+
+    def map(self, fn: Callable, items: Iterable) -> list:
+        items = list(items)
+        if not items:
+            return []
+        self.start()
+        dist = _distributed()
+        token = uuid.uuid4().hex[:10]
+        name = getattr(fn, "__name__", "task")
+        keys = [f"relcheck-{name}-{token}-{i}" for i in range(len(items))]
+        futures = self.client.map(fn, items, key=keys, retries=self.retries, pure=False)
+        self._pending = futures
+        try:
+            with self.client.as_current():
+                _wait_all(dist, futures)
+            done = [f for f in futures if f.status == "finished"]
+            values = dict(zip((f.key for f in done), self.client.gather(done))) if done else {}
+            out = [values[f.key] if f.key in values else _failed(f) for f in futures]
+        except BaseException:                    # Ctrl-C, a lost scheduler: stop what is left
+            self.client.cancel(futures)
+            raise
+        finally:
+            self._pending = None                 # dropping the futures releases their results
+        self.tasks += len(items)
+        self.jobs = self._workers()
+        return out
+
+    def run(self, fn: Callable, items: Iterable, state: dict):
+        """Inherited-state work cannot travel: it runs in the local fork pool."""
+        items = list(items)
+        out = self._local.run(fn, items, state)
+        self.local_tasks += len(items)
+        return out
+
+    def describe(self) -> dict:
+        started = self.client is not None or self.scheduler is not None
+        return {"kind": self.kind, "scheduler": self.scheduler, "workers": self.jobs if started else 0,
+                "tasks": self.tasks, "local_cluster": self._local_cluster, "local_tasks": self.local_tasks,
+                "retries": self.retries}
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        for what, f in (("cancel", lambda: self._pending and self.client.cancel(self._pending)),
+                        ("client", lambda: self.client and self.client.close(timeout=10)),
+                        ("cluster", lambda: self.cluster and self.cluster.close(timeout=10))):
+            try:
+                f()
+            except Exception:    # closing after a lost scheduler: nothing left to release
+                logging.getLogger(__name__).debug("closing the Dask %s failed", what, exc_info=True)
+        self._interrupts.__exit__()
+
+
+@contextlib.contextmanager
+def _sigint_ignored_by_children():
+    """Start the LocalCluster's worker processes with SIGINT ignored (an ignored signal
+    stays ignored in a spawned child): Ctrl-C reaches the whole process group, and it is
+    this process's to handle, by closing the cluster, not the workers' to print
+    tracebacks about.  A Ctrl-C during the start-up (about a second) is lost."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
+def _connect(dist, scheduler, connect_timeout_s, wait_workers_s):
+    try:
+        client = dist.Client(scheduler, timeout=f"{connect_timeout_s}s", set_as_default=False)
+    except (OSError, ValueError, TypeError) as e:       # TimeoutError is an OSError
+        raise UsageError(f"--scheduler {scheduler}: cannot connect to a Dask scheduler ({type(e).__name__}: {e}); "
+                         "start one with `dask scheduler` and give its address, e.g. tcp://HOST:8786") from None
+    try:
+        client.wait_for_workers(1, timeout=wait_workers_s)
+    except (OSError, TimeoutError):
+        client.close()
+        raise UsageError(f"--scheduler {scheduler}: no worker connected within {wait_workers_s:g} s; "
+                         f"start workers with `dask worker {scheduler}`") from None
+    try:
+        _same_relcheck(client, scheduler)
+    except BaseException:
+        client.close()
+        raise
+    return client
+
+
+def _same_relcheck(client, scheduler):
+    """The scheduler (which unpickles the tasks) and every worker (which runs them) have
+    this relcheck version: a shard must be decided by the same code everywhere."""
+    from importlib.metadata import version          # run remotely too: the standard library's
+    mine = version("relcheck")
+    try:
+        where = {"the scheduler": client.run_on_scheduler(version, "relcheck")}
+    except Exception as e:
+        where = {"the scheduler": e}
+    where.update({f"worker {w}": v for w, v in client.run(version, "relcheck", on_error="return").items()})
+    where = {k: f"no relcheck ({type(v).__name__}: {v})" if isinstance(v, BaseException) else f"relcheck {v}"
+             for k, v in where.items()}
+    bad = {k: v for k, v in where.items() if v != f"relcheck {mine}"}
+    if bad:
+        k, v = next(iter(bad.items()))
+        raise UsageError(f"--scheduler {scheduler}: {k} has {v}, this process relcheck {mine}; install the same "
+                         f"relcheck[dask] on the scheduler and every worker")
+
+
+def _wait_all(dist, futures):
+    """Wait in short slices: a Ctrl-C taken by another thread still reaches this one."""
+    while True:
+        try:
+            dist.wait(futures, timeout=0.2)
+            return
+        except TimeoutError:
+            pass
+
+
+def _failed(future) -> TaskFailed:
+    if future.status == "cancelled":
+        return TaskFailed("the task was cancelled (scheduler lost or restarted)", "CancelledError")
+    try:
+        e = future.exception()
+    except BaseException as e2:        # the exception itself cannot be read back
+        return failure(e2)
+    if type(e).__name__ == "KilledWorker":
+        return TaskFailed(f"worker lost: {e}", "KilledWorker")
+    return failure(e)
+
