@@ -12,6 +12,7 @@ from relcheck.model.design import (AffineMap, Box, Design, Edge, GridAbstraction
                              InputSet, Output, Plant, Relation)
 from relcheck.io.loader import load_design
 from relcheck.obligations import explicit as ex
+from relcheck.obligations.explicit import tables as ex_tables
 from relcheck.obligations import relation_checks as rc
 from relcheck.obligations.context import CheckContext
 
@@ -143,7 +144,7 @@ def test_bounded_epsilon_range(paper):
 
 
 def test_big_integer_fallback_gives_the_same_answers(paper, monkeypatch):
-    monkeypatch.setattr(ex, "_INT64_SAFE", 1)       # every residual through Python integers
+    monkeypatch.setattr(ex_tables, "INT64_SAFE", 1)       # every residual through Python integers
     c = CheckContext(paper)
     assert ex.explicit_acasr_step(c).verdict == "holds"
     r = ex.explicit_acasr_step(c, kappa=F(4, 1000))
@@ -152,9 +153,12 @@ def test_big_integer_fallback_gives_the_same_answers(paper, monkeypatch):
     assert ex.explicit_acsr_step(c).verdict == "holds"
 
 
-def test_explicit_module_does_not_import_z3():
-    src = Path(ex.__file__).read_text("utf-8")
-    assert "import z3" not in src and "from z3" not in src
+def test_explicit_package_does_not_import_z3():
+    files = sorted(Path(ex.__file__).parent.glob("*.py"))
+    assert len(files) > 5
+    for f in files:
+        src = f.read_text("utf-8")
+        assert "import z3" not in src and "from z3" not in src, f.name
 
 
 # ------------------------------------------------------------- hand-made shapes
@@ -273,7 +277,7 @@ def test_big_integer_fallback_matches_int64_on_random_designs(monkeypatch):
             out.append(row)
         return out
     plain = answers()
-    monkeypatch.setattr(ex, "_INT64_SAFE", 1)
+    monkeypatch.setattr(ex_tables, "INT64_SAFE", 1)
     assert answers() == plain
 
 

@@ -1,0 +1,66 @@
+"""Expanding maps: when ε is unbounded and the growth of the ε-ball exceeds the
+contraction, every cell fails for a large ε.
+
+The asymptotic slope in ε of sup‖·‖ − ρ(bc + βε) is scale·(‖W A W⁻¹‖ − β), where the sup
+is over the ε-ball and the disturbance box.  When it is positive, the exact direction u
+(δ = ρ(ε)·u with ‖W u‖ ≤ 1 and ‖W A u‖ > β) gives a failure at every cell for ε large
+enough, found by doubling ε and replaying (:meth:`.engine.Engine.witness`).  The induced
+∞-norm is the largest weighted row sum, the induced 1-norm the largest weighted column
+sum; the 2-norm asks an exact NRA query (a quadratic form positive somewhere).
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+
+from ...smt import query as smt
+from .tables import sgn, sqrt_up
+
+
+def expanding(eng, mname, amap):
+    """An exact expanding direction of map ``mname`` when the slope is positive, else None;
+    "unknown" when the solver cannot tell (2-norm).  Cached per map."""
+    if mname in eng.slope_cache:
+        return eng.slope_cache[mname]
+    W, n, sc, beta = eng.W, eng.lat.n, eng.rel.scale, eng.rel.beta
+    M = [[W[i] * amap.A[i][j] / W[j] for j in range(n)] for i in range(n)]
+    out = None
+    if sc <= 0:
+        out = None
+    elif eng.norm == "inf":
+        i = max(range(n), key=lambda ii: sum((abs(x) for x in M[ii]), Fraction(0)))
+        if sum((abs(x) for x in M[i]), Fraction(0)) > beta:
+            out = [sgn(amap.A[i][j]) / W[j] for j in range(n)]
+    elif eng.norm == "1":
+        j = max(range(n), key=lambda jj: sum((abs(M[ii][jj]) for ii in range(n)), Fraction(0)))
+        if sum((abs(M[ii][j]) for ii in range(n)), Fraction(0)) > beta:
+            out = [(1 / W[j] if jj == j else Fraction(0)) for jj in range(n)]
+    else:
+        out = _two_norm_direction(eng, mname, M, beta)
+    eng.slope_cache[mname] = out
+    return out
+
+
+def _two_norm_direction(eng, mname, M, beta):
+    """∃v: ‖W A W⁻¹ v‖² > β²‖v‖² (a quadratic form positive somewhere), exact NRA; the
+    model is normalised by a rational upper bound of ‖v‖₂ and kept only if it still
+    expands exactly."""
+    n = len(M)
+    eng.queries += 1
+    q = smt.Query(f"{eng.oid}:explicit:slope:{mname}", timeout_ms=eng.ctx.options.timeout_ms,
+                  expect=smt.SAT, logic="QF_NRA")
+    v = [q.real(f"v{i}") for i in range(n)]
+    Mv = [q.lin(M[i], v) for i in range(n)]
+    lhs = sum((t * t for t in Mv[1:]), Mv[0] * Mv[0])
+    rhs = sum((t * t for t in v[1:]), v[0] * v[0])
+    q.add(lhs > q.const(beta * beta) * rhs)
+    st = eng.check(q)
+    if st != smt.SAT:
+        return "unknown" if st == smt.UNKNOWN else None
+    W = eng.W
+    vv = q.values(v)
+    for bits in (64, 128, 256):
+        N = sqrt_up(sum((x * x for x in vv), Fraction(0)), bits)
+        Mvv = [sum((M[i][j] * vv[j] for j in range(n)), Fraction(0)) for i in range(n)]
+        if N > 0 and sum((x * x for x in Mvv), Fraction(0)) > beta * beta * N * N:
+            return [vv[j] / (N * W[j]) for j in range(n)]
+    return "unknown"

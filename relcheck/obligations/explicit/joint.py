@@ -1,0 +1,143 @@
+"""Several successors in one target mode, several matched inputs: one real-only query per
+distinct residual signature.
+
+A point of the plant's reachable set must avoid a union of balls (several successors), and
+ξ is shared by all matched inputs (∃ξ ∀u fail_u(ξ), not a min over u of sups).  The query
+asks, with δ = ξ − x̂, ε and w as real variables (no lattice, no rounding)::
+
+    ∃ε ∈ [κ, ε_max] ∃δ: ‖Wδ‖ ≤ ρ(ε) ∧ ∧_{clause u} ∨_{edge e} ∃w ∈ W:
+        ∧_{successor residual r} ‖W(r − A_e δ − E_e w)‖ > ρ(κ + λd_u + βε)
+
+through :class:`relcheck.smt.query.Query`: linear real arithmetic for the ∞- and 1-norms,
+nonlinear for the 2-norm.  With one successor, w is not a variable: the sup over the box W
+of a convex function is at a vertex, and the vertex is read back from the model.
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+
+from ...smt import query as smt
+from .records import Violation
+from .tables import Ew, w_vertices
+
+
+def joint(eng, clauses, cell, ws0) -> Violation | None:
+    """The (cached) answer for one signature at ``cell``; ``ws0``: the disturbances of the
+    candidates that fail trivially at the cell."""
+    key = tuple(clauses)
+    if key not in eng.joint_cache:
+        eng.joint_cache[key] = query(eng, key)
+    got = eng.joint_cache[key]
+    if got is None or got == "unknown":
+        return None
+    return Violation(cell, got.delta, got.eps, {**ws0, **got.ws}, got.exact)
+
+
+def query(eng, clauses):
+    """∃ε ∃δ ∃w: every clause (candidate) fails: for some edge, every successor's
+    residual r gives ‖W(r − A_e δ − E_e w)‖ > κ + λd + βε.  Real-only SMT (LRA for the
+    ∞- and 1-norms, NRA for the 2-norm).  None (unsat), "unknown" or a Violation (cell −1)."""
+    n, norm = eng.lat.n, eng.norm
+    eng.queries += 1
+    q = smt.Query(f"{eng.oid}:explicit:{eng.queries}", timeout_ms=eng.ctx.options.timeout_ms,
+                  expect=smt.UNSAT, logic="QF_NRA" if norm == "2" else None)
+    q.comments.append("explicit engine: one distinct residual signature (δ = ξ − x̂)")
+    d = [q.real(f"d{i}") for i in range(n)]
+    eps = q.real("eps")
+    q.add(eps >= q.const(eng.lo))
+    if eng.hi is not None:
+        q.add(eps <= q.const(eng.hi))
+    rho = q.const(eng.rel.scale) * eps + q.const(eng.rel.offset)
+    q.add(within(eng, q, d, rho))
+    wv, wvert = {}, {}
+    for cidx, bc, opts in clauses:
+        # the radius of R_X(κ + βε + λd): ρ(·) = scale·(·) + offset
+        b = q.const(eng.rel.scale) * (q.const(bc) + q.const(eng.rel.beta) * eps) + q.const(eng.rel.offset)
+        q.add(q.Or(*[_edge_fails(eng, q, d, b, cidx, ei, eng.plant.maps[mname], res, bc, wv, wvert)
+                     for ei, mname, res in opts]))
+    st = eng.check(q)
+    if st == smt.UNSAT:
+        return None
+    if st == smt.UNKNOWN:
+        return "unknown"
+    allv = d + [eps] + [x for ws in wv.values() for x in ws]
+    exact = all(q.value_is_exact(x) for x in allv)
+    dv, ev = q.values(d), q.value(eps)
+    wsv = {key: q.values(ws) for key, ws in wv.items()}
+    for key, (amap, r, bc) in wvert.items():
+        # the vertex farthest from the ball (exact on the model's values)
+        wsv[key] = list(max(w_vertices(amap), key=lambda wx: dist(eng, [
+            r[i] - sum((a * x for a, x in zip(amap.A[i], dv)), Fraction(0)) - Ew(amap, wx, i) for i in range(n)])))
+    return Violation(-1, dv, ev, wsv, exact)
+
+
+def _edge_fails(eng, q, d, b, cidx, ei, amap, res, bc, wv, wvert):
+    """Formula: along edge ``ei`` every successor residual in ``res`` is beyond ``b``
+    (registers the edge's w variables in ``wv``, or its vertex choice in ``wvert``)."""
+    n = eng.lat.n
+    if amap.E is not None and len(res) == 1:
+        # one successor: the sup over the box W of a convex function is at a
+        # vertex, so w is not a variable (the vertex is read back by the caller)
+        r = res[0]
+        wvert[(cidx, ei)] = (amap, r, bc)
+        return q.Or(*[beyond(eng, q, [q.lin([-a for a in amap.A[i]], d, r[i] - Ew(amap, wx, i))
+                                      for i in range(n)], b)
+                      for wx in w_vertices(amap)])
+    ws = []
+    if amap.E is not None:
+        ws = [q.real(f"w_{cidx}_{ei}_{p}") for p in range(len(amap.E[0]))]
+        for p, wvar in enumerate(ws):
+            q.add(wvar >= q.const(amap.W.lo[p]), wvar <= q.const(amap.W.hi[p]))
+    wv[(cidx, ei)] = ws
+    far = []
+    for r in res:
+        v = []
+        for i in range(n):
+            coef = [-a for a in amap.A[i]] + ([-x for x in amap.E[i]] if ws else [])
+            v.append(q.lin(coef, d + ws, r[i]))
+        far.append(beyond(eng, q, v, b))
+    return q.And(*far)
+
+
+def dist(eng, v):
+    """‖W v‖ (squared for the 2-norm), exact."""
+    W = eng.W
+    if eng.norm == "inf":
+        return max(abs(W[i] * v[i]) for i in range(len(v)))
+    if eng.norm == "1":
+        return sum((abs(W[i] * v[i]) for i in range(len(v))), Fraction(0))
+    return sum(((W[i] * v[i]) ** 2 for i in range(len(v))), Fraction(0))
+
+
+def within(eng, q, d, rho):
+    """Formula ‖W d‖ ≤ ρ (for the 2-norm: ρ ≥ 0 and squares compared)."""
+    W = eng.W
+    terms = [q.const(W[i]) * d[i] for i in range(len(d))]
+    if eng.norm == "inf":
+        return q.And(*[q.And(t <= rho, -t <= rho) for t in terms])
+    if eng.norm == "1":
+        tot = q.abs(terms[0])
+        for t in terms[1:]:
+            tot = tot + q.abs(t)
+        return tot <= rho
+    sq = terms[0] * terms[0]
+    for t in terms[1:]:
+        sq = sq + t * t
+    return q.And(rho >= 0, sq <= rho * rho)
+
+
+def beyond(eng, q, v, b):
+    """Formula ‖W v‖ > b (for the 2-norm: b < 0 or squares compared)."""
+    W = eng.W
+    terms = [q.const(W[i]) * v[i] for i in range(len(v))]
+    if eng.norm == "inf":
+        return q.Or(*[q.Or(t > b, -t > b) for t in terms])
+    if eng.norm == "1":
+        tot = q.abs(terms[0])
+        for t in terms[1:]:
+            tot = tot + q.abs(t)
+        return tot > b
+    sq = terms[0] * terms[0]
+    for t in terms[1:]:
+        sq = sq + t * t
+    return q.Or(b < 0, sq > b * b)

@@ -1,0 +1,109 @@
+"""Tightest κ of the step condition in closed form (∞-norm, one matched input, one abstract
+successor per target mode).
+
+With the excess of every (cell, edge, coordinate) piece affine in ε (:mod:`.closed_inf`),
+its threshold on κ is a formula; κ* is the largest threshold.  The docstring of
+:func:`explicit_tightest_kappa` derives it.
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+
+from ..context import CheckContext
+from .api import acasr_groups, acsr_groups
+from .engine import Engine
+from .errors import ExplicitUnsupported
+from .tables import residual_ints, w_mid_half
+
+
+def explicit_tightest_kappa(ctx: CheckContext, role: str) -> tuple[Fraction | None, bool, Fraction]:
+    """The smallest κ for which the step condition (Def. 3 for an acASR, Def. 2 for an
+    acSR; the initial condition is not part of it) holds for every ε ≥ κ with the claimed
+    β, in closed form for the ∞-norm.
+
+    One (cell, edge, coordinate) piece p holds iff, for every ε in the range,
+    ``W_i(|r_i − m_i| + h_i + a_i ρ(ε)) ≤ ρ(κ + βε + λd)`` with ρ(x) = scale·x + offset.
+    For scale > 0 divide by scale: ``A_p + G_p ε ≤ κ + βε`` with
+    ``A_p = (W_i(|r_i − m_i| + h_i + a_i·offset) − offset)/scale − λd`` and ``G_p = W_i a_i``,
+    for every ε ≥ ε_lo(κ) = max(κ, ε0) (ε0 = −offset/scale: ρ(ε) ≥ 0).  It fails for every κ
+    when ``G_p > β``; otherwise its left end decides: ``κ ≥ A_p / (1 + β − G_p)`` (when that
+    is ≥ ε0) or ``κ ≥ A_p − (β − G_p) ε0``.  Per (mode, input, edge, coordinate) only the
+    cell maximising ``|r_i − m_i|`` matters.  (For scale = 0 the radius is the constant
+    offset: each piece holds for every κ or for none.)
+
+    Returns ``(κ*, attained, smallest β)``: κ* = max(0, max_p threshold_p) (attained: the
+    conditions are closed, so κ* itself holds); ``None`` (attained False) when no κ works
+    for the claimed β (some G_p > β, or a cell fails for every κ: a disabled matched input,
+    no matched input, no successor in a target mode); smallest β = max(0, max_p G_p), the
+    smallest β for which the slopes allow some κ.  Raises :class:`ExplicitUnsupported` for
+    other norms and shapes (several matched inputs, several successors in a target mode,
+    plant input boxes for Def. 2).
+    """
+    eng = Engine(ctx, role, Fraction(0), None, "tightest")
+    if eng.norm != "inf":
+        raise ExplicitUnsupported(f"tightest κ in closed form needs the ∞-norm (relation {role} uses {eng.norm})")
+    rel, W, n, N = eng.rel, eng.W, eng.lat.n, eng.grid.ncells
+    sc, off, beta = rel.scale, rel.offset, rel.beta
+    if sc < 0:
+        raise ExplicitUnsupported("tightest κ needs a non-negative radius scale")
+    if sc == 0 and off < 0:
+        return Fraction(0), True, Fraction(0)       # no state is ever related
+    eps0 = -off / sc if sc > 0 else None
+    if rel.kind == "acASR":
+        groups = [(mi, cells, cands) for mi, j, cells, cands in acasr_groups(eng)]
+    else:
+        groups = [(mi, cells, cands) for mi, ui, cells, cands, u in acsr_groups(eng)]
+    always = False
+    pieces = []          # (W_i(max|r_i − m_i| + h_i + a_i·offset), W_i a_i, λd)
+    for mi, cells, cands in groups:
+        if cands is None:
+            raise ExplicitUnsupported("plant input boxes are not supported")
+        if not cells.any():
+            continue
+        if not cands:
+            always = True
+            continue
+        if len(cands) > 1:
+            raise ExplicitUnsupported("several matched inputs: no closed form")
+        c = cands[0]
+        live = cells.copy()
+        if c.disabled is not None:
+            if (cells & c.disabled).any():
+                always = True
+            live &= ~c.disabled
+        for e in eng.plant.edges_from(eng.plant.modes[mi]):
+            t = eng.plant.modes.index(e.target)
+            cnt = c.succ.count(t, N)
+            if (live & (cnt == 0)).any():
+                always = True
+            if (live & (cnt >= 2)).any():
+                raise ExplicitUnsupported("several abstract successors in one target mode: no closed form")
+            pc, ps = c.succ.pairs.get(t, (np.zeros(0, np.int64), np.zeros(0, np.int64)))
+            keep = live[pc]
+            pc, ps = pc[keep], ps[keep]
+            if len(pc) == 0:
+                continue
+            amap = eng.plant.maps[e.map]
+            k = [kg[pc] for kg in eng.kgrid]
+            kp = eng.kp_of(ps)
+            for i in range(n):
+                a_i = sum((abs(amap.A[i][j]) / W[j] for j in range(n)), Fraction(0))
+                m_i, h_i = w_mid_half(amap, i)
+                R, D = residual_ints(eng.lat, amap, c.u, k, kp, i, shift=m_i)
+                rmax = Fraction(int(np.max(np.abs(R))), D)
+                pieces.append((W[i] * (rmax + h_i + a_i * off), W[i] * a_i, c.lamd))
+    if sc == 0:        # radius ≡ offset: a piece holds for every κ or for none
+        ok = not always and all(lhs <= off for lhs, _, _ in pieces)
+        return (Fraction(0), True, Fraction(0)) if ok else (None, False, Fraction(0))
+    smallest_beta = max([Fraction(0)] + [g for _, g, _ in pieces])
+    if always or any(g > beta for _, g, _ in pieces):
+        return None, False, smallest_beta
+    kstar = Fraction(0)
+    for lhs, G_p, lamd in pieces:
+        A_p = (lhs - off) / sc - lamd
+        c2 = A_p / (1 + beta - G_p)
+        t = c2 if (eps0 is None or c2 >= eps0) else A_p - (beta - G_p) * eps0
+        kstar = max(kstar, t)
+    return kstar, True, smallest_beta
