@@ -37,7 +37,65 @@ def _succ_in_mode(grid, sid, j, mode):
     return [grid.state_of(x)[1] for x in grid.cell_successors(sid, j) if grid.state_of(x)[0] == mode]
 
 
+def _in_U(plant, u) -> bool:
+    """u ∈ U: a value of the finite input set, or a point of the input box."""
+    u = tuple(Fraction(x) for x in u)
+    if plant.inputs.kind == "box":
+        return len(u) == plant.m and plant.inputs.box.contains(u)
+    return u in plant.inputs.values
+
+
+def _disturbances(amap, given):
+    """The disturbances w ∈ W to replay an edge with: ``[None]`` for a map without E (w
+    plays no part); otherwise the given ones that lie in W (exactly, with the right
+    dimension).  Never w = 0 unless 0 was given and lies in W: an edge with a disturbance
+    and no valid w is not replayed at all."""
+    if amap.E is None:
+        return [None]
+    p = len(amap.E[0])
+    out = []
+    for w in given:
+        if w is None or len(w) != p:
+            continue
+        w = tuple(Fraction(x) for x in w)
+        if amap.W.contains(w) and w not in out:
+            out.append(w)
+    return out
+
+
+def _matched_plant_inputs(rm, mode, uhat):
+    """The plant inputs matched to û (Def. 3), rebuilt from the design: the identity over
+    an input box is u = û when û ∈ U."""
+    plant, rel = rm.plant, rm.rel
+    if plant.inputs.kind == "box" and rel.matching.kind == "identity":
+        return [tuple(uhat)] if plant.inputs.box.contains(uhat) else []
+    return [tuple(Fraction(x) for x in u)
+            for u in rm.candidates(mode, uhat, None if plant.inputs.kind == "box" else plant.inputs.values)]
+
+
+def _far_branch(rm, grid, sid, j, e, xi, u, w, bound, plant_first):
+    """The branch of edge ``e`` with disturbance ``w`` when every abstract successor in
+    the target mode is farther than ρ(bound) from the plant successor, else None."""
+    lat = grid.lattice
+    amap = rm.plant.maps[e.map]
+    xp = amap.apply(xi, u, w)
+    succ = _succ_in_mode(grid, sid, j, e.target)
+    pair = (lambda kk: (xp, lat.point(kk))) if plant_first else (lambda kk: (lat.point(kk), xp))
+    if any(rm.within(*pair(kk), rm.radius(bound)) for kk in succ):
+        return None
+    return {"edge": f"{e.source}→{e.target} ({e.map})", "plant_successor": _s(xp), "w": _s(w) if w else None,
+            "abstract_successors": [{"index": list(kk), "point": _s(lat.point(kk)),
+                                     "distance": rm.distance_text(*pair(kk))} for kk in succ],
+            "bound": str(bound), "radius": str(rm.radius(bound))}
+
+
 def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
+    """Def. 3, cond. 2: rebuild the counterexample at cell ``k``, plant state ``xi`` and
+    ``eps`` from the plant's own data.  ``cands`` must be the plant inputs matched to û
+    (each in U); ``ws[(candidate, edge)]`` the disturbance used along that edge (it must
+    lie in W).  Every matched input needs an edge whose plant successor is farther than
+    ρ(κ + βε + λd) from every abstract successor in the target mode.  None when it does
+    not replay."""
     grid, plant, rel = rm.grid, rm.plant, rm.rel
     lat = grid.lattice
     if not lat.contains_k(k) or eps < kappa:
@@ -49,6 +107,9 @@ def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
     if j not in grid.cell_enabled(sid):
         return None
     uhat = grid.inputs[j]
+    cands = [tuple(Fraction(x) for x in u) for u in cands]
+    if not all(_in_U(plant, u) for u in cands) or sorted(cands) != sorted(_matched_plant_inputs(rm, mode, uhat)):
+        return None
     branches = []
     for ui, u in enumerate(cands):
         bound = kappa + rel.beta * eps + rel.lam * rm.d(uhat, u)
@@ -56,18 +117,12 @@ def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
         for ei, e in enumerate(plant.edges_from(mode)):
             if (ui, ei) not in ws:
                 continue
-            w = ws[(ui, ei)] or None
-            amap = plant.maps[e.map]
-            if w is not None and not amap.W.contains(w):
-                continue
-            xp = amap.apply(xi, u, w)
-            succ = _succ_in_mode(grid, sid, j, e.target)
-            if all(not rm.within(lat.point(kk), xp, rm.radius(bound)) for kk in succ):
-                found = {"plant_input": _s(u), "edge": f"{e.source}→{e.target} ({e.map})",
-                         "plant_successor": _s(xp), "w": _s(w) if w else None,
-                         "abstract_successors": [{"index": list(kk), "point": _s(lat.point(kk)),
-                                                  "distance": rm.distance_text(lat.point(kk), xp)} for kk in succ],
-                         "bound": str(bound), "radius": str(rm.radius(bound))}
+            for w in _disturbances(plant.maps[e.map], [ws[(ui, ei)]]):
+                found = _far_branch(rm, grid, sid, j, e, xi, u, w, bound, plant_first=False)
+                if found:
+                    found = {"plant_input": _s(u), **found}
+                    break
+            if found:
                 break
         if found is None:
             return None
@@ -75,7 +130,8 @@ def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
     b = branches[0] if branches else {}
     summary = (f"cell {_pt(xhat)} (index {list(k)}) in mode {mode}, input û = {_pt(uhat)}, plant state ξ = {_pt(xi)}"
                f" at ε = {fmt(eps)}: " + (
-                   f"along {b['edge']} the plant reaches {_pt(b['plant_successor'])}, but no abstract successor lies "
+                   f"along {b['edge']} the plant reaches {_pt(b['plant_successor'])}" + _w_text(b) +
+                   ", but no abstract successor lies "
                    f"within ρ(κ + βε + λd) = {fmt(Fraction(b['radius']))} (" + (
                        "distances: " + ", ".join(s["distance"] for s in b["abstract_successors"])
                        if b["abstract_successors"] else "no abstract successor in that mode: removed by the drop semantics"
@@ -85,14 +141,25 @@ def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
                            "plant_state": _s(xi), "epsilon": str(eps), "branches": branches}, summary, replayed=True)
 
 
+_ACSR_KEYS = ("edge", "plant_successor", "w", "bound", "radius", "abstract_successors")
+
+
+def _w_text(b) -> str:
+    return f" with w = {_pt([Fraction(x) for x in b['w']])}" if b.get("w") else ""
+
+
 def replay_acsr_step(rm: RelationModel, mode, u, k, xi, eps, ws, kappa):
+    """Def. 2, cond. 2: rebuild the counterexample at cell ``k``, plant state ``xi``, plant
+    input ``u`` (in U) and ``eps`` from the plant's own data.  Every abstract input matched
+    to u (rebuilt from the relation) must be disabled at the cell or have an edge whose
+    plant successor, under a disturbance of ``ws`` for that edge that lies in W, is
+    farther than ρ(κ' + β'ε + λ'ď) from every abstract successor in the target mode.
+    None when it does not replay."""
     grid, plant, rel = rm.grid, rm.plant, rm.rel
     lat = grid.lattice
     if not lat.contains_k(k) or eps < kappa:
         return None
-    if plant.inputs.kind == "box" and not plant.inputs.box.contains(u):
-        return None
-    if plant.inputs.kind == "finite" and tuple(u) not in plant.inputs.values:
+    if not _in_U(plant, u):
         return None
     xc = lat.point(k)
     if not rm.within(xi, xc, rm.radius(eps)):
@@ -108,19 +175,10 @@ def replay_acsr_step(rm: RelationModel, mode, u, k, xi, eps, ws, kappa):
         bound = kappa + rel.beta * eps + rel.lam * rm.d(u, uc)
         found = None
         for ei, e in enumerate(plant.edges_from(mode)):
-            amap = plant.maps[e.map]
-            w_opts = [ws[key] for key in ws if key[1] == ei] or [[]]
-            for w in w_opts:
-                w = w or None
-                if w is not None and not amap.W.contains(w):
-                    continue
-                xp = amap.apply(xi, u, w)
-                succ = _succ_in_mode(grid, sid, j, e.target)
-                if all(not rm.within(xp, lat.point(kk), rm.radius(bound)) for kk in succ):
-                    found = {"abstract_input": _s(uc), "edge": f"{e.source}→{e.target} ({e.map})",
-                             "plant_successor": _s(xp), "w": _s(w) if w else None, "bound": str(bound), "radius": str(rm.radius(bound)),
-                             "abstract_successors": [{"index": list(kk), "point": _s(lat.point(kk)),
-                                                      "distance": rm.distance_text(xp, lat.point(kk))} for kk in succ]}
+            for w in _disturbances(plant.maps[e.map], [ws[key] for key in ws if key[1] == ei]):
+                found = _far_branch(rm, grid, sid, j, e, xi, u, w, bound, plant_first=True)
+                if found:     # the key order of the report (abstract successors last)
+                    found = {"abstract_input": _s(uc), **{key: found[key] for key in _ACSR_KEYS}}
                     break
             if found:
                 break
@@ -133,7 +191,8 @@ def replay_acsr_step(rm: RelationModel, mode, u, k, xi, eps, ws, kappa):
     elif "reason" in b:
         what = f"the matched abstract input {b['abstract_input']} is disabled at the cell"
     else:
-        what = (f"along {b['edge']} the plant reaches {_pt(b['plant_successor'])}, but no abstract successor lies within "
+        what = (f"along {b['edge']} the plant reaches {_pt(b['plant_successor'])}" + _w_text(b) +
+                ", but no abstract successor lies within "
                 f"ρ(κ' + β'ε + λ'ď) = {fmt(Fraction(b['radius']))} (" + (
                     "distances: " + ", ".join(s["distance"] for s in b["abstract_successors"])
                     if b["abstract_successors"] else "no abstract successor in that mode") + ")")
