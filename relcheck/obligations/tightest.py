@@ -1,25 +1,32 @@
-"""Tightest parameters of the grid relations.
+"""Tightest parameters of the grid relations (docs/semantics.md §2.9).
 
 For the claimed β, the smallest κ for which the relation's obligations hold:
 
-* step (Defs. 2, 3, cond. 2): κ is made a variable of every decomposed negated query and
-  maximised (z3's exact optimisation); the supremum of the violating κ over all pieces is
-  the tightest κ.  It is *attained* (the claim holds at κ*) when every piece's supremum
-  is strict.  A final exact query at κ* confirms it.
+* step (Defs. 2, 3, cond. 2), ∞- and 1-norms: decided exactly by the explicit engine
+  (:mod:`.explicit.tightest`): "none" with the reason where no κ works (an expanding map,
+  a blocked or missing matched input, no successor in a target mode), else κ* from closed
+  forms and an exact optimisation (real-only queries with κ a variable, an exact LP per
+  polyhedron).  κ* is confirmed by the symbolic and the explicit engine at κ* (holds, or
+  violated when not attained) and just below it (violated).  Only when the exact route has
+  no answer (an unsupported shape, a solver timeout, a lattice too large to enumerate) is
+  κ made a variable of every decomposed symbolic query and maximised by z3's optimiser;
+  its failure is reported as "optimiser gave up".
+* step, 2-norm: an exact rational bisection on the decision procedure brackets κ*.
 * init (cond. 1): the exact distance of the initial states.
 
-For the 2-norm (quadratic, outside the optimiser) an exact rational bisection on the
-decision procedure brackets κ*.  The smallest β that can hold at all is the largest
-induced norm ‖W A_e W⁻¹‖ over the plant's maps (the growth of the ε-ball in one step).
+The smallest β that can hold at all is the largest induced norm ‖W A_e W⁻¹‖ over the
+plant's maps (the growth of the ε-ball in one step).
 """
 from __future__ import annotations
 
 from fractions import Fraction
 
-
 from ..model.numbers import fmt, to_json_number
 from . import relation_checks as rc
+from .catalogue import explicit_fits
 from .context import CheckContext
+from .explicit import ExplicitUnsupported, explicit_acasr_step, explicit_acsr_step
+from .explicit.tightest import explicit_tightest
 from .result import HOLDS, VIOLATED
 
 
@@ -81,6 +88,9 @@ def _init_kappa(ctx, role) -> Fraction:
 
 
 def tightest_kappa(ctx: CheckContext, role: str) -> dict:
+    """The tightest κ of the role's relation for its claimed β (module docstring): the
+    exact route of the explicit engine for the ∞- and 1-norms, the bisection for the
+    2-norm, the optimiser as the last resort."""
     rm = ctx.relation(role)
     step = rc.acasr_step if rm.rel.kind == "acASR" else rc.acsr_step
     init_k = _init_kappa(ctx, role)
@@ -88,36 +98,78 @@ def tightest_kappa(ctx: CheckContext, role: str) -> dict:
     sb = smallest_beta(ctx, role)
     if rm.rel.norm == "2":
         import sympy
-        from .explicit import explicit_acasr_step, explicit_acsr_step
         out["smallest_beta"] = str(sb)
         out["smallest_beta_text"] = f"{sb} ≈ {float(sympy.N(sb, 20)):.6g}"
         exp = explicit_acasr_step if rm.rel.kind == "acASR" else explicit_acsr_step
         return {**out, **_bisect(ctx, role, exp, init_k)}
     out["smallest_beta"] = to_json_number(sb)
     out["smallest_beta_text"] = fmt(sb) + ("" if sb < 1 else " (no β < 1 works)")
-    from .catalogue import explicit_fits
-    kx = None
+    why = "the c-abstraction is too large for the explicit engine" if role == "c" else \
+        "the o-abstraction is too large for the explicit engine"
     if explicit_fits(ctx, role):
-        try:   # the explicit engine's closed form, confirmed below by the symbolic engine
-            from .explicit import ExplicitUnsupported, explicit_tightest_kappa
-            kx, _, _ = explicit_tightest_kappa(ctx, role)
-        except ExplicitUnsupported:
-            kx = None
-    if kx is not None:
-        kstar = max(kx, init_k)
-        confirm = step(ctx, role, kappa=kstar)
-        below = step(ctx, role, kappa=kstar - Fraction(1, 10 ** 12)) if kstar > 0 and kx >= init_k else None
-        ok = confirm.verdict == HOLDS and (below is None or below.verdict == VIOLATED)
-        if ok:
-            return {**out, "tightest_kappa": to_json_number(kstar), "attained": True, "tightest_kappa_text": fmt(kstar),
-                    "confirmation": confirm.verdict, "route": "closed form (explicit engine), confirmed by exact symbolic "
-                    "queries at κ* (holds) and κ* − 10⁻¹² (violated)"}
+        got, why = _exact(ctx, role, step, init_k)
+        if got is not None:
+            return {**out, **got}
+    return {**out, **_optimise(ctx, role, step, init_k, why)}
+
+
+def _below(kstar: Fraction) -> Fraction:
+    """The κ just below κ* at which the confirmation expects a violation: κ* − 10⁻¹²,
+    or κ*/2 when κ* is smaller than that (a positive κ, meaningful for any rational κ*)."""
+    return kstar - min(Fraction(1, 10 ** 12), kstar / 2)
+
+
+def _exact(ctx, role, step, init_k):
+    """The explicit engine's exact answer, confirmed by the symbolic engine; ``(None,
+    why)`` when it has none (the caller falls back to the optimiser)."""
+    rm = ctx.relation(role)
+    try:
+        ans = explicit_tightest(ctx, role)
+    except ExplicitUnsupported as exc:
+        return None, f"exact route: {exc}"
+    if ans.status == "unknown":
+        return None, f"exact route: {ans.reason}"
+    if ans.status == "none":
+        return {"tightest_kappa": None, "route": ans.route,
+                "tightest_kappa_text": f"none: the step condition fails for every κ with β = {fmt(rm.rel.beta)} "
+                                       f"({ans.reason})"}, ""
+    kx = ans.kappa
+    kstar = max(kx, init_k)
+    attained = ans.attained or init_k > kx
+    checks = {"at": (kstar, HOLDS if attained else VIOLATED)}
+    if kstar > 0 and kx >= init_k:
+        checks["below"] = (_below(kstar), VIOLATED)
+    exp = explicit_acasr_step if rm.rel.kind == "acASR" else explicit_acsr_step
+    seen = {}
+    for name, (k, want) in checks.items():
+        for engine, fn in (("symbolic", step), ("explicit", exp)):
+            r = fn(ctx, role, kappa=k)
+            seen[f"{name}:{engine}"] = r.verdict
+            if r.verdict in (HOLDS, VIOLATED) and r.verdict != want:
+                return {"tightest_kappa": None, "route": ans.route,
+                        "tightest_kappa_text": f"unknown (the engines disagree: the exact route gives κ* = {fmt(kstar)}, "
+                                               f"but the {engine} engine answers {r.verdict} at κ = {fmt(k)})"}, ""
+    text = fmt(kstar) if attained else f"{fmt(kstar)} (not attained: every κ > {fmt(kstar)} holds)"
+    below = f" and κ* − δ = {fmt(checks['below'][0])} (violated)" if "below" in checks else ""
+    got = {"tightest_kappa": to_json_number(kstar), "attained": attained, "tightest_kappa_text": text,
+           "confirmation": seen["at:symbolic"], "confirmations": seen,
+           "route": f"{ans.route}, confirmed by exact symbolic and explicit queries at κ* "
+                    f"({'holds' if attained else 'violated'}){below}"}
+    if "below" in checks and attained:      # violated at the first, holds at the second
+        got["bracket"] = [to_json_number(checks["below"][0]), to_json_number(kstar)]
+    return got, ""
+
+
+def _optimise(ctx, role, step, init_k, why) -> dict:
+    """The last resort: z3's optimiser over the symbolic engine's decomposed queries."""
+    rm = ctx.relation(role)
     sups: list = []
     res = step(ctx, role, sup_kappa=sups)
     if res.verdict != HOLDS and res.verdict != VIOLATED and res.reason:
-        return {**out, "tightest_kappa": None, "tightest_kappa_text": f"unknown ({res.reason})", "route": "optimisation"}
+        return {"tightest_kappa": None, "route": "optimisation (last resort: " + why + ")",
+                "tightest_kappa_text": f"unknown (optimiser gave up: {res.reason})"}
     if any(v is None for _, v, _ in sups):
-        return {**out, "tightest_kappa": None, "route": "optimisation",
+        return {"tightest_kappa": None, "route": "optimisation",
                 "tightest_kappa_text": f"none: the step condition fails for every κ with β = {fmt(rm.rel.beta)}"}
     kstar, attained = Fraction(0), True
     for _, v, att in sups:
@@ -129,8 +181,9 @@ def tightest_kappa(ctx: CheckContext, role: str) -> dict:
         kstar, attained = init_k, True
     confirm = step(ctx, role, kappa=kstar)
     text = fmt(kstar) if attained else f"{fmt(kstar)} (not attained: every κ > {fmt(kstar)} holds)"
-    return {**out, "tightest_kappa": to_json_number(kstar), "attained": attained and confirm.verdict == HOLDS,
-            "tightest_kappa_text": text, "confirmation": confirm.verdict, "route": "exact optimisation (z3 Optimize) per piece"}
+    return {"tightest_kappa": to_json_number(kstar), "attained": attained and confirm.verdict == HOLDS,
+            "tightest_kappa_text": text, "confirmation": confirm.verdict,
+            "route": "exact optimisation (z3 Optimize) per piece (last resort: " + why + ")"}
 
 
 def _bisect(ctx, role, step, lo_init, iters=24) -> dict:

@@ -1,21 +1,121 @@
-"""Tightest κ of the step condition in closed form (∞-norm, one matched input, one abstract
-successor per target mode).
+"""Tightest κ of the step condition, decided exactly by the explicit engine.
 
-With the excess of every (cell, edge, coordinate) piece affine in ε (:mod:`.closed_inf`),
-its threshold on κ is a formula; κ* is the largest threshold.  The docstring of
-:func:`explicit_tightest_kappa` derives it.
+For the claimed β, κ* is the smallest κ for which the step condition (Def. 3 for an acASR,
+Def. 2 for an acSR; the initial condition is not part of it) holds for every ε ≥ κ.  The
+set of violating κ is closed downwards, so κ* is the supremum of the violating κ (or 0),
+and it is *attained* when the condition holds at κ* itself.
+
+:func:`explicit_tightest` decides it for the ∞- and 1-norms, with disturbances, input boxes,
+several successors in a target mode and several matched inputs:
+
+1. **no κ works** (answer "none" with the reason): an expanding map, no matched input, a
+   cell at which every matched input fails whatever ξ is (:func:`.closed_kappa.none_reason`);
+2. **closed forms** for the pieces with one matched input and one successor
+   (:mod:`.closed_kappa`): each threshold is exact and holds at itself;
+3. **the exact optimisation** for the other signatures (:mod:`.sup_kappa`): real-only
+   queries with κ a variable and an exact LP per polyhedron, started at the closed forms'
+   maximum; then one query per signature at κ = κ* decides whether κ* is attained.
+
+A radius that does not grow with ε (scale 0) makes every piece independent of κ: the step
+holds for every κ or for none, decided by the explicit engine at κ = 0.
+:func:`explicit_tightest_kappa` is the closed form alone (∞-norm, one matched input, one
+successor per target mode), as the differential tests use it.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
 
 from ..context import CheckContext
-from .api import acasr_groups, acsr_groups
+from ..result import HOLDS, VIOLATED
+from .api import acasr_groups, acsr_groups, explicit_acasr_step, explicit_acsr_step
+from .closed_kappa import group_pieces, none_reason, tightest_groups
 from .engine import Engine
 from .errors import ExplicitUnsupported
+from .sup_kappa import raise_best, violated_at
+from ...smt import query as smt
 from .tables import residual_ints, w_mid_half
+
+ROUTE_CLOSED = "closed form (explicit engine)"
+ROUTE_EXACT = "closed forms + exact optimisation (explicit engine: real-only queries with κ a variable, exact LP)"
+ROUTE_NONE = "explicit engine: no κ works"
+
+
+@dataclass
+class TightestAnswer:
+    """``status``: "exact" (κ* = ``kappa``, ``attained`` when the step holds at κ*),
+    "none" (no κ works for the claimed β: ``reason``) or "unknown" (``reason``)."""
+
+    status: str
+    kappa: Fraction | None = None
+    attained: bool = False
+    reason: str = ""
+    route: str = ""
+    queries: int = 0
+    polyhedra: int = 0
+    signatures: int = 0
+
+
+def explicit_tightest(ctx: CheckContext, role: str) -> TightestAnswer:
+    """κ* of the role's step condition, exactly (module docstring).  Raises
+    :class:`ExplicitUnsupported` for the 2-norm, a negative radius scale, nearest matching
+    against a plant input box (Def. 3) and vector-valued plant input boxes (Def. 2)."""
+    eng = Engine(ctx, role, Fraction(0), None, "tightest")
+    if eng.norm not in ("inf", "1"):
+        raise ExplicitUnsupported(f"exact tightest κ needs the ∞- or 1-norm (relation {role} uses {eng.norm})")
+    sc, off = eng.rel.scale, eng.rel.offset
+    if sc < 0:
+        raise ExplicitUnsupported("tightest κ needs a non-negative radius scale")
+    if sc == 0:
+        return _constant_radius(ctx, role, eng)
+    groups, reason = tightest_groups(eng)
+    if reason is None:
+        reason = next((r for r in (none_reason(eng, g) for g in groups) if r), None)
+    if reason:
+        return TightestAnswer("none", reason=reason, route=ROUTE_NONE, queries=eng.queries)
+    best, problems = Fraction(0), []
+    for g in groups:
+        t, probs = group_pieces(eng, g)
+        if t is not None:
+            best = max(best, t)
+        problems += probs
+    polyhedra = 0
+    for n, prob in enumerate(problems):
+        out = raise_best(eng, prob, best, str(n))
+        polyhedra += out.polyhedra
+        if out.status == "unknown":
+            return TightestAnswer("unknown", reason=out.reason, route=ROUTE_EXACT, queries=eng.queries)
+        if out.status == "unbounded":
+            return TightestAnswer("none", reason="a residual signature fails for every κ (unbounded exact LP)",
+                                  route=ROUTE_NONE, queries=eng.queries)
+        best = out.best
+    attained = True
+    for n, prob in enumerate(problems):
+        st = violated_at(eng, prob, best, str(n))
+        if st == smt.UNKNOWN:
+            return TightestAnswer("unknown", reason=eng.unknown[-1], route=ROUTE_EXACT, queries=eng.queries)
+        if st == smt.SAT:
+            attained = False
+            break
+    return TightestAnswer("exact", best, attained, route=ROUTE_EXACT if problems else ROUTE_CLOSED,
+                          queries=eng.queries, polyhedra=polyhedra, signatures=len(problems))
+
+
+def _constant_radius(ctx, role, eng) -> TightestAnswer:
+    """scale = 0: ρ ≡ offset, so the step does not depend on κ (or ε)."""
+    if eng.rel.offset < 0:
+        return TightestAnswer("exact", Fraction(0), True, route=ROUTE_CLOSED + ": no state is ever related")
+    step = explicit_acasr_step if eng.rel.kind == "acASR" else explicit_acsr_step
+    r = step(ctx, role, kappa=Fraction(0))
+    if r.verdict == HOLDS:
+        return TightestAnswer("exact", Fraction(0), True, route=ROUTE_CLOSED + " (constant radius: holds at every κ)",
+                              queries=r.queries)
+    if r.verdict == VIOLATED:
+        return TightestAnswer("none", reason="the radius ρ ≡ offset does not grow with ε, and the step fails at "
+                              f"κ = 0, hence at every κ: {r.counterexample.summary}", route=ROUTE_NONE, queries=r.queries)
+    return TightestAnswer("unknown", reason=r.reason, route=ROUTE_CLOSED, queries=r.queries)
 
 
 def explicit_tightest_kappa(ctx: CheckContext, role: str) -> tuple[Fraction | None, bool, Fraction]:
