@@ -142,8 +142,8 @@ def none_reason(eng, g: Group) -> str | None:
     for e in edges:
         amap = eng.plant.maps[e.map]
         if isinstance(expanding(eng, e.map, amap), list):
-            return (f"β = {fmt(eng.rel.beta)} is below the smallest β: the map {e.map} of mode {mode} expands "
-                    f"(‖W A W⁻¹‖ = {fmt(_induced(eng, amap))} > β), so every cell fails for a large ε")
+            return (f"the map {e.map} of mode {mode} expands: ‖W A W⁻¹‖ = {fmt(_induced(eng, amap))} > β, "
+                    "so every cell fails for a large ε")
     tgt = [eng.plant.modes.index(e.target) for e in edges]
     trivial, trivial_ws = eng.trivial_failures(g.cells, g.cands, tgt)
     both = g.cells & np.logical_and.reduce(trivial)
