@@ -190,9 +190,46 @@ def group_pieces(eng, g: Group):
             best = t if best is None else max(best, t)
         if g.joint:
             sigs = {eng.residual_set(g.mi, int(cell), c, e, tgt[ei]) for cell in np.flatnonzero(live & (cnt >= 2))}
-            probs += [SupProblem(eng, ((c.idx, None if g.uspec else c.lamd, ((ei, e.map, res),)),), g.uspec)
+            probs += [_problem(eng, ((c.idx, None if g.uspec else c.lamd, ((ei, e.map, res),)),), g.uspec)
                       for res in sorted(sigs)]
     return best, probs
+
+
+def _problem(eng, clauses, uspec=None) -> SupProblem:
+    """The problem of one signature, with ``ub``: an upper bound of its violating κ.  A
+    clause fails only if, along some edge, every successor fails alone, so κ* of the
+    signature is below min_clause max_edge min_successor κ_single (None for an input box,
+    whose residuals move with u)."""
+    prob = SupProblem(eng, clauses, uspec)
+    if uspec is None:
+        prob.ub = min(max(min(single_kappa(eng, eng.plant.maps[m], lamd, r) for r in res) for _, m, res in opts)
+                      for _, lamd, opts in clauses)
+    return prob
+
+
+def single_kappa(eng, amap, lamd, r) -> Fraction:
+    """The threshold of one successor with residual r (∞- or 1-norm)."""
+    if eng.norm == "1":
+        return one_norm_threshold(eng, amap, lamd, r)
+    W, n, rel = eng.W, eng.lat.n, eng.rel
+    sc, off, beta = rel.scale, rel.offset, rel.beta
+    best = None
+    for i in range(n):
+        a_i = sum((abs(amap.A[i][j]) / W[j] for j in range(n)), Fraction(0))
+        m_i, h_i = w_mid_half(amap, i)
+        t = _inf_piece(W[i], abs(r[i] - m_i), h_i, a_i, lamd, sc, off, beta)
+        best = t if best is None else max(best, t)
+    return best
+
+
+def _inf_piece(w_i, rabs, h_i, a_i, lamd, sc, off, beta) -> Fraction:
+    """The threshold of one (coordinate, residual) piece of the ∞-norm: κ < A_p/(1 + β − G)
+    above ε0, κ < A_p − (β − G)ε0 below it (G = W_i a_i)."""
+    eps0 = -off / sc
+    G = w_i * a_i
+    A_p = (w_i * (rabs + h_i + a_i * off) - off) / sc - lamd
+    c2 = A_p / (1 + beta - G)
+    return c2 if c2 >= eps0 else A_p - (beta - G) * eps0
 
 
 def _joint_problems(eng, g, trivial, edges, tgt):
@@ -205,7 +242,7 @@ def _joint_problems(eng, g, trivial, edges, tgt):
                                               for ei, e in enumerate(edges)))
                         for c, tr in zip(g.cands, trivial) if not tr[cell])
         sigs.setdefault(clauses, cell)
-    return [SupProblem(eng, clauses) for clauses in sigs]
+    return [_problem(eng, clauses) for clauses in sigs]
 
 
 def _single_threshold(eng, c, e, pc, ps):
@@ -227,18 +264,13 @@ def _single_threshold(eng, c, e, pc, ps):
 def inf_threshold(eng, amap, c, k, kp) -> Fraction:
     """∞-norm: the largest threshold over the coordinates, from the largest |r_i − m_i|."""
     W, n, rel = eng.W, eng.lat.n, eng.rel
-    sc, off, beta = rel.scale, rel.offset, rel.beta
-    eps0 = -off / sc
     best = None
     for i in range(n):
         a_i = sum((abs(amap.A[i][j]) / W[j] for j in range(n)), Fraction(0))
         m_i, h_i = w_mid_half(amap, i)
         R, D = residual_ints(eng.lat, amap, c.u, k, kp, i, shift=m_i)
         rmax = Fraction(int(np.max(np.abs(R))), D)
-        G = W[i] * a_i
-        A_p = (W[i] * (rmax + h_i + a_i * off) - off) / sc - c.lamd
-        c2 = A_p / (1 + beta - G)
-        t = c2 if c2 >= eps0 else A_p - (beta - G) * eps0
+        t = _inf_piece(W[i], rmax, h_i, a_i, c.lamd, rel.scale, rel.offset, rel.beta)
         best = t if best is None else max(best, t)
     return best
 

@@ -91,6 +91,7 @@ class SupProblem:
 
     def __init__(self, eng, clauses, uspec: USpec | None = None):
         self.eng, self.clauses, self.uspec = eng, clauses, uspec
+        self.ub: Fraction | None = None      # an upper bound of the violating κ (None: unknown)
         n = eng.lat.n
         self.d = [f"d{i}" for i in range(n)]
         self.tree = ("and", self._base() + [self._clause(c) for c in clauses])

@@ -82,7 +82,12 @@ def explicit_tightest(ctx: CheckContext, role: str) -> TightestAnswer:
             best = max(best, t)
         problems += probs
     polyhedra = 0
+    # the signatures with the largest upper bound first, so that best rises early and the
+    # others are skipped: no violation with κ ≥ ub (closed_kappa._problem)
+    problems.sort(key=lambda p: (p.ub is not None, p.ub if p.ub is not None else 0), reverse=True)
     for n, prob in enumerate(problems):
+        if prob.ub is not None and prob.ub <= best:
+            continue
         out = raise_best(eng, prob, best, str(n))
         polyhedra += out.polyhedra
         if out.status == "unknown":
@@ -93,6 +98,8 @@ def explicit_tightest(ctx: CheckContext, role: str) -> TightestAnswer:
         best = out.best
     attained = True
     for n, prob in enumerate(problems):
+        if prob.ub is not None and prob.ub <= best:
+            continue
         st = violated_at(eng, prob, best, str(n))
         if st == smt.UNKNOWN:
             return TightestAnswer("unknown", reason=eng.unknown[-1], route=ROUTE_EXACT, queries=eng.queries)
