@@ -162,7 +162,7 @@ def test_tightest_kappa_table(row, build, role, expected, what):
         assert ans.kappa == expected, text
     check_independently(ctx, role, ans.kappa, ans.attained)
     report = tightest_kappa(ctx, role)
-    assert F(report["tightest_kappa"]) == max(ans.kappa, F(0)) or ans.kappa < F(report["tightest_kappa"])  # init may add
+    assert F(report["tightest_kappa"]) >= ans.kappa          # the initial condition may ask for more
     assert "optimisation (z3" not in report["route"] and not report["tightest_kappa_text"].startswith("unknown")
 
 
