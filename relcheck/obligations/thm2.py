@@ -142,7 +142,7 @@ def _states(bids):
                         s, _, _ = enc.edges.successor(mode, ei, e, u_terms, enc.xi)
                         uv = tuple(u) if u is not None else tuple(q.values(u_terms))
                         return _replay(obs, b, j, mode, e, xs, q.values(enc.xi), q.value(enc.eps), uv,
-                                       q.values(s.w) if s.w else None, band)
+                                       q.values(s.w) if s.w else None, band, q.values(s.d) if s.d else None)
                     q.push()
                     q.add_script(T0)
                     edges = list(enumerate(plant.edges_from(mode, u)))
@@ -157,7 +157,7 @@ def _states(bids):
     return queries, unknown, None, scripts
 
 
-def _replay(obs, b, j, mode, e, xs, xi, eps, u, w, band):
+def _replay(obs, b, j, mode, e, xs, xi, eps, u, w, band, d=None):
     """Re-derive a thm2 violation exactly (None if the model is not one)."""
     rm, plant, grid = obs.rm, obs.rm.plant, obs.grid
     rel = rm.rel
@@ -166,11 +166,11 @@ def _replay(obs, b, j, mode, e, xs, xi, eps, u, w, band):
     if not any(rm.within(xi, grid.lattice.point(grid.state_of(s)[1]), rm.radius(eps)) for s in xs):
         return None
     amap = plant.maps[e.map]
-    if w is not None and not amap.W.contains(w):
+    if not amap.admits(xi, u, w, d) or not e.enabled(u):
         return None
     if plant.inputs.kind == "box" and not plant.inputs.box.contains(u):
         return None
-    xp = amap.apply(xi, u, w)
+    xp = amap.apply(xi, u, w, d)
     y = plant_output(plant, e.target, xp)
     succ = obs.successors(b, j)
     bound = rel.kappa + rel.beta * eps + rel.lam * rm.d(u, grid.inputs[j])
@@ -184,6 +184,7 @@ def _replay(obs, b, j, mode, e, xs, xi, eps, u, w, band):
     return Counterexample({"observer_state": b, "observer_candidates": obs.describe(b), "o_input": [str(x) for x in grid.inputs[j]],
                            "plant_state": [str(x) for x in xi], "mode": mode, "plant_input": [str(x) for x in u],
                            "epsilon": str(eps), "edge": f"{e.source}→{e.target}", "plant_successor": [str(x) for x in xp],
-                           "w": [str(x) for x in w] if w else None, "measurement": [str(x) for x in y]},
+                           "w": [str(x) for x in w] if w else None, "d": [str(x) for x in d] if d else None,
+                           "measurement": [str(x) for x in y]},
                           f"observer state {b}: plant state {pt(xi)} (mode {mode}, ε = {fmt(eps)}) moves along "
                           f"{e.source}→{e.target} to {pt(xp)} and {what}", replayed=True)

@@ -177,7 +177,7 @@ def _states(qids):
                 ei, e = item
                 s, _, _ = enc.edges.successor(mode, ei, e, u, enc.xi)
                 return _replay(K, qid, mode, e, xh, xc, u, dterm, band, xi=q.values(enc.xi), e1=q.value(enc.e1),
-                               e2=q.value(enc.e2), w=q.values(s.w) if s.w else None)
+                               e2=q.value(enc.e2), w=q.values(s.w) if s.w else None, d=q.values(s.d) if s.d else None)
             q.push()
             q.add_script(T0)
             for item in todo:             # one query per edge (measured faster than merged here)
@@ -193,7 +193,7 @@ def _states(qids):
     return queries, unknown, None, scripts
 
 
-def _replay(K, qid, mode, e, xh, xc, u, dterm, band, xi, e1, e2, w):
+def _replay(K, qid, mode, e, xh, xc, u, dterm, band, xi, e1, e2, w, d=None):
     """Re-derive a thm4 violation exactly (None if the model is not one)."""
     c, o, plant = K.c, K.o, K.c.plant
     cr, orl = c.rel, o.rel
@@ -204,9 +204,9 @@ def _replay(K, qid, mode, e, xh, xc, u, dterm, band, xi, e1, e2, w):
     if not any(o.within(xi, o.grid.lattice.point(o.grid.state_of(s)[1]), o.radius(e2)) for s in xc):
         return None
     amap = plant.maps[e.map]
-    if w is not None and not amap.W.contains(w):
+    if not amap.admits(xi, u, w, d) or not e.enabled(u):
         return None
-    xp = amap.apply(xi, u, w)
+    xp = amap.apply(xi, u, w, d)
     y = plant_output(plant, e.target, xp)
     B = cr.kappa + orl.kappa + dterm + max(cr.beta, orl.beta) * (e1 + e2)
     trans = K.trans[qid]
@@ -230,7 +230,7 @@ def _replay(K, qid, mode, e, xh, xc, u, dterm, band, xi, e1, e2, w):
                            "observer_candidates": K.observer.describe(K.states[qid][1]),
                            "plant_state": [str(x) for x in xi], "mode": mode, "epsilon1": str(e1), "epsilon2": str(e2),
                            "plant_input": [str(x) for x in u], "edge": f"{e.source}→{e.target} ({e.map})",
-                           "w": [str(x) for x in w] if w else None,
+                           "w": [str(x) for x in w] if w else None, "d": [str(x) for x in d] if d else None,
                            "plant_successor": [str(x) for x in xp], "measurement": [str(x) for x in y], "bound": str(B)},
                           f"controller state {qid} (reached by {len(K.trace(qid))} steps): plant state {pt(xi)} "
                           f"(ε1 = {fmt(e1)}, ε2 = {fmt(e2)}) moves along {e.source}→{e.target} to {pt(xp)} and {what}",
