@@ -30,6 +30,7 @@ MAX_DIM = 16
 MAX_INDEX = 2 ** 62          # |k| of a lattice point 2ηk, and cells × modes (int64 headroom)
 MAX_FILE_BYTES = 64 * 2 ** 20
 MAX_MODES = 100000
+MAX_DIRECTIONS = 64
 
 
 # ----------------------------------------------------------------------------- plant
@@ -469,6 +470,7 @@ def _relation(name: str, t: _Table, design_abs: dict, plant: Plant) -> Relation:
         weights = _vector(w, t.sub("weights"), t.source, plant.n)
         if any(x <= 0 for x in weights):
             raise t.err("weights", "weights must be positive", value=list(weights))
+    directions = _directions(t, norm, weights, plant.n) if t.has("directions") else None
     scale = t.number("scale", default=1)
     offset = t.number("offset", default=0)
     if offset < 0:
@@ -504,7 +506,26 @@ def _relation(name: str, t: _Table, design_abs: dict, plant: Plant) -> Relation:
     d = _dmap(t.get("d"), t.sub("d"), t.source)
     t.finish()
     return Relation(name=name, abstraction=absname, kind=kind, kappa=kappa, beta=beta, lam=lam,
-                    norm=norm, weights=weights, scale=scale, offset=offset, matching=matching, d=d)
+                    norm=norm, weights=weights, directions=directions, scale=scale, offset=offset,
+                    matching=matching, d=d)
+
+
+def _directions(t: _Table, norm: str, weights, n: int):
+    """``directions``: the rows t_i of a polyhedral ∞-norm ‖v‖ = max_i |t_i · v|
+    (docs/design-format.md, relations)."""
+    from ..encode.norms import full_column_rank
+    if norm != "inf":
+        raise t.err("directions", "directions define a polyhedral ∞-norm", value=norm, hint='use norm = "inf"')
+    if weights is not None:
+        raise t.err("directions", "give weights or directions, not both",
+                    hint="a weighted norm is the directions diag(weights)")
+    rows = _matrix(t.get("directions"), t.sub("directions"), t.source, cols=n)
+    if len(rows) > MAX_DIRECTIONS:
+        raise t.err("directions", f"{len(rows)} directions", expected=f"at most {MAX_DIRECTIONS}")
+    if not full_column_rank(rows):
+        raise t.err("directions", f"the directions do not span ℝ^{n}, so max_i |t_i · v| is not a norm",
+                    hint="add directions until they span every axis")
+    return rows
 
 
 def _pairs(v, path, source, m):

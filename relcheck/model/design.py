@@ -326,6 +326,7 @@ class Relation:
     lam: Fraction = Fraction(0)
     norm: str = "inf"
     weights: Vec | None = None
+    directions: Mat | None = None      # a polyhedral ∞-norm max_i |t_i · v| (rows t_i)
     scale: Fraction = Fraction(1)
     offset: Fraction = Fraction(0)
     matching: InputMatching = field(default_factory=InputMatching)

@@ -5,8 +5,9 @@ balls, at most as large as at one end of the band, so in their bounding box (for
 the meet of the c- and o-candidates' boxes).  The box is implied by the query's own
 constraints, so stating it changes no verdict; it helps the solver's bound propagation
 (measured: z3's time on the paper's thm4 queries 0.92 → 0.49 s), and an empty meet
-decides a query without the solver.  For the weighted ∞-, 1- and 2-norms alike, the ball
-of radius r around p extends exactly r/w_i from p along axis i.
+decides a query without the solver.  The ball of radius r around p extends exactly r·e_i
+from p along axis i, with e the unit ball's extent (relcheck.encode.norms.Norm.extent:
+1/w_i for the weighted ∞-, 1- and 2-norms alike).
 """
 from __future__ import annotations
 
@@ -22,8 +23,8 @@ def ball_hull(pts, rm, eps_lo: Fraction, eps_hi: Fraction) -> Box:
     decreasing radius, which c/o.*.monotone then reports).  A negative radius gives an
     empty box, as the balls are empty."""
     radius = max(rm.radius(eps_lo), rm.radius(eps_hi))
-    w = rm.weights
-    return [(min(p[i] for p in pts) - radius / w[i], max(p[i] for p in pts) + radius / w[i]) for i in range(len(w))]
+    e = rm.norm.extent
+    return [(min(p[i] for p in pts) - radius * e[i], max(p[i] for p in pts) + radius * e[i]) for i in range(len(e))]
 
 
 def meet(a: Box, b: Box) -> Box | None:

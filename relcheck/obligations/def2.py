@@ -32,7 +32,7 @@ def _pieces(rm, edges, cands, split: bool) -> list[dict]:
         alone = sum(f.target == e.target for f in edges) == 1
         if alone and rm.rel.norm == "inf" and rm.grid.spec.out_of_domain == "block":
             out += [{"label": f"e{ei}:coord{a // 2}:{'+-'[a % 2]}", "kind": "edge", "c": 0, "e": ei, "atom": a}
-                    for a in range(2 * rm.plant.n)]
+                    for a in range(2 * len(rm.norm.rows))]
         else:
             out.append({"label": f"e{ei}", "kind": "edge", "c": 0, "e": ei, "atom": None})
     return out
@@ -101,8 +101,9 @@ def _family(rm, mode, ui, u, kappa, eps_max, optimise, split) -> Family:
         def replay(q):
             uv = tuple(q.values(uvars)) if uvars is not None else tuple(u)
             ws = {key: q.values(s.w) for key, s in xs.items()}
+            ds = {key: q.values(s.d) for key, s in xs.items() if s.d}
             return replay_acsr_step(rm, mode, uv, [int(v) for v in q.values(st.cell.k)], q.values(st.xi),
-                                    q.value(st.eps), ws, kappa)
+                                    q.value(st.eps), ws, kappa, ds)
         return [Piece(p["label"], failure(p), replay) for p in _pieces(rm, edges, cands, split)]
     label = f"{mode}:u{ui if ui is not None else 'box'}"
     return Family(label, f"mode {mode}, plant input {'box' if u is None else [str(x) for x in u]}", open_,

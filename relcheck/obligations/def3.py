@@ -41,7 +41,7 @@ def _pieces(rm, edges, cands, split: bool) -> list[dict]:
         alone = sum(f.target == e.target for f in edges) == 1
         if alone and rm.rel.norm == "inf" and rm.grid.spec.out_of_domain == "block":
             out += [{"label": f"e{ei}:coord{a // 2}:{'+-'[a % 2]}", "u": 0, "e": ei, "atom": a}
-                    for a in range(2 * rm.plant.n)]
+                    for a in range(2 * len(rm.norm.rows))]
         else:
             out.append({"label": f"e{ei}", "u": 0, "e": ei, "atom": None})
     return out
@@ -91,8 +91,9 @@ def _family(ctx, rm, mode, j, uhat, kappa, eps_max, optimise, split) -> Family:
 
         def replay(q):
             ws = {key: q.values(s.w) for key, s in xs.items()}
+            ds = {key: q.values(s.d) for key, s in xs.items() if s.d}
             return replay_acasr_step(rm, mode, j, [int(v) for v in q.values(st.cell.k)], q.values(st.xi),
-                                     q.value(st.eps), ws, cands, kappa)
+                                     q.value(st.eps), ws, cands, kappa, ds)
         return [Piece(p["label"], failure(p), replay)
                 for p in _pieces(rm, edges_of[0] if cands else (), cands, split)]
     return Family(f"{mode}:u{j}", f"mode {mode}, abstract input {[str(x) for x in uhat]}", open_,

@@ -65,27 +65,33 @@ def _matched_plant_inputs(rm, mode, uhat):
             for u in rm.candidates(mode, uhat, None if plant.inputs.kind == "box" else plant.inputs.values)]
 
 
-def _far_branch(rm, grid, sid, j, e, xi, u, w, bound, plant_first):
-    """The branch of edge ``e`` with disturbance ``w`` when every abstract successor in
-    the target mode is farther than ρ(bound) from the plant successor, else None."""
+def _far_branch(rm, grid, sid, j, e, xi, u, w, bound, plant_first, d=None):
+    """The branch of edge ``e`` with disturbance ``w`` (and, for an enclosed map, the
+    enclosure term ``d``, which must lie within the map's radius bound at (ξ, u, w)) when
+    every abstract successor in the target mode is farther than ρ(bound) from the plant
+    successor, else None."""
     lat = grid.lattice
     amap = rm.plant.maps[e.map]
-    xp = amap.apply(xi, u, w)
+    if not e.enabled(u) or not amap.admits(xi, u, w, d):
+        return None
+    xp = amap.apply(xi, u, w, d)
     succ = _succ_in_mode(grid, sid, j, e.target)
     pair = (lambda kk: (xp, lat.point(kk))) if plant_first else (lambda kk: (lat.point(kk), xp))
     if any(rm.within(*pair(kk), rm.radius(bound)) for kk in succ):
         return None
     return {"edge": f"{e.source}→{e.target} ({e.map})", "plant_successor": _s(xp), "w": _s(w) if w else None,
+            **({"d": _s(d)} if d is not None and any(d) else {}),
             "abstract_successors": [{"index": list(kk), "point": _s(lat.point(kk)),
                                      "distance": rm.distance_text(*pair(kk))} for kk in succ],
             "bound": str(bound), "radius": str(rm.radius(bound))}
 
 
-def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
+def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa, ds=None):
     """Def. 3, cond. 2: rebuild the counterexample at cell ``k``, plant state ``xi`` and
     ``eps`` from the plant's own data.  ``cands`` must be the plant inputs matched to û
     (each in U); ``ws[(candidate, edge)]`` the disturbance used along that edge (it must
-    lie in W).  Every matched input needs an edge whose plant successor is farther than
+    lie in W) and ``ds`` the enclosure terms of enclosed maps (edges are those the
+    candidate's input enables).  Every matched input needs an edge whose plant successor is farther than
     ρ(κ + βε + λd) from every abstract successor in the target mode.  None when it does
     not replay."""
     grid, plant, rel = rm.grid, rm.plant, rm.rel
@@ -106,11 +112,11 @@ def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
     for ui, u in enumerate(cands):
         bound = kappa + rel.beta * eps + rel.lam * rm.d(uhat, u)
         found = None
-        for ei, e in enumerate(plant.edges_from(mode)):
+        for ei, e in enumerate(plant.edges_from(mode, u)):
             if (ui, ei) not in ws:
                 continue
             for w in _disturbances(plant.maps[e.map], [ws[(ui, ei)]]):
-                found = _far_branch(rm, grid, sid, j, e, xi, u, w, bound, plant_first=False)
+                found = _far_branch(rm, grid, sid, j, e, xi, u, w, bound, False, (ds or {}).get((ui, ei)))
                 if found:
                     found = {"plant_input": _s(u), **found}
                     break
@@ -133,14 +139,14 @@ def replay_acasr_step(rm: RelationModel, mode, j, k, xi, eps, ws, cands, kappa):
                            "plant_state": _s(xi), "epsilon": str(eps), "branches": branches}, summary, replayed=True)
 
 
-_ACSR_KEYS = ("edge", "plant_successor", "w", "bound", "radius", "abstract_successors")
+_ACSR_KEYS = ("edge", "plant_successor", "w", "d", "bound", "radius", "abstract_successors")
 
 
 def _w_text(b) -> str:
     return f" with w = {_pt([Fraction(x) for x in b['w']])}" if b.get("w") else ""
 
 
-def replay_acsr_step(rm: RelationModel, mode, u, k, xi, eps, ws, kappa):
+def replay_acsr_step(rm: RelationModel, mode, u, k, xi, eps, ws, kappa, ds=None):
     """Def. 2, cond. 2: rebuild the counterexample at cell ``k``, plant state ``xi``, plant
     input ``u`` (in U) and ``eps`` from the plant's own data.  Every abstract input matched
     to u (rebuilt from the relation) must be disabled at the cell or have an edge whose
@@ -166,11 +172,13 @@ def replay_acsr_step(rm: RelationModel, mode, u, k, xi, eps, ws, kappa):
             continue
         bound = kappa + rel.beta * eps + rel.lam * rm.d(u, uc)
         found = None
-        for ei, e in enumerate(plant.edges_from(mode)):
+        for ei, e in enumerate(plant.edges_from(mode, u)):
+            d_opts = [ds[key] for key in (ds or {}) if key[1] == ei] or [None]
             for w in _disturbances(plant.maps[e.map], [ws[key] for key in ws if key[1] == ei]):
-                found = _far_branch(rm, grid, sid, j, e, xi, u, w, bound, plant_first=True)
+                found = next((b for d in d_opts for b in [_far_branch(rm, grid, sid, j, e, xi, u, w, bound, True, d)] if b),
+                             None)
                 if found:     # the key order of the report (abstract successors last)
-                    found = {"abstract_input": _s(uc), **{key: found[key] for key in _ACSR_KEYS}}
+                    found = {"abstract_input": _s(uc), **{key: found[key] for key in _ACSR_KEYS if key in found}}
                     break
             if found:
                 break

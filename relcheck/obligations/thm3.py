@@ -46,8 +46,7 @@ def thm3_bold_rc(ctx, K) -> Result:
     are exact and finite: D(q0) ≤ κ+κ' and D(q') ≤ κ+κ' + max β · max(D(q), κ+κ') +
     max λ · d̄(û, ǔ) along every reachable transition, with every bold successor non-empty."""
     c, o = K.c.rel, K.o.rel
-    if c.norm != o.norm or c.norm == "2" or (c.weights or None) != (o.weights or None) or \
-            (c.scale, c.offset, o.scale, o.offset) != (1, 0, 1, 0):
+    if K.c.norm != K.o.norm or c.norm == "2" or (c.scale, c.offset, o.scale, o.offset) != (1, 0, 1, 0):
         return Result("thm3.bold-rc", "Thm. 3", "", UNKNOWN, 0.0, 0, "exact", "",
                       reason="thm3 needs equal ∞/1 norms and weights and unit radii for R and Ř")
     with Timer() as tm:

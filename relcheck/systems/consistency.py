@@ -1,9 +1,15 @@
-"""Exact consistency tests of the observer and the controller for ∞-norm relations:
-"is there a plant state ξ in these balls whose successor x' lies in those balls and
-measures y'?" — a tiny LP decided by :mod:`relcheck.smt.lp` (exact rationals).
+"""Exact consistency tests of the observer and the controller for ∞-type relations
+(weighted or polyhedral ∞-norms): "is there a plant state ξ in these balls whose successor
+x' lies in those balls and measures y'?" — a tiny LP decided by :mod:`relcheck.smt.lp`
+(exact rationals).
 
 Variables are ``(ξ_1..ξ_n, w_1..w_q, u_1..u_m)``: the plant state, the disturbance of the
-map (if any) and, for a box input set, the plant input.
+map (if any) and, for a box input set, the plant input.  A ball of an ∞-type norm is an
+intersection of slabs ``|t_i · (x − c)| ≤ r``; the balls of one side enter as the
+intersection of their slabs (two rows per distinct direction).  For an enclosed (sampled)
+map the successor carries the term d of docs/semantics.md §1.13; it is bounded here by a
+constant over the ξ balls' bounding box, which makes the test a superset filter (sound:
+the observer and the controller may keep more candidates, and thm2 / thm4 decide).
 """
 from __future__ import annotations
 
@@ -14,42 +20,51 @@ from ..smt import lp
 
 def consistent_inf(plant, amap, u, xi_balls, xp_balls, out_mode, y, u_cell=None, memo=None) -> bool | None:
     """``u``: the plant input (constant) or None with ``u_cell`` = per-dimension
-    ``(lo, hi, hi_strict)`` bounds.  Balls are ``(weights, centre, radius)`` of the
-    weighted ∞-norm; each side's balls enter as their intersection box (two rows per
-    axis).  ``memo``: a dict kept by the caller across calls, holding the rows that depend
-    only on (map, input, output mode, measurement).  Returns None when the elimination is
-    too large."""
+    ``(lo, hi, hi_strict)`` bounds.  Balls are ``(norm, centre, radius)`` of ∞-type norms
+    (relcheck.encode.norms.Norm).  ``memo``: a dict kept by the caller across calls,
+    holding the rows that depend only on (map, input, output mode, measurement).  Returns
+    None when the elimination is too large."""
     n = plant.n
     if xi_balls:
-        box = _box(xi_balls, n)
+        box = _slabs(xi_balls)
         if box is None:
             return False
     if xp_balls:
-        pbox = _box(xp_balls, n)
+        pbox = _slabs(xp_balls)
         if pbox is None:
             return False
     key = (id(amap), u, out_mode, y, None if u_cell is None else tuple(u_cell))
     got = memo.get(key) if memo is not None else None
     if got is None:
         got = _static_rows(plant, amap, u, out_mode, y, u_cell)
+        got = got + (_static_rows(plant, amap, u, out_mode, y, u_cell, measurement=False)[3],)
         if memo is not None:
             memo[key] = got + (amap,)        # the map is kept alive with its id
     eye, coef, const, static, nv = got[:5]
     if static is False:
         return False
+    pad = (Fraction(0),) * (nv - n)
+    b = _d_bound(plant, amap, u, xi_balls) if amap.radius is not None and xi_balls else None
     rows = []
     if xi_balls:
-        for i in range(n):
-            rows.append((eye[i][0], box[1][i], False))
-            rows.append((eye[i][1], -box[0][i], False))
+        for t, (lo, hi) in box.items():
+            rows.append((t + pad, hi, False))
+            rows.append((tuple(-x for x in t) + pad, -lo, False))
     if xp_balls:
-        for i in range(n):
-            rows.append((coef[i][0], pbox[1][i] - const[i], False))
-            rows.append((coef[i][1], const[i] - pbox[0][i], False))
-    return lp.feasible_integer(lp.integer_rows(rows) + static, nv)
+        for t, (lo, hi) in pbox.items():
+            a = tuple(sum((t[i] * coef[i][0][j] for i in range(n) if t[i]), Fraction(0)) for j in range(nv))
+            k = sum((t[i] * const[i] for i in range(n) if t[i]), Fraction(0))
+            slack = sum((abs(t[i]) * b[i] for i in range(n)), Fraction(0)) if b else Fraction(0)
+            rows.append((a, hi - k + slack, False))
+            rows.append((tuple(-x for x in a), k - lo + slack, False))
+    extra = _output_slack_rows(plant, amap, coef, const, out_mode, y, b, nv) if b else None
+    if extra is not None:          # the measurement with the d term: the relaxed rows replace the static ones
+        static = got[5]
+        return lp.feasible_integer(lp.integer_rows(rows + extra) + static, nv)
+    return lp.feasible_integer(lp.integer_rows(rows) + got[3], nv)
 
 
-def _static_rows(plant, amap, u, out_mode, y, u_cell):
+def _static_rows(plant, amap, u, out_mode, y, u_cell, measurement=True):
     """The rows of a consistency LP that do not depend on the balls: the disturbance box,
     the input cell and the measurement; with the unit rows of ξ and the successor's
     coefficient rows (each with its negation) and constants.  ``False`` rows: the
@@ -82,7 +97,7 @@ def _static_rows(plant, amap, u, out_mode, y, u_cell):
     if out.kind == "constant":
         if tuple(out.value) != tuple(y):
             return eye, coef, const, False, nv
-    else:
+    elif measurement:
         for r, row in enumerate(out.C):
             a = tuple(sum((row[i] * coef[i][0][j] for i in range(n)), Fraction(0)) for j in range(nv))
             cst = sum((row[i] * const[i] for i in range(n)), Fraction(0))
@@ -90,26 +105,56 @@ def _static_rows(plant, amap, u, out_mode, y, u_cell):
     return eye, coef, const, lp.integer_rows(rows), nv
 
 
-def _box(balls, n):
-    """The intersection of (at least one) weighted ∞-norm balls ``(weights, centre,
-    radius)``: the box ``(lo, hi)``, or None when it is empty."""
-    lo, hi = None, None
-    for wts, c, r in balls:
+def _slabs(balls):
+    """The intersection of (at least one) balls ``(norm, centre, radius)`` of ∞-type norms
+    as slabs ``{direction: (lo, hi)}`` with ``lo ≤ t · x ≤ hi`` (directions scaled so their
+    largest coefficient is 1, so that parallel rows of different balls meet), or None when
+    it is empty."""
+    out: dict = {}
+    for norm, c, r in balls:
         r = r if type(r) is Fraction else Fraction(r)
-        if lo is None:
-            lo = [c[i] - r / wts[i] for i in range(n)]
-            hi = [c[i] + r / wts[i] for i in range(n)]
-            continue
-        for i in range(n):
-            d = r / wts[i]
-            a, b = c[i] - d, c[i] + d
-            if a > lo[i]:
-                lo[i] = a
-            if b < hi[i]:
-                hi[i] = b
-    if any(a > b for a, b in zip(lo, hi)):
+        for row in norm.rows:
+            s = max(abs(x) for x in row)
+            t = tuple(x / s for x in row)
+            tc = sum((ti * Fraction(ci) for ti, ci in zip(t, c) if ti), Fraction(0))
+            lo, hi = tc - r / s, tc + r / s
+            got = out.get(t)
+            if got is None:
+                out[t] = (lo, hi)
+            else:
+                out[t] = (max(got[0], lo), min(got[1], hi))
+    if any(lo > hi for lo, hi in out.values()):
         return None
-    return lo, hi
+    return out
+
+
+def _d_bound(plant, amap, u, xi_balls):
+    """A constant bound on the enclosure term |d_i| over the first ξ ball's bounding box
+    (the ball lies in centre ± radius·extent; |w| and, for a box input set, |u| at their
+    boxes' ends)."""
+    norm, c, r = xi_balls[0]
+    big = [abs(Fraction(cj)) + Fraction(r) * e for cj, e in zip(c, norm.extent)]
+    if u is None:
+        u = [max(abs(lo), abs(hi)) for lo, hi in zip(plant.inputs.box.lo, plant.inputs.box.hi)]
+    w = [max(abs(lo), abs(hi)) for lo, hi in zip(amap.W.lo, amap.W.hi)] if amap.E is not None else None
+    return amap.radius.bound(big, u, w)
+
+
+def _output_slack_rows(plant, amap, coef, const, out_mode, y, b, nv):
+    """The measurement rows of :func:`_static_rows` relaxed by the enclosure term's bound
+    (``|(C d)_r| ≤ Σ_i |C_ri| b_i``); None for a constant output (d does not matter)."""
+    out = plant.outputs[out_mode]
+    if out.kind == "constant":
+        return None
+    n = plant.n
+    rows = []
+    for r, row in enumerate(out.C):
+        a = tuple(sum((row[i] * coef[i][0][j] for i in range(n)), Fraction(0)) for j in range(nv))
+        cst = sum((row[i] * const[i] for i in range(n)), Fraction(0))
+        slack = sum((abs(row[i]) * b[i] for i in range(n)), Fraction(0)) / out.step
+        got = lp.output_rows(a, cst, Fraction(y[r]), out.step, out.ties)
+        rows += got if len(got) != 2 else [(a_, k + slack, strict) for a_, k, strict in got]
+    return rows
 
 
 def nearest_cell(rm, uc, inputs, box):

@@ -249,7 +249,7 @@ class OFController:
         b = self._balls.get(ref)
         if b is None:
             rm, eps = (self.c, self.eps1) if ref[0] == "c" else (self.o, self.eps2)
-            b = (rm.weights, rm.grid.lattice.point(rm.grid.state_of(ref[1])[1]), rm.radius(eps))
+            b = (rm.norm, rm.grid.lattice.point(rm.grid.state_of(ref[1])[1]), rm.radius(eps))
             self._balls[ref] = b
         return b
 

@@ -86,7 +86,7 @@ def initial_related(rm: RelationModel, s, q) -> dict:
             xs = [q.real(f"ini_x{i}") for i in range(plant.n)]
             box = [q.And(x >= q.const(lo), x <= q.const(hi)) for x, lo, hi in zip(xs, s.box.lo, s.box.hi)]
         near = rm.smt_within(q, xs, [q.const(c) for c in pt], q.const(r))
-        for y in output_range(plant, mode, pt, [r / w for w in rm.weights]):
+        for y in output_range(plant, mode, pt, [r * e for e in rm.norm.extent]):
             res = q.feasible(*box, near, smt_output_is(q, plant, mode, xs, y, "ini"))
             if res == smt.UNKNOWN:
                 raise LimitExceeded(f"initial-state query undecided: {q.reason}")
@@ -174,7 +174,7 @@ class Observer:
             # exact LP route (relcheck.smt.lp); the successor radius uses the largest ď of the
             # matched inputs (a superset filter, sound for Thm. 2, which is checked)
             from .consistency import consistent_inf, nearest_cell
-            w = rm.weights
+            w = rm.norm
             r_now = rm.radius(self.eps_star)
             cells = [(tuple(u), None) for u in us if edge.enabled(u)] if us is not None else \
                 [(None, nearest_cell(rm, uc, grid.inputs, plant.inputs.box) if rm.rel.matching.kind == "nearest"
@@ -233,7 +233,7 @@ class Observer:
                 continue
             m, k = grid.state_of(sid)
             posts = sorted(map(int, grid.system.post(sid, j)))
-            radius_axes = [r_next / w for w in rm.weights]
+            radius_axes = [r_next * e for e in rm.norm.extent]
             for e in plant.edges_from(m):
                 # every abstract successor in e's target mode, not only e's own rounding:
                 # with several edges into one mode, the plant's successor along e may lie

@@ -31,7 +31,7 @@ class RelationModel:
 
     @cached_property
     def norm(self) -> Norm:
-        return Norm.of(self.rel.norm, self.n, self.rel.weights)
+        return Norm.of(self.rel.norm, self.n, self.rel.weights, getattr(self.rel, "directions", None))
 
     @property
     def weights(self) -> tuple[Fraction, ...]:

@@ -18,6 +18,7 @@ from ..context import CheckContext
 from ..replay import replay_acasr_step, replay_acsr_step
 from ..result import HOLDS, UNKNOWN, VIOLATED, Result, Timer
 from .engine import Engine
+from .errors import ExplicitUnsupported
 from .records import Cand
 from .tables import succ_table
 
@@ -27,18 +28,34 @@ ROUTE_LRA = ROUTE_INF + " + real-only SMT (LRA) per distinct residual signature"
 ROUTE_NRA = "explicit lattice enumeration + exact nonlinear real arithmetic per distinct residual"
 
 
-def clamp_ws(plant, mode, ws):
+def clamp_ws(plant, mode, ws, u_of):
     """The disturbances of a witness clamped to their boxes (a model moved to nearby
-    rationals may leave W by a rounding step)."""
-    edges = plant.edges_from(mode)
+    rationals may leave W by a rounding step); ``u_of(ci)``: candidate ci's plant input
+    (which selects the edges of a switched plant)."""
     out = {}
     for (ci, ei), w in ws.items():
-        amap = plant.maps[edges[ei].map]
+        amap = plant.maps[plant.edges_from(mode, u_of(ci))[ei].map]
         if amap.E is None or not w:
             out[(ci, ei)] = list(w)
         else:
             out[(ci, ei)] = [min(max(x, lo), hi) for x, lo, hi in zip(w, amap.W.lo, amap.W.hi)]
     return out
+
+
+def unsupported(eng: Engine) -> str | None:
+    """Why the explicit engine cannot decide this relation (None when it can): its closed
+    forms are for exact maps; an enclosed (sampled) map's term d is the symbolic engine's."""
+    if not eng.rm.norm.diagonal:
+        return "the explicit engine's closed forms are for weighted norms; a polyhedral norm is the symbolic engine's"
+    enclosed = sorted(name for name, amap in eng.plant.maps.items() if amap.radius is not None)
+    if enclosed:
+        return ("the explicit engine has no closed form for enclosed (sampled) maps "
+                f"({', '.join(enclosed)}); the symbolic engine decides them")
+    return None
+
+
+def _unsupported(eng: Engine, oid, ref, why) -> Result:
+    return Result(oid, ref, "", UNKNOWN, 0.0, 0, "explicit", "", None, why)
 
 
 def _route(eng: Engine) -> str:
@@ -91,6 +108,9 @@ def explicit_acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_m
     ``{(mode index, input index): bool mask over the cells}`` (absent keys: no cell).  This
     is Thm. 1's condition on the composed system S_C (:mod:`..thm1`)."""
     eng = Engine(ctx, role, kappa, eps_max, oid)
+    why = unsupported(eng)
+    if why:
+        return _unsupported(eng, oid, "Def. 3, cond. 2", why)
     cex = None
     groups = 0
     with Timer() as tm:
@@ -108,14 +128,18 @@ def explicit_acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_m
                                    "by the explicit engine")
                 continue
             groups += 1
-            v = eng.check_group(mi, cells, cands)
+            try:
+                v = eng.check_group(mi, cells, cands)
+            except ExplicitUnsupported as exc:
+                eng.unknown.append(f"{mode}:u{j}: {exc}")
+                continue
             if v is None:
                 continue
             cu = [c.u for c in cands]
 
             def replay(k, xi, eps, ws, _mode=mode, _j=j, _cu=cu):
                 return replay_acasr_step(eng.rm, _mode, _j, list(k), list(xi), eps,
-                                         clamp_ws(eng.plant, _mode, ws), _cu, eng.kappa)
+                                         clamp_ws(eng.plant, _mode, ws, _cu.__getitem__), _cu, eng.kappa)
             cex = eng.witness(v, replay)
             if cex is not None:
                 break
@@ -128,6 +152,9 @@ def explicit_acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_ma
     """Def. 2, cond. 2 for Ř(ε) from S to Š, decided per cell (see the package docstring);
     the same semantics and arguments as :func:`..relation_checks.acsr_step`."""
     eng = Engine(ctx, role, kappa, eps_max, oid)
+    why = unsupported(eng)
+    if why:
+        return _unsupported(eng, oid, "Def. 2, cond. 2", why)
     cex = None
     groups = 0
     with Timer() as tm:
@@ -137,13 +164,17 @@ def explicit_acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_ma
                 eng.unknown.append("a plant input box is not supported by the explicit engine (Def. 2)")
                 break
             groups += 1
-            v = eng.check_group(mi, cells, cands)
+            try:
+                v = eng.check_group(mi, cells, cands)
+            except ExplicitUnsupported as exc:
+                eng.unknown.append(f"{mode}:u{ui}: {exc}")
+                continue
             if v is None:
                 continue
 
             def replay(k, xi, eps, ws, _mode=mode, _u=u):
                 return replay_acsr_step(eng.rm, _mode, _u, list(k), list(xi), eps,
-                                        clamp_ws(eng.plant, _mode, ws), eng.kappa)
+                                        clamp_ws(eng.plant, _mode, ws, lambda _ci: _u), eng.kappa)
             cex = eng.witness(v, replay)
             if cex is not None:
                 break

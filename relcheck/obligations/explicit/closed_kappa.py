@@ -138,7 +138,7 @@ def none_reason(eng, g: Group) -> str | None:
     mode = eng.plant.modes[g.mi]
     if not g.cands:
         return f"mode {mode}, {g.what}: no input is matched"
-    edges = eng.plant.edges_from(mode)
+    edges = eng.edges_of(g.mi, g.cands)
     for e in edges:
         amap = eng.plant.maps[e.map]
         if isinstance(expanding(eng, e.map, amap), list):
@@ -173,7 +173,7 @@ def group_pieces(eng, g: Group):
     (none_reason(g) is None)."""
     N = eng.grid.ncells
     mode = eng.plant.modes[g.mi]
-    edges = eng.plant.edges_from(mode)
+    edges = eng.edges_of(g.mi, g.cands)
     tgt = [eng.plant.modes.index(e.target) for e in edges]
     trivial, _ = eng.trivial_failures(g.cells, g.cands, tgt)
     if len(g.cands) > 1:

@@ -30,6 +30,7 @@ from ...smt import query as smt
 from ..context import CheckContext
 from . import closed_inf, closed_one, closed_two, joint
 from .expanding import expanding
+from .errors import ExplicitUnsupported
 from .records import FAIL, PASS, UNK, Cand, Violation
 from .tables import residual_ints, unique_rows, w_any
 
@@ -47,7 +48,7 @@ class Engine:
         self.lat = self.grid.lattice
         self.kappa = self.rel.kappa if kappa is None else Fraction(kappa)
         self.eps_max = None if eps_max is None else Fraction(eps_max)
-        self.W = self.rm.weights
+        self.W = self.rm.weights if self.rm.norm.diagonal else None
         self.norm = self.rel.norm
         self.kgrid = self.lat.k_grid()
         self.queries = 0
@@ -102,13 +103,23 @@ class Engine:
         return st
 
     # --------------------------------------------------------------- one group
+    def edges_of(self, mi: int, cands) -> tuple:
+        """The plant's edges from mode ``mi`` under the candidates' plant inputs: one set
+        for every candidate (a switched plant whose matched inputs run different dynamics
+        in one group is left to the symbolic engine)."""
+        mode = self.plant.modes[mi]
+        sets = {self.plant.edges_from(mode, c.u) for c in cands} or {self.plant.edges_from(mode)}
+        if len(sets) > 1:
+            raise ExplicitUnsupported("matched inputs with different guarded dynamics in one group")
+        return next(iter(sets))
+
     def check_group(self, mi: int, cells: np.ndarray, cands: list[Cand]) -> Violation | None:
         """Is there a cell of ``cells`` (bool mask), ξ and ε at which every candidate fails?"""
         if self.empty or not cells.any():
             return None
         if not cands:
             return Violation(int(np.flatnonzero(cells)[0]), self.zero(), self.lo, {})
-        edges = self.plant.edges_from(self.plant.modes[mi])
+        edges = self.edges_of(mi, cands)
         tgt = [self.plant.modes.index(e.target) for e in edges]
         # an expanding edge (‖W A W⁻¹‖ > β) and ε unbounded: every cell fails for a large ε
         # along the expanding direction, whatever the matched input and its successors

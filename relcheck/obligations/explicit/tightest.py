@@ -30,7 +30,7 @@ import numpy as np
 
 from ..context import CheckContext
 from ..result import HOLDS, VIOLATED
-from .api import acasr_groups, acsr_groups, explicit_acasr_step, explicit_acsr_step
+from .api import acasr_groups, acsr_groups, explicit_acasr_step, explicit_acsr_step, unsupported
 from .closed_kappa import group_pieces, none_reason, tightest_groups
 from .engine import Engine
 from .errors import ExplicitUnsupported
@@ -63,6 +63,9 @@ def explicit_tightest(ctx: CheckContext, role: str) -> TightestAnswer:
     :class:`ExplicitUnsupported` for the 2-norm, a negative radius scale, nearest matching
     against a plant input box (Def. 3) and vector-valued plant input boxes (Def. 2)."""
     eng = Engine(ctx, role, Fraction(0), None, "tightest")
+    why = unsupported(eng)
+    if why:
+        raise ExplicitUnsupported(why)
     if eng.norm not in ("inf", "1"):
         raise ExplicitUnsupported(f"exact tightest κ needs the ∞- or 1-norm (relation {role} uses {eng.norm})")
     sc, off = eng.rel.scale, eng.rel.offset
@@ -149,6 +152,9 @@ def explicit_tightest_kappa(ctx: CheckContext, role: str) -> tuple[Fraction | No
     plant input boxes for Def. 2).
     """
     eng = Engine(ctx, role, Fraction(0), None, "tightest")
+    why = unsupported(eng)
+    if why:
+        raise ExplicitUnsupported(why)
     if eng.norm != "inf":
         raise ExplicitUnsupported(f"tightest κ in closed form needs the ∞-norm (relation {role} uses {eng.norm})")
     rel, W, n, N = eng.rel, eng.W, eng.lat.n, eng.grid.ncells
@@ -180,7 +186,7 @@ def explicit_tightest_kappa(ctx: CheckContext, role: str) -> tuple[Fraction | No
             if (cells & c.disabled).any():
                 always = True
             live &= ~c.disabled
-        for e in eng.plant.edges_from(eng.plant.modes[mi]):
+        for e in eng.edges_of(mi, cands):
             t = eng.plant.modes.index(e.target)
             cnt = c.succ.count(t, N)
             if (live & (cnt == 0)).any():
