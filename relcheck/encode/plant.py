@@ -33,8 +33,14 @@ class PlantSucc:
     d: list = field(default_factory=list)   # the enclosure term's variables (enclosed maps only)
 
 
-def successor(q, amap, xi, u, tag: str) -> PlantSucc:
-    """``x' = A ξ + B u + c + E w`` (``u``: constants or terms; ``ξ``: terms)."""
+def successor(q, amap, xi, u, tag: str, xi_abs=None) -> PlantSucc:
+    """``x' = A ξ + B u + c + E w (+ d)`` (``u``: constants or terms; ``ξ``: terms).
+
+    ``xi_abs``: for an enclosed map, terms bounding |ξ_j| from above (linear, e.g. the
+    domain's largest |x̂_j| plus the relation ball's extent, or a band's box): then d's
+    bound is linear — a superset of the exact enclosure term, so "holds" stays sound, and a
+    model is replayed with the exact bound (docs/semantics.md §1.13).  Without it |ξ_j| is
+    an ``ite`` term (exact)."""
     w = []
     bounds = []
     if amap.E is not None:
@@ -56,8 +62,9 @@ def successor(q, amap, xi, u, tag: str) -> PlantSucc:
     if amap.radius is not None:
         r = amap.radius
         d = [q.real(f"{tag}_d{i}") for i in range(len(terms))]
+        mag = list(xi_abs) if xi_abs is not None else [abs_(x) for x in xi]
         for i, di in enumerate(d):
-            b = sum((abs_(x) * a for a, x in zip(r.A[i], xi) if a), Term.const(r.c[i]))
+            b = sum((m * a for a, m in zip(r.A[i], mag) if a), Term.const(r.c[i]))
             b = b + sum((abs_(x) * a if isinstance(x, Term) else Term.const(a * abs(Fraction(x)))
                          for a, x in zip(r.B[i], u) if a), Term.const(0))
             if w and r.E is not None:

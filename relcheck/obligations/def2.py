@@ -15,7 +15,7 @@ from ..smt import query as smt
 from ..smt.text import and_, not_, or_
 from .context import CheckContext
 from .def3 import ROUTE, _initial_entry
-from .relation import cell_state, plant_successors, step_bound
+from .relation import cell_state, plant_successors, step_bound, xi_magnitudes
 from .replay import replay_acsr_step, replay_init_acsr
 from .result import Result, Timer
 from .strategy import Family, Piece, Run, decide, suprema
@@ -61,7 +61,7 @@ def _family(rm, mode, ui, u, kappa, eps_max, optimise, split) -> Family:
         else:
             uvars, u_terms = None, list(u)
         succ = [sym_successors(q, grid, st.cell, mode, uc, f"s{ci}") for ci, (uc, _) in enumerate(cands)]
-        xs = plant_successors(q, plant, [edges] * len(cands), st.xi, [u_terms] * len(cands), "c")
+        xs = plant_successors(q, plant, [edges] * len(cands), st.xi, [u_terms] * len(cands), "c", xi_magnitudes(rm, st.eps))
         enabled = {ci: (sym_enabled(grid, succ[ci]), step_bound(rm, st.kappa, st.eps, dmap_term(rel.d, u_terms, uc)))
                    for ci, (uc, _) in enumerate(cands)}
         atoms: dict = {}
@@ -107,7 +107,7 @@ def _family(rm, mode, ui, u, kappa, eps_max, optimise, split) -> Family:
         return [Piece(p["label"], failure(p), replay) for p in _pieces(rm, edges, cands, split)]
     label = f"{mode}:u{ui if ui is not None else 'box'}"
     return Family(label, f"mode {mode}, plant input {'box' if u is None else [str(x) for x in u]}", open_,
-                  cell_vars(grid))
+                  cell_vars(grid), relaxed=xi_magnitudes(rm, 0) is not None)
 
 
 def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
@@ -123,10 +123,12 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
     kappa = rm.rel.kappa if kappa is None else Fraction(kappa)
     run = Run(oid, ctx.options.timeout_ms, ctx.options.keep_smt2)
     optimise = sup_kappa is not None
-    split = ctx.options.splits(optimise)
+    # a polyhedral norm's many rows: its disjuncts are asked one by one (measured faster)
+    split = ctx.options.splits(optimise) or (ctx.options.decompose == "auto" and not rm.norm.diagonal)
     inputs = ctx.plant_inputs()
     u_list = list(enumerate(inputs)) if inputs is not None else [(None, None)]
-    families = [_family(rm, mode, ui, u, kappa, eps_max, optimise, split) for mode in rm.plant.modes for ui, u in u_list]
+    families = [_family(rm, mode, ui, u, kappa, eps_max, optimise, split)
+                for mode in rm.plant.modes for ui, u in u_list]
     with Timer() as tm:
         if optimise:
             suprema(run, families, "kappa", sup_kappa)

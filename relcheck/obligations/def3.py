@@ -14,7 +14,7 @@ from ..model.errors import InternalError
 from ..smt import query as smt
 from ..smt.text import and_, not_, or_
 from .context import CheckContext
-from .relation import cell_state, plant_successors, step_bound
+from .relation import cell_state, plant_successors, step_bound, xi_magnitudes
 from .replay import replay_acasr_step, replay_init_acasr
 from .result import Result, Timer
 from .strategy import Family, Piece, Run, decide, suprema
@@ -61,7 +61,7 @@ def _family(ctx, rm, mode, j, uhat, kappa, eps_max, optimise, split) -> Family:
         st = cell_state(q, rm, kappa, optimise, eps_max, cell_first=True)
         succs = sym_successors(q, grid, st.cell, mode, uhat, "s")
         q.add(sym_enabled(grid, succs))
-        xs = plant_successors(q, plant, edges_of, st.xi, [list(u) for u in cands], "u")
+        xs = plant_successors(q, plant, edges_of, st.xi, [list(u) for u in cands], "u", xi_magnitudes(rm, st.eps))
         bounds = {ui: step_bound(rm, st.kappa, st.eps, rm.d(uhat, u)) for ui, u in enumerate(cands)}
         atoms: dict = {}
 
@@ -97,7 +97,7 @@ def _family(ctx, rm, mode, j, uhat, kappa, eps_max, optimise, split) -> Family:
         return [Piece(p["label"], failure(p), replay)
                 for p in _pieces(rm, edges_of[0] if cands else (), cands, split)]
     return Family(f"{mode}:u{j}", f"mode {mode}, abstract input {[str(x) for x in uhat]}", open_,
-                  cell_vars(grid))
+                  cell_vars(grid), relaxed=xi_magnitudes(rm, 0) is not None)
 
 
 def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
@@ -113,9 +113,11 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
     kappa = rm.rel.kappa if kappa is None else Fraction(kappa)
     run = Run(oid, ctx.options.timeout_ms, ctx.options.keep_smt2)
     optimise = sup_kappa is not None
-    split = ctx.options.splits(optimise)
+    # a polyhedral norm's many rows: its disjuncts are asked one by one (measured faster)
+    split = ctx.options.splits(optimise) or (ctx.options.decompose == "auto" and not rm.norm.diagonal)
     families = [_family(ctx, rm, mode, j, uhat, kappa, eps_max, optimise, split)
-                for mode in rm.plant.modes for j, uhat in enumerate(rm.grid.inputs)]
+                for mode in rm.plant.modes for j, uhat in enumerate(rm.grid.inputs)
+]
     with Timer() as tm:
         if optimise:
             suprema(run, families, "kappa", sup_kappa)

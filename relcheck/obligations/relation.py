@@ -52,7 +52,19 @@ def cell_state(q, rm, kappa, optimise: bool, eps_max=None, cell_first=False) -> 
     return CellState(cell, xi, eps, kap)
 
 
-def plant_successors(q, plant, edges_of, xi, inputs, tag) -> dict:
+def xi_magnitudes(rm, eps):
+    """Linear upper bounds of |ξ_j| for a plant state related to a cell at level ε: the
+    lattice's largest |x̂_j| plus the ball's extent ρ(ε)·e_j (the enclosure term's bound,
+    relcheck.encode.plant.successor); None when no map is an enclosure."""
+    if not any(m.radius is not None for m in rm.plant.maps.values()):
+        return None
+    lat, ext = rm.grid.lattice, rm.norm.extent
+    big = [max(abs(2 * e * lo), abs(2 * e * hi)) for e, lo, hi in zip(lat.eta, lat.k_lo, lat.k_hi)]
+    rho = eps * rm.rel.scale + rm.rel.offset
+    return [rho * x + b for x, b in zip(ext, big)]
+
+
+def plant_successors(q, plant, edges_of, xi, inputs, tag, xi_abs=None) -> dict:
     """``{(input index, edge index): PlantSucc}`` along the edges ``edges_of[i]`` that input
     ``i`` enables, with the bounds w ∈ W (and d's) asserted; edges with the same exact
     undisturbed map share the successor's terms."""
@@ -65,7 +77,7 @@ def plant_successors(q, plant, edges_of, xi, inputs, tag) -> dict:
             if same is not None and amap.E is None and amap.radius is None:
                 out[(ui, ei)] = same
                 continue
-            s = successor(q, plant.maps[e.map], xi, u, f"{tag}{ui}e{ei}")
+            s = successor(q, plant.maps[e.map], xi, u, f"{tag}{ui}e{ei}", xi_abs)
             q.add(*s.bounds)
             out[(ui, ei)] = s
     return out

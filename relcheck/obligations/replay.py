@@ -72,6 +72,9 @@ def _far_branch(rm, grid, sid, j, e, xi, u, w, bound, plant_first, d=None):
     successor, else None."""
     lat = grid.lattice
     amap = rm.plant.maps[e.map]
+    if d is not None and amap.radius is not None:      # a model of the linear relaxation: the exact bound
+        b = amap.radius.bound(xi, u, w)
+        d = [max(-bi, min(bi, Fraction(x))) for x, bi in zip(d, b)]
     if not e.enabled(u) or not amap.admits(xi, u, w, d):
         return None
     xp = amap.apply(xi, u, w, d)

@@ -51,6 +51,7 @@ class Family:
     comment: str
     open: Callable[[smt.Query], list[Piece]]
     cell: list = field(default_factory=list)
+    relaxed: bool = False      # the queries over-approximate the plant (an enclosure's linear bound)
 
 
 class Run:
@@ -97,9 +98,16 @@ class Run:
                       "; ".join(self.unknown[:3]), details=details or {}, smt2=self.smt2)
 
 
-def _replayed(q, piece: Piece, oid: str) -> Counterexample:
+class Relaxed(Exception):
+    """A model of a relaxed query (Family.relaxed) that the exact plant does not produce."""
+
+
+def _replayed(q, piece: Piece, oid: str, relaxed: bool = False) -> Counterexample:
     cex = piece.replay(q)
     if cex is None:
+        if relaxed:          # the model uses the slack of the enclosure's linear bound: undecided
+            raise Relaxed(f"{q.name}: the model violates the condition only within the enclosure's linear "
+                          "relaxation (docs/semantics.md §1.13), not for the exact sampled plant")
         raise InternalError(f"{oid}: the solver's model for {q.name} does not replay exactly")
     return cex
 
@@ -151,7 +159,11 @@ def decide(run: Run, families: list[Family], lattice=None, *, short_first: bool 
                     deferred.add((fam.label, piece.label))
                     q.pop()
                     continue
-                cex = _replayed(q, piece, run.oid) if r == smt.SAT else None
+                try:
+                    cex = _replayed(q, piece, run.oid, fam.relaxed) if r == smt.SAT else None
+                except Relaxed as exc:
+                    run.unknown.append(str(exc))
+                    cex = None
                 q.pop()
                 if cex:
                     return cex
@@ -165,7 +177,10 @@ def _window_pass(q, fam: Family, piece: Piece, windows, oid) -> Counterexample |
         q.push()
         q.add(*[f for k, a, b in zip(fam.cell, lo, hi) for f in (k >= a, k <= b)])
         r = q.check()
-        cex = _replayed(q, piece, oid) if r == smt.SAT else None
+        try:
+            cex = _replayed(q, piece, oid, fam.relaxed) if r == smt.SAT else None
+        except Relaxed:
+            cex = None           # a window model proves nothing either way
         q.pop()
         if cex:
             return cex
