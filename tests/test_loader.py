@@ -33,7 +33,7 @@ CASES = [
     ("unknown-top-level-key.toml", "unknown key", "titel"),
     ("missing-kappa.toml", "missing required key. Hint: add `kappa = ...` to [relations.o]", "relations.o.kappa"),
     ("missing-plant-inputs.toml", "missing required key", "plant.inputs"),
-    ("missing-relation-o.toml", "missing required relation", "relations.o"),
+    ("missing-relation-c.toml", "missing required relation", "relations.c"),
     ("b-wrong-shape.toml", "row has 2 entries (got [3.6056, 1]); expected 1 entry", "plant.maps.delivered.B[0]"),
     ("c-output-wrong-shape.toml", "row has 1 entry (got [2.7042]); expected 2 entries", "plant.outputs[0].C[0]"),
     ("a-not-square.toml", "A must be square 2×2", "plant.maps.delivered.A"),
@@ -337,7 +337,7 @@ def test_docs_examples_validate_against_the_schema():
 
 @pytest.mark.parametrize("name", [
     "unknown-key.toml", "unknown-top-level-key.toml", "missing-kappa.toml", "missing-plant-inputs.toml",
-    "missing-relation-o.toml", "empty-input-set.toml", "kappa-negative.toml", "beta-one.toml",
+    "missing-relation-c.toml", "empty-input-set.toml", "kappa-negative.toml", "beta-one.toml",
     "python-injection.toml", "expression-number.toml", "boolean-number.toml",
     "unknown-tie-rule.toml", "bad-norm.toml", "bad-out-of-domain.toml",
     "eta-negative.toml", "quantizer-step-zero.toml", "spec-unknown-kind.toml", "disturbance-without-e.toml",

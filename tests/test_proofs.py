@@ -32,7 +32,9 @@ def test_paper_certificate_content():
     v = {o["id"]: o["verdict"] for o in rep["obligations"]}
     assert rep["verdict"] == "certified"
     assert v["o.output-consistency"] == "violated"     # READING.md decision 6
-    assert all(v[i] == "holds" for i in v if i != "o.output-consistency")
+    advice = {o["id"] for o in rep["obligations"] if o["details"].get("part_of_verdict") is False}
+    assert advice == {"spec.plant"}                  # the lattice guarantee: advice, not claimed
+    assert all(v[i] == "holds" for i in v if i not in {"o.output-consistency"} | advice)
     assert rep["sizes"]["c_abstraction_states"] == 6724 and rep["sizes"]["o_abstraction_states"] == 100
     assert rep["paper"]["observer_states"] == 10 and rep["paper"]["controller_states"] == 27
     md = (PROOFS / "mizoguchi-ushio-2016" / "report.md").read_text(encoding="utf-8")

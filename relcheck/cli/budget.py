@@ -96,7 +96,8 @@ def tables_for(command: str, design, engine: str = "auto", only=None) -> list[st
     both; ``check`` both with the explicit engine, with ``auto`` those the explicit
     fallback may build, and with ``symbolic`` none but the c-abstraction's for
     side.uniform-input-r (which :mod:`relcheck.cli.check` skips over budget)."""
-    c, o = design.relations["c"].abstraction, design.relations["o"].abstraction
+    c = design.relations["c"].abstraction
+    o = design.relations["o"].abstraction if "o" in design.relations else c
     if command in ("show",):
         return list(used_abstractions(design))
     if command == "synthesize":

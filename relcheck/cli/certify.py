@@ -66,10 +66,14 @@ def _summary(cert, d, args) -> int:
     s = cert.sizes
     if s:
         paper = d.source == "mizoguchi-ushio-2016"
-        print(f"\nsizes: Ŝ {s['c_abstraction_states']} states, Š {s['o_abstraction_states']}, Ŝ_C {s['spec_states']}, "
-              f"observer {s['observer_states']}{' (paper: 10)' if paper else ''}, "
-              f"controller {s['controller_states']}{' (paper: 27)' if paper else ''}"
-              + (f", deployed {s['deployed_controller_states']}" if s.get("deployed_controller_states") is not None else ""))
+        if "observer_states" in s:
+            print(f"\nsizes: Ŝ {s['c_abstraction_states']} states, Š {s['o_abstraction_states']}, Ŝ_C {s['spec_states']}, "
+                  f"observer {s['observer_states']}{' (paper: 10)' if paper else ''}, "
+                  f"controller {s['controller_states']}{' (paper: 27)' if paper else ''}"
+                  + (f", deployed {s['deployed_controller_states']}" if s.get("deployed_controller_states") is not None else ""))
+        else:
+            print(f"\nsizes: Ŝ {s['c_abstraction_states']} states, {s['c_abstraction_transitions']} transitions; "
+                  f"winning domain {s.get('winning_states')} states; Ŝ_C {s['spec_states']} (state feedback)")
     print(f"verdict: {cert.verdict} — {one_line(cert.basis)}")
     code = EXIT[cert.verdict]
     if args.strict and code == 0 and any(r.verdict == "violated" for r in cert.results):

@@ -20,6 +20,7 @@ what a ball is.
 from __future__ import annotations
 
 import itertools
+import math
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import cached_property
@@ -73,6 +74,22 @@ class Norm:
         if self.diagonal:                      # ∞-, 1- and 2-balls of diag(w) alike
             return tuple(1 / r[i] for i, r in enumerate(self.rows))
         return tuple(max(abs(v[j]) for v in self.vertices) for j in range(len(self.rows[0])))
+
+    def support(self, a) -> Fraction:
+        """``max{a · v : ‖v‖ ≤ 1}`` (exact for the ∞- and 1-type norms; for the 2-norm a
+        rational upper bound within 2⁻⁶⁴): the largest change of ``a · x`` over a unit ball,
+        which inflates or shrinks a region's constraint by the certified bound."""
+        a = [Fraction(x) for x in a]
+        if not self.diagonal:
+            return max(abs(sum((x * y for x, y in zip(a, v)), Fraction(0))) for v in self.vertices)
+        w = self.weights
+        if self.p == "inf":
+            return sum((abs(x) / wi for x, wi in zip(a, w)), Fraction(0))
+        if self.p == "1":
+            return max(abs(x) / wi for x, wi in zip(a, w))
+        sq = sum(((x / wi) ** 2 for x, wi in zip(a, w)), Fraction(0))
+        S = 1 << 64
+        return Fraction(math.isqrt(sq.numerator * S * S // sq.denominator) + 1, S)
 
     def induced(self, A) -> Fraction:
         """The induced norm ``max_{‖v‖ ≤ 1} ‖A v‖`` (∞- and 1-type norms; exact): the largest

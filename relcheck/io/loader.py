@@ -579,12 +579,13 @@ def _controller(t: _Table | None, plant: Plant) -> ControllerSpec:
         safe = _region(st.get("safe"), st.sub("safe"), t.source, plant) if st.has("safe") else None
         target = _region(st.get("target"), st.sub("target"), t.source, plant) if st.has("target") else None
         note = st.string("note", default="")
+        guarantee = st.string("guarantee", default="lattice", choices=("lattice", "plant"))
         st.finish()
         if kind != "safety" and target is None:
             raise st.err("target", f"a {kind} specification needs a target region")
         if kind == "safety" and safe is None:
             raise st.err("safe", "a safety specification needs a safe region")
-        spec = Specification(kind, safe, target, note)
+        spec = Specification(kind, safe, target, note, guarantee)
     automaton = t.string("automaton")
     cap = t.get("observer_cap", 100000)
     if not isinstance(cap, int) or isinstance(cap, bool) or cap < 1:
@@ -631,6 +632,8 @@ def parse_design(text: str, source: str = "<string>") -> Design:
     rel_t.finish()
     for role, kind in (("c", "acASR"), ("o", "acSR")):
         if role not in relations:
+            if role == "o":          # a state-feedback design: certify stops at Thm. 1 (docs/design-format.md)
+                continue
             raise rel_t.err(role, "missing required relation",
                             hint=f"relations.{role} is the {'c' if role == 'c' else 'o'}-relation ({kind})")
         if relations[role].kind != kind:

@@ -149,19 +149,25 @@ def certification_markdown(cert, figures=()) -> str:
          f"**Solver:** {T(smt.solver_name())}; total time {cert.seconds:.2f} s", "",
          "## Summary", "", "| obligation | paper | verdict | queries | time |", "|---|---|---|---|---|"]
     for r in cert.results:
-        L.append(f"| {md_code(r.id)} | {T(r.reference)} | **{T(r.verdict)}** | {r.queries} | {r.seconds * 1000:.0f} ms |")
+        adv = " (advice, not claimed)" if r.details.get("part_of_verdict") is False else ""
+        L.append(f"| {md_code(r.id)} | {T(r.reference)} | **{T(r.verdict)}**{adv} | {r.queries} | {r.seconds * 1000:.0f} ms |")
     s = cert.sizes
     if s:
         paper = _is_paper(d)
         pc = (lambda v: f" | {v} |") if paper else (lambda v: " |")
         L += ["", "## Sizes", "", "| object | relcheck" + (" | paper |" if paper else " |"), "|---|---|" + ("---|" if paper else ""),
-              f"| c-abstraction Ŝ | {s['c_abstraction_states']} states, {s['c_abstraction_transitions']} transitions" + pc("41·41·4 = 6724"),
-              f"| o-abstraction Š | {s['o_abstraction_states']} states" + pc("5·5·4 = 100"),
-              f"| Ŝ_C (reachable) | {s['spec_states']} states, {s['spec_transitions']} transitions" + pc("Fig. 2 (not in the source)"),
-              f"| S_C = Ŝ_C ×_R̂C Ŝ (reachable) | {s.get('composed_states', '?')} states" + pc("—"),
-              f"| observer S̃ (reachable in the closed loop) | {s['observer_states']} states, at most {s['max_observer_candidates']} candidates" + pc("10"),
-              f"| output-feedback controller bar-S_C (permissive) | {s['controller_states']} states, at most {s['max_controller_candidates']} candidates" + pc("27"),
-              f"| deployed controller (determinised, minimised; docs/deployment.md) | {s.get('deployed_controller_states') if s.get('deployed_controller_states') is not None else 'not built'} states" + pc("27"), ""]
+              f"| c-abstraction Ŝ | {s['c_abstraction_states']} states, {s['c_abstraction_transitions']} transitions" + pc("41·41·4 = 6724")]
+        if "o_abstraction_states" in s:
+            L.append(f"| o-abstraction Š | {s['o_abstraction_states']} states" + pc("5·5·4 = 100"))
+        L += [f"| Ŝ_C (reachable) | {s['spec_states']} states, {s['spec_transitions']} transitions" + pc("Fig. 2 (not in the source)"),
+              f"| S_C = Ŝ_C ×_R̂C Ŝ (reachable) | {s.get('composed_states', '?')} states" + pc("—")]
+        if s.get("winning_states") is not None:
+            L.append(f"| winning domain of the specification on Ŝ | {s['winning_states']} states" + pc("—"))
+        if "observer_states" in s:
+            L += [f"| observer S̃ (reachable in the closed loop) | {s['observer_states']} states, at most {s['max_observer_candidates']} candidates" + pc("10"),
+                  f"| output-feedback controller bar-S_C (permissive) | {s['controller_states']} states, at most {s['max_controller_candidates']} candidates" + pc("27"),
+                  f"| deployed controller (determinised, minimised; docs/deployment.md) | {s.get('deployed_controller_states') if s.get('deployed_controller_states') is not None else 'not built'} states" + pc("27")]
+        L.append("")
         if paper:
             L.append("The sizes differ from the paper's because Fig. 2 (the paper's Ŝ_C) is not available: relcheck synthesises a "
                      "maximally permissive Ŝ_C from the documented specification (recurrence of |y_c − 1| ≤ δ, docs/specifications.md), "
@@ -180,6 +186,8 @@ def certification_markdown(cert, figures=()) -> str:
         ce = ex["thm4_every_epsilon"].get("counterexample")
         if ce:
             L.append(f"\nOutside the band: {T(ce['summary'])}")
+    if "plant_guarantee" in ex:
+        L += _md_plant_guarantee(ex["plant_guarantee"])
     L += ["", "## Obligations", ""]
     for r in cert.results:
         L += [f"### {md_code(r.id)} — {T(r.verdict)}", "", f"*{T(r.reference)}*", ""]
@@ -194,6 +202,26 @@ def certification_markdown(cert, figures=()) -> str:
         L += ["## Figures", ""] + [f"![{T(Path(f).stem)}](figures/{_safe(Path(f).name)})" for f in figures] + [""]
     L += ["## Decisions relied on", ""] + [f"- **{t}**: {c}" for t, c in DECISIONS] + [""]
     return "\n".join(L)
+
+
+def _md_plant_guarantee(pg: dict) -> list[str]:
+    """The "Lattice and plant" section: each region as written, as synthesised on the
+    lattice and as guaranteed for the real plant (docs/specifications.md)."""
+    T = md_text
+    L = ["", "## Lattice and plant", "",
+         f"guarantee = {T(pg['guarantee'])}; certified distance between the real and the abstract state: "
+         f"{T(pg['radius'])} (docs/specifications.md, Lattice and plant).", "",
+         "| region | lo ≤ a·x ≤ hi | written | lattice (synthesis) | real plant |", "|---|---|---|---|---|"]
+    for name, rows in pg.get("regions", {}).items():
+        for row in rows:
+            L.append(f"| {T(name)} | a = ({T(', '.join(row['a']))}) | {_iv(row['written'])} | {_iv(row['lattice'])} "
+                     f"| {_iv(row['plant'])} |")
+    return L
+
+
+def _iv(pair) -> str:
+    lo, hi = pair
+    return md_text(f"[{'−∞' if lo is None else lo}, {'∞' if hi is None else hi}]")
 
 
 def _with_run_id(doc: dict, run_id) -> dict:

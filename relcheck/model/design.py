@@ -371,6 +371,7 @@ class Specification:
     safe: Region | None = None
     target: Region | None = None
     note: str = ""
+    guarantee: str = "lattice"      # lattice | plant: where the regions must hold (docs/specifications.md)
 
 
 @dataclass(frozen=True)

@@ -65,10 +65,11 @@ class Obligation:
     statement: str                          # template, filled by :meth:`render`
     check: Callable[[CheckContext], Result]
     role: str = ""                          # c | o | "" (which relation's numbers to substitute)
+    needs: tuple[str, ...] = ("c", "o")     # the relations the condition speaks about
 
     def render(self, ctx: CheckContext) -> str:
         vals = {}
-        for role in ("c", "o"):
+        for role in ctx.roles:
             r = ctx.relation(role).rel
             vals.update({f"{role}_kappa": fmt(r.kappa), f"{role}_beta": fmt(r.beta), f"{role}_lambda": fmt(r.lam),
                          f"{role}_norm": {"inf": "∞", "1": "1", "2": "2"}[r.norm]})
@@ -88,13 +89,13 @@ class Obligation:
 
 CATALOGUE: tuple[Obligation, ...] = (
     Obligation("c.acasr.monotone", "Def. 3", "R(ε) ⊆ R(ε') for all {c_kappa} ≤ ε ≤ ε'",
-               lambda ctx: monotone(ctx, "c", "c.acasr.monotone"), "c"),
+               lambda ctx: monotone(ctx, "c", "c.acasr.monotone"), "c", ("c",)),
     Obligation("c.acasr.init", "Def. 3, cond. 1", "∀x̂0 ∈ X̂0 ∃x0 ∈ X0: (x̂0, x0) ∈ R_X({c_kappa})",
-               def3.acasr_init, "c"),
+               def3.acasr_init, "c", ("c",)),
     Obligation("c.acasr.step", "Def. 3, cond. 2",
                "∀ε ≥ {c_kappa} ∀(x̂, x) ∈ R_X(ε) ∀û ∈ Û(x̂) ∃u ∈ U(x): (x̂, x, û, u) ∈ R(ε) ∧ "
                "∀x' ∈ r(x, u) ∃x̂' ∈ r̂(x̂, û): ‖x̂' − x'‖_{c_norm} ≤ {c_rho_l}{c_kappa} + {c_beta}·ε + {c_lambda}·d(û, u){c_rho_r}",
-               _step("acASR"), "c"),
+               _step("acASR"), "c", ("c",)),
     Obligation("o.acsr.monotone", "Def. 2", "Ř(ε) ⊆ Ř(ε') for all {o_kappa} ≤ ε ≤ ε'",
                lambda ctx: monotone(ctx, "o", "o.acsr.monotone"), "o"),
     Obligation("o.acsr.init", "Def. 2, cond. 1", "∀x0 ∈ X0 ∃x̌0 ∈ X̌0: (x0, x̌0) ∈ Ř_X({o_kappa})",
@@ -108,7 +109,8 @@ CATALOGUE: tuple[Obligation, ...] = (
                output_consistency, "o"),
     Obligation("side.d-bar", "eq. assum_map", "∀û ∈ Û ∀u ∈ U ∀ǔ ∈ Ǔ: d̄(û, ǔ) ≥ d(û, u) + ď(u, ǔ)", side.d_bar),
     Obligation("side.uniform-input-r", "eq. assum_R(epsilon)",
-               "∀ε ≥ {c_kappa} ∀û ∈ Û ∃u ∈ U ∀(x̂, x) ∈ R_X(ε): û ∈ Û(x̂) ⇒ (x̂, x, û, u) ∈ R(ε)", side.uniform_input_r),
+               "∀ε ≥ {c_kappa} ∀û ∈ Û ∃u ∈ U ∀(x̂, x) ∈ R_X(ε): û ∈ Û(x̂) ⇒ (x̂, x, û, u) ∈ R(ε)", side.uniform_input_r,
+               "", ("c",)),
     Obligation("side.uniform-input-rcheck", "eq. assum_Rcheck(epsilon)",
                "∀ε ≥ {o_kappa} ∀u ∈ U ∃ǔ ∈ Ǔ ∀(x, x̌) ∈ Ř_X(ε): u ∈ U(x) ⇒ (x, x̌, u, ǔ) ∈ Ř(ε)",
                side.uniform_input_rcheck),
@@ -122,6 +124,8 @@ def run_obligations(ctx: CheckContext, only=None, progress=None) -> list[Result]
     out = []
     for ob in CATALOGUE:
         if only and ob.id not in only:
+            continue
+        if not set(ob.needs) <= set(ctx.roles):     # a state-feedback design has no o-relation
             continue
         if progress:
             progress(ob.id)

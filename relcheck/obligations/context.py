@@ -36,8 +36,13 @@ class CheckContext:
 
     @cached_property
     def grids(self) -> dict[str, GridSystem]:
-        names = {self.design.relations[r].abstraction for r in ("c", "o")}
+        names = {self.design.relations[r].abstraction for r in self.roles}
         return {n: build_abstraction(self.design, n) for n in sorted(names)}
+
+    @property
+    def roles(self) -> tuple[str, ...]:
+        """The relations of the design: ("c", "o"), or ("c",) for a state-feedback design."""
+        return tuple(r for r in ("c", "o") if r in self.design.relations)
 
     def relation(self, role: str) -> RelationModel:
         rel = self.overrides.get(role, self.design.relations[role])

@@ -212,4 +212,4 @@ def _bisect(ctx, role, step, lo_init, iters=24) -> dict:
 
 
 def tightest_parameters(ctx: CheckContext) -> dict:
-    return {role: tightest_kappa(ctx, role) for role in ("c", "o")}
+    return {role: tightest_kappa(ctx, role) for role in ctx.roles}

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 
 from ..obligations.catalogue import run_obligations
 from ..obligations.context import CheckContext, Options
+from ..obligations.plant_guarantee import check_plant_guarantee, plant_regions
 from ..obligations.result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result
 
 HYPOTHESES = ("c.acasr.monotone", "c.acasr.init", "c.acasr.step", "o.acsr.monotone", "o.acsr.init", "o.acsr.step",
@@ -67,7 +68,8 @@ STATEMENTS = {
 
 def _fill_statements(cert):
     from ..model.numbers import fmt
-    c, o = cert.ctx.relation("c").rel, cert.ctx.relation("o").rel
+    c = cert.ctx.relation("c").rel
+    o = cert.ctx.relation("o").rel if "o" in cert.ctx.roles else c      # (a state-feedback design: unused)
     K = cert.controller
     vals = {"c_kappa": fmt(c.kappa), "c_beta": fmt(c.beta), "c_lambda": fmt(c.lam), "o_kappa": fmt(o.kappa),
             "o_beta": fmt(o.beta), "o_lambda": fmt(o.lam), "k_sum": fmt(c.kappa + o.kappa),
@@ -139,6 +141,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     from ..obligations.finite import check_restrictive_rc, check_spec_asr
     from ..obligations.thm1 import composed_reachable, thm1_state_feedback
     from ..synthesis.fixpoints import build_sc, load_controller, synthesize_spec
+    from ..obligations.plant_guarantee import effective_spec
     from .executor import make_executor
     ex = executor or make_executor(jobs)       # executor: relcheck.pipeline.executor.Executor (--executor)
     t0 = time.perf_counter()
@@ -149,8 +152,9 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     ctx.grids   # build the abstractions now (progress reports the stage)
     cg = ctx.relation("c").grid
     say("relation obligations", stage="obligations")
+    state_feedback = "o" not in ctx.roles         # no measurement channel: Thm. 1 is the conclusion
     # o.acsr.init decides whether the observer has an initial state: needed now
-    init_o = run_obligations(ctx, only=["o.acsr.init"])[0]
+    init_o = None if state_feedback else run_obligations(ctx, only=["o.acsr.init"])[0]
     rel = _Relations(cert, tightest, jobs, say)
     pending_out.append(rel)
     if jobs <= 1:
@@ -161,7 +165,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         cert.sc = load_controller(design.controller.automaton, cg)
         cert.extra["sc_source"] = design.controller.automaton
     elif spec is not None:
-        cert.synthesis = synthesize_spec(cg, spec)
+        cert.synthesis = synthesize_spec(cg, effective_spec(ctx, spec))     # guarantee = "plant": shrunk regions
         cert.sc = build_sc(cg, cert.synthesis)
         cert.extra["sc_source"] = f"synthesised ({spec.kind})"
     if cert.sc is None or cert.sc.n_states == 0:
@@ -183,6 +187,13 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
                 stage="obligations")
         i = next(k for k, r in enumerate(cert.results) if r.id == "side.restrictive-rc")
         cert.results.insert(i + 1, thm1_state_feedback(ctx, cert))
+    if state_feedback:
+        thm1()
+        _plant_level(cert, ctx, spec, say)
+        _state_feedback(cert, cg, composed_reachable)
+        _plant_verdict(cert, spec)
+        cert.seconds = time.perf_counter() - t0
+        return cert
     say("observer and controller", stage="output feedback")
     if init_o.verdict == VIOLATED:
         thm1()
@@ -219,13 +230,64 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         cert.extra["thm2_every_epsilon"] = {"verdict": t2all.verdict,
                                             "counterexample": t2all.counterexample.to_json() if t2all.counterexample else None}
     nb = cert.result("ctrl.nonblocking")
+    _plant_level(cert, ctx, spec, say)
     _fill_statements(cert)
     _verdict(cert, K, t4, nb)
+    _plant_verdict(cert, spec)
     cert.sizes = _sizes(cert, K, cg, composed_reachable)
     if getattr(K, "deploy_stats", None):
         cert.extra["deployed"] = K.deploy_stats
     cert.seconds = time.perf_counter() - t0
     return cert
+
+
+def _plant_level(cert, ctx, spec, say):
+    """spec.plant and extra.plant_guarantee: what the specification's regions promise the
+    real plant (relcheck.obligations.plant_guarantee)."""
+    if spec is None or cert.synthesis is None:
+        return
+    say("the specification on the real plant", stage="closed loop")
+    cert.extra["plant_guarantee"] = plant_regions(ctx, spec)
+    r = check_plant_guarantee(ctx, cert)
+    r.statement = ("every real closed-loop run meets the written regions of the specification "
+                   f"(guarantee = {spec.guarantee!r}: the synthesis used the regions "
+                   + ("shrunk by the certified bound)" if spec.guarantee == "plant" else "as written)"))
+    # with the lattice guarantee the certificate does not claim spec.plant: it is advice
+    # on what the regions mean for the real plant, never part of the verdict
+    r.details["part_of_verdict"] = spec.guarantee == "plant"
+    cert.results.append(r)
+
+
+def _plant_verdict(cert, spec):
+    """With ``guarantee = "plant"`` the certificate promises the written regions for the
+    real plant: spec.plant is part of the verdict."""
+    r = cert.result("spec.plant")
+    if spec is None or spec.guarantee != "plant" or r is None or cert.verdict != "certified" or r.verdict == HOLDS:
+        return
+    cert.verdict = VIOLATED if r.verdict == VIOLATED else UNKNOWN
+    cert.failed_stage = "obligation"
+    cert.basis = f"spec.plant is {r.verdict}: " + (r.counterexample.summary if r.counterexample else r.reason)
+
+
+def _state_feedback(cert, cg, composed_reachable):
+    """The verdict of a state-feedback design (no o-relation): thm1.state-feedback, on
+    S_C = Ŝ_C ×_R̂C Ŝ (docs/semantics.md §5.1)."""
+    _fill_statements(cert)
+    t1 = cert.result("thm1.state-feedback")
+    how = "by Thm. 1" if t1.engine == "theorem" else "directly on S_C's reachable part"
+    if t1.verdict == HOLDS:
+        cert.verdict = "certified"
+        cert.basis = f"state feedback (the design has no o-relation): thm1.state-feedback holds ({how})"
+    else:
+        cert.verdict = VIOLATED if t1.verdict == VIOLATED else UNKNOWN
+        cert.failed_stage = "obligation"
+        cert.basis = f"state feedback: thm1.state-feedback is {t1.verdict}" + (f" ({t1.reason})" if t1.reason else "")
+    cert.sizes = {
+        "c_abstraction_states": cg.system.n_states, "c_abstraction_transitions": cg.system.n_transitions,
+        "spec_states": cert.sc.n_states, "spec_transitions": cert.sc.n_transitions,
+        "composed_states": composed_reachable(cert.sc, cg)[2],
+        "winning_states": cert.synthesis.n_winning if cert.synthesis is not None else None,
+    }
 
 
 def _sizes(cert, K, cg, composed_reachable) -> dict:
@@ -254,7 +316,7 @@ def _verdict(cert, K, t4, nb):
     ctrl.nonblocking.deployed hold; a lost belief game is a failure of the construction
     (``failed_stage``), with its witness in ``extra.belief_game``."""
     from ..obligations.nonblocking import belief_game_witness
-    failing = [r.id for r in cert.results if r.id != "thm4.closed-loop" and r.verdict != HOLDS]
+    failing = [r.id for r in cert.results if r.id not in ("thm4.closed-loop", "spec.plant") and r.verdict != HOLDS]
     deployed = [cert.result(i) for i in DEPLOYED]
     witness = belief_game_witness(K)
     if witness is not None:
