@@ -52,7 +52,7 @@ def test_check_violated_exit_1():
 
 def test_check_json_has_the_documented_keys():
     rc, out, err = run("check", "--json")   # the paper
-    assert rc == 1, err   # the output condition fails (READING.md, decision 6)
+    assert rc == 1, err   # the output condition fails (docs/semantics.md §1.6)
     doc = json.loads(out)
     assert {"obligations", "parameters"} <= set(doc)
     assert [o["id"] for o in doc["obligations"]] == [o.id for o in CATALOGUE]

@@ -139,7 +139,7 @@ MUTATIONS = [
     (QUANT, "o: β' 0.6 → 0.5", "o.acsr.step", FLIP, rel("o", beta=F(1, 2))),
     (PAPER, "plant: A × 1.1 (‖A‖∞ = 0.55 > β)", "c.acasr.step", FLIP, plant(scale_A(F(11, 10)))),
     (PAPER, "plant: A × 1.1 (‖A‖∞ = 0.55 > β')", "o.acsr.step", FLIP, plant(scale_A(F(11, 10)))),
-    # norm: κ = η needs the ∞-norm (READING.md, decision 1)
+    # norm: κ = η needs the ∞-norm (docs/semantics.md §1.1)
     (PAPER, "c: norm ∞ → 2", "c.acasr.step", FLIP, rel("c", norm="2")),
     (PAPER, "o: norm ∞ → 2", "o.acsr.step", FLIP, rel("o", norm="2")),
     # domain semantics

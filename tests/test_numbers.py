@@ -1,7 +1,7 @@
 """Exact numbers (relcheck.model.numbers) and rounding with tie rules (relcheck.model.lattice).
 
-Every datum of a design is a rational from parsing on (READING.md, decision 3), and the
-rounding rd of the abstractions needs a declared tie rule (decision 2).
+Every datum of a design is a rational from parsing on (docs/semantics.md §1.3), and the
+rounding rd of the abstractions needs a declared tie rule (§1.2).
 """
 from __future__ import annotations
 

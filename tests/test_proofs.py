@@ -31,7 +31,7 @@ def test_paper_certificate_content():
     rep = _committed("mizoguchi-ushio-2016")
     v = {o["id"]: o["verdict"] for o in rep["obligations"]}
     assert rep["verdict"] == "certified"
-    assert v["o.output-consistency"] == "violated"     # READING.md decision 6
+    assert v["o.output-consistency"] == "violated"     # docs/semantics.md §1.6
     assert all(v[i] == "holds" for i in v if i != "o.output-consistency")
     assert rep["sizes"]["c_abstraction_states"] == 6724 and rep["sizes"]["o_abstraction_states"] == 100
     assert rep["paper"]["observer_states"] == 10 and rep["paper"]["controller_states"] == 27

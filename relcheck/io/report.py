@@ -70,17 +70,19 @@ def parameters_text(params: dict) -> str:
 
 
 SCHEMA = "relcheck.report/1"
+# The readings of the paper the run relies on: (section of docs/semantics.md, topic, choice).
 DECISIONS = [
-    ("norm", "the relations' norm is named per relation; the paper's |·| is read as the ∞-norm (κ = η for rounding to a 2η grid holds in the ∞-norm only)"),
-    ("ties", "rd_2, rd_1 and rd_Z use the tie rule declared in the design (the paper's example: half-up); the abstraction builder, the SMT encoder and the replay use the same rule"),
-    ("exactness", "every datum is an exact rational from parsing on; no binary float decides a verdict (floats only in plots)"),
-    ("domain exit", "an abstract successor outside the domain disables the input (block) or is removed (drop), as declared per abstraction"),
-    ("all ε", "ε is a real variable with ε ≥ κ in every step query: one query covers every ε"),
-    ("output condition", "the output condition is checked and reported; the observer filters candidates by the measurement (proof of Thm. 2), so it does not rely on it"),
-    ("implementable systems", "the observer and the controller have exactly one successor per measured output (Def. 5 and Def. 6 read with the measurement)"),
-    ("ε band", "the observer, the controller and thm2/thm4 use the reachable band ε1 ∈ [κ, (κ + λ·d_max)/(1−β)], ε2 ∈ [κ', (κ' + λ'·ď_max)/(1−β')] (d_max: the largest d over matched inputs; the band is [κ, κ/(1−β)] when λ = 0); whether thm2/thm4 also hold for every ε is reported"),
-    ("ď's type", "ď is read as U × Ǔ → ℝ≥0"),
-    ("Ŝ_C", "Ŝ_C is synthesised from the specification (the permissive controller of docs/specifications.md: maximal for safety, rank-respecting for the liveness kinds), R̂_C the identity, unless an explicit automaton is given"),
+    ("1.1", "norm", "the relations' norm is named per relation; the paper's |·| is read as the ∞-norm (κ = η for rounding to a 2η grid holds in the ∞-norm only)"),
+    ("1.2", "ties", "rd_2, rd_1 and rd_Z use the tie rule declared in the design (the paper's example: half-up); the abstraction builder, the SMT encoder and the replay use the same rule"),
+    ("1.3", "exactness", "every datum is an exact rational from parsing on; no binary float decides a verdict (floats only in plots)"),
+    ("1.4", "domain exit", "an abstract successor outside the domain disables the input (block) or is removed (drop), as declared per abstraction"),
+    ("1.5", "all ε", "ε is a real variable with ε ≥ κ in every step query: one query covers every ε"),
+    ("1.6", "output condition", "the output condition is checked and reported; the observer filters candidates by the measurement (proof of Thm. 2), so it does not rely on it"),
+    ("1.7", "implementable systems", "the observer and the controller have exactly one successor per measured output (Def. 5 and Def. 6 read with the measurement)"),
+    ("1.8", "ε band", "the observer, the controller and thm2/thm4 use the reachable band ε1 ∈ [κ, (κ + λ·d_max)/(1−β)], ε2 ∈ [κ', (κ' + λ'·ď_max)/(1−β')] (d_max: the largest d over matched inputs; the band is [κ, κ/(1−β)] when λ = 0); whether thm2/thm4 also hold for every ε is reported"),
+    ("1.9", "ď's type", "ď is read as U × Ǔ → ℝ≥0"),
+    ("1.10", "side assumptions", "the four side assumptions of Thm. 3 (eqs. restrictive_R_Chat, assum_map, assum_R(epsilon), assum_Rcheck(epsilon)) are checked as obligations, never assumed"),
+    ("1.11", "Ŝ_C", "Ŝ_C is synthesised from the specification (the permissive controller of docs/specifications.md: maximal for safety, rank-respecting for the liveness kinds), R̂_C the identity, unless an explicit automaton is given"),
 ]
 
 
@@ -122,7 +124,7 @@ def certification_json(cert) -> dict:
         "paper": ({"observer_states": 10, "controller_states": 27, "c_abstraction_states": 6724, "o_abstraction_states": 100,
                    "claims": {"c": "(0.005, 0.5, 0)-acASR", "o": "(0.05, 0.5, 0)-acSR", "closed_loop": "(0.055, 0.5, 0)-acASR"}}
                   if _is_paper(d) else {}),
-        "decisions": [{"topic": t, "choice": c} for t, c in DECISIONS],
+        "decisions": [{"topic": t, "choice": c, "section": s} for s, t, c in DECISIONS],
         "extra": cert.extra,
     }
 
@@ -165,7 +167,7 @@ def certification_markdown(cert, figures=()) -> str:
         if paper:
             L.append("The sizes differ from the paper's because Fig. 2 (the paper's Ŝ_C) is not available: relcheck synthesises a "
                      "maximally permissive Ŝ_C from the documented specification (recurrence of |y_c − 1| ≤ δ, docs/specifications.md), "
-                     "and the observer and controller are the implementable, measurement-filtered systems of READING.md decisions 6–7 "
+                     "and the observer and controller are the implementable, measurement-filtered systems of docs/semantics.md §1.6–1.7 "
                      "(reachable part only, with the input chosen by the non-blocking belief game).")
     if cert.parameters:
         L += ["", "## Parameters", "", "| relation | claimed κ | tightest κ (claimed β) | smallest β that can hold | route |", "|---|---|---|---|---|"]
@@ -192,7 +194,7 @@ def certification_markdown(cert, figures=()) -> str:
             L.append(_md_cex(r.counterexample))
     if figures:
         L += ["## Figures", ""] + [f"![{T(Path(f).stem)}](figures/{_safe(Path(f).name)})" for f in figures] + [""]
-    L += ["## Decisions relied on", ""] + [f"- **{t}**: {c}" for t, c in DECISIONS] + [""]
+    L += ["## Decisions relied on", ""] + [f"- **{t}** (docs/semantics.md §{s}): {c}" for s, t, c in DECISIONS] + [""]
     return "\n".join(L)
 
 

@@ -1,7 +1,7 @@
 """Lattices ``[A]_η = {x ∈ A : x = 2kη}`` and rounding with declared tie rules.
 
 ``rd`` of the paper (rd_2, rd_1 to the 2η lattice, rd_Z for the sensor) needs a tie
-rule because ties occur with the example's exact decimals (READING.md, decision 2).  The
+rule because ties occur with the example's exact decimals (docs/semantics.md §1.2).  The
 same rule is used by the abstraction builder (vectorised integer arithmetic here), the
 SMT encoder (:func:`relcheck.encode.rounding.round_to`), the interval form of the
 closed-loop and LP encodings (:func:`level_interval`) and the exact replay.

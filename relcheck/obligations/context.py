@@ -3,7 +3,6 @@ and the run options (timeout, engine, band, SMT-LIB2 capture)."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from fractions import Fraction
 from functools import cached_property
 
 from ..systems.abstraction import GridSystem, build_abstraction
@@ -47,7 +46,3 @@ class CheckContext:
         p = self.design.plant
         return p.inputs.values if p.inputs.kind == "finite" else None
 
-    def band(self, role: str) -> tuple[Fraction, Fraction]:
-        """The reachable band [κ, κ/(1−β)] of the error bound (READING.md, decision 8)."""
-        r = self.relation(role).rel
-        return r.kappa, r.kappa / (1 - r.beta)
