@@ -589,7 +589,7 @@ def test_predecessor_lists_agree_between_numpy_and_scipy(monkeypatch):
     """Game's predecessor lists: the numpy stable sort (small games) and scipy's CSR → CSC
     counting sort (large ones) give the same arrays."""
     import sys as _sys
-    import relcheck.synthesis.fixpoints as syn
+    import relcheck.synthesis.game as syn
     rng = random.Random(5)
     S = random_system(rng, 40, 3)
     monkeypatch.setattr(syn, "_SCIPY_FROM", 10 ** 12)

@@ -7,7 +7,7 @@ re-derived by an independent direct computation before it is reported: the succe
 plain Python.  A disagreement is an :class:`~relcheck.model.errors.InternalError`, never a
 verdict.
 
-R̂_C is read from the :class:`~relcheck.synthesis.fixpoints.ControllerAutomaton`:
+R̂_C is read from the :class:`~relcheck.synthesis.automaton.ControllerAutomaton`:
 R̂_C = {(x̂_C, x̂, û_C, û) : x̂ = states[x̂_C] ∧ û = base_input(x̂_C, û_C)}, so
 R̂_CX = {(x̂_C, states[x̂_C])} (the identity of the paper's eq. RChat_ex when the input
 map is the identity).
@@ -20,7 +20,7 @@ import numpy as np
 
 from ..model.errors import InternalError
 from ..model.numbers import to_json_number
-from ..synthesis.fixpoints import ControllerAutomaton
+from ..synthesis.automaton import ControllerAutomaton
 from .result import HOLDS, VIOLATED, Counterexample, Result
 
 STATEMENT_ASR = (

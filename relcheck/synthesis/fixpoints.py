@@ -30,11 +30,12 @@ Algorithms (m transitions, n states, p = n·|Û| state-input pairs):
   safety-type core per outer μ-iteration, O(k·(m + p)) for k iterations (k ≤ n).
 
 Each result carries the winning domain, a permissive controller, a deterministic strategy
-and the ranks that justify them; :func:`build_sc` turns it into Ŝ_C.
+and the ranks that justify them; :func:`build_sc` turns it into Ŝ_C
+(:class:`relcheck.synthesis.automaton.ControllerAutomaton`).  The game data and the
+attractor/core primitives are in :mod:`relcheck.synthesis.game`.
 """
 from __future__ import annotations
 
-import sys
 import time
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -43,299 +44,13 @@ from typing import Callable, Sequence
 import numpy as np
 
 from ..model.errors import DesignError
-from ..systems.finite import FiniteSystem
+from .automaton import ControllerAutomaton, load_controller  # noqa: F401  (re-exported: the API of Ŝ_C)
+from .game import Attractor, Game, cpre, cpre_inputs, nu_core, row_any, row_argmin  # noqa: F401  (re-exported)
 
 KINDS = ("safety", "reach", "reach-avoid", "reach-stay", "recurrence")
 
-# Games with at least this many transitions build their predecessor lists with scipy's
-# counting sort (CSR → CSC, about 4× faster per transition); smaller ones with a numpy
-# stable sort unless scipy is imported already (importing it costs about 0.2 s, the numpy
-# sort of 10⁶ transitions about 45 ms).
-_SCIPY_FROM = 1_000_000
-
 # Roles of winning states for the permissive controller (see _finish).
 _RESET, _STAY, _PROGRESS = 0, 1, 2
-
-
-# --------------------------------------------------------------------------- game data
-class Game:
-    """The arrays of a finite system needed by the fixed points, built once.
-
-    ``pair = x·|U| + u``; ``count[pair] = |r(x, u)|``; the predecessor CSR lists, for each
-    state ``y``, the pairs ``(x, u)`` with ``y ∈ r(x, u)`` (with multiplicity)."""
-
-    def __init__(self, system: FiniteSystem):
-        self.system = system
-        n, U = system.n_states, system.n_inputs
-        self.n, self.U, self.npairs = n, U, n * U
-        self.offsets = np.asarray(system.offsets, dtype=np.int64)
-        self.count = np.diff(self.offsets)
-        self.enabled = self.count > 0
-        m = len(system.dst)
-        # the sweeps gather with dst: keep it intp (numpy casts other index types on every
-        # gather); the predecessor lists are stored compactly (int32 when every id fits)
-        it = np.int32 if max(m, self.npairs, n) < 2 ** 31 - 1 else np.int64
-        self.dst = np.asarray(system.dst).astype(np.intp, copy=False)
-        self.starts = self.offsets[:-1][self.enabled]    # first transition of each enabled pair
-        if m >= _SCIPY_FROM or (m and "scipy.sparse" in sys.modules):
-            import scipy.sparse as sparse   # imported only for large games (≈ 0.2 s to import)
-            succ = sparse.csr_matrix((np.ones(m, dtype=np.int8), self.dst.astype(it),
-                                      self.offsets.astype(it)), shape=(self.npairs, n))
-            pred = succ.tocsc()  # counting sort by destination: O(m + n)
-            self.pred_ptr = pred.indptr.astype(np.int64)
-            self.pred_pair = pred.indices.astype(it, copy=False)
-        elif m:
-            # the same lists by a stable sort on the destination (pairs ascending within a state)
-            pair_of = np.repeat(np.arange(self.npairs, dtype=np.int64), self.count)
-            order = np.argsort(self.dst, kind="stable")
-            self.pred_ptr = np.concatenate(([0], np.cumsum(np.bincount(self.dst, minlength=n)))).astype(np.int64)
-            self.pred_pair = pair_of[order].astype(it, copy=False)
-        else:
-            self.pred_ptr = np.zeros(n + 1, dtype=np.int64)
-            self.pred_pair = np.zeros(0, dtype=it)
-        self._scratch = np.zeros(max(n, self.npairs, 1), dtype=np.int64)
-
-    @staticmethod
-    def of(system: "FiniteSystem | Game") -> "Game":
-        """The (cached) game of ``system``."""
-        if isinstance(system, Game):
-            return system
-        key = (id(system.src), id(system.inp), id(system.dst), id(system.offsets))
-        cached = getattr(system, "_relcheck_game", None)
-        if cached is not None and cached[0] == key:
-            return cached[1]
-        g = Game(system)
-        system._relcheck_game = (key, g)
-        return g
-
-    def preds(self, states: np.ndarray) -> np.ndarray:
-        """The pairs with a successor in ``states`` (with repetitions)."""
-        return _gather(self.pred_ptr, self.pred_pair, states).astype(np.intp, copy=False)
-
-    def dedupe(self, a: np.ndarray) -> np.ndarray:
-        """``a`` without repeated entries, in O(len(a)) (keeps the last occurrence)."""
-        if a.size <= 1:
-            return a
-        pos = np.arange(a.size)
-        self._scratch[a] = pos
-        return a[self._scratch[a] == pos]
-
-
-def _pairs_leaving(g: Game, Z: np.ndarray, among: np.ndarray | None = None) -> np.ndarray:
-    """Bool per pair: ∃x' ∈ r(x, u): x' ∉ Z (one sweep over the transitions).  With
-    ``among`` (a state mask) covering under a third of the states, only the pairs of those
-    states are computed (the others are left False): a sweep over their transitions only.
-    Callers use the result only on the pairs of ``among``."""
-    out = np.zeros(g.npairs, dtype=bool)
-    if among is not None and len(g.dst):
-        states = np.flatnonzero(among)
-        if states.size * 3 < g.n:
-            sp = g.offsets[::g.U]                      # first transition of each state
-            starts = sp[states]
-            lens = sp[states + 1] - starts
-            total = int(lens.sum())
-            if total:
-                ends = np.cumsum(lens)
-                tr = np.repeat(starts - (ends - lens), lens) + np.arange(total)
-                t = tr[~Z[g.dst[tr]]]
-                out[np.searchsorted(g.offsets, t, side="right") - 1] = True
-            return out
-    if len(g.dst):
-        leave = ~Z[g.dst]
-        t = np.flatnonzero(leave)
-        if t.size * 8 < leave.size:    # few: locate their pairs by binary search
-            out[np.searchsorted(g.offsets, t, side="right") - 1] = True
-        else:
-            out[g.enabled] = np.logical_or.reduceat(leave, g.starts)
-    return out
-
-
-# Row reductions of (n × |U|) matrices: column loops are much faster than axis=1
-# reductions when |U| is small (the inner dimension defeats numpy's vectorisation).
-def _row_any(M: np.ndarray) -> np.ndarray:
-    if M.shape[1] > 16 or M.shape[1] == 0:
-        return M.any(axis=1)
-    acc = M[:, 0].copy()
-    for j in range(1, M.shape[1]):
-        acc |= M[:, j]
-    return acc
-
-
-def _row_count(M: np.ndarray) -> np.ndarray:
-    if M.shape[1] > 16:
-        return M.sum(axis=1)
-    acc = np.zeros(M.shape[0], dtype=np.int64)
-    for j in range(M.shape[1]):
-        acc += M[:, j]
-    return acc
-
-
-def _row_argmin(V: np.ndarray) -> np.ndarray:
-    """First index of the row minimum (ties: lowest index)."""
-    if V.shape[1] > 16 or V.shape[1] == 0:
-        return np.argmin(V, axis=1)
-    best, idx = V[:, 0].copy(), np.zeros(V.shape[0], dtype=np.int64)
-    for j in range(1, V.shape[1]):
-        better = V[:, j] < best
-        best[better] = V[better, j]
-        idx[better] = j
-    return idx
-
-
-def _gather(ptr: np.ndarray, data: np.ndarray, rows: np.ndarray) -> np.ndarray:
-    """Concatenation of ``data[ptr[r]:ptr[r+1]]`` for ``r`` in ``rows`` (vectorised)."""
-    starts = ptr[rows]
-    lens = ptr[rows + 1] - starts
-    total = int(lens.sum())
-    if total == 0:
-        return np.zeros(0, dtype=data.dtype)
-    ends = np.cumsum(lens)
-    return data[np.repeat(starts - (ends - lens), lens) + np.arange(total)]
-
-
-# --------------------------------------------------------------- controllable predecessor
-def cpre_inputs(system: "FiniteSystem | Game", Z: np.ndarray) -> np.ndarray:
-    """The permissive input sets of cpre: ``{(x, u) : u ∈ U(x) ∧ ∀x' ∈ r(x, u): x' ∈ Z}``
-    as a bool matrix (n_states × n_inputs).  One sweep over the transitions: O(m + p)."""
-    g = Game.of(system)
-    leaves = _pairs_leaving(g, np.asarray(Z, dtype=bool))    # ∃x' ∈ r(x,u): x' ∉ Z
-    return (g.enabled & ~leaves).reshape(g.n, g.U)
-
-
-def cpre(system: "FiniteSystem | Game", Z: np.ndarray) -> np.ndarray:
-    """cpre(Z) = {x : ∃u ∈ U(x) ∀x' ∈ r(x, u): x' ∈ Z}."""
-    return _row_any(cpre_inputs(system, Z))
-
-
-# A layer with at most this many predecessor entries is processed with scalar Python on
-# memoryviews (a few µs) instead of a dozen numpy calls (~50 µs): deep, thin attractors
-# (long chains) would otherwise pay the numpy call overhead once per layer.
-_SMALL = 128
-
-
-def _views(*arrays):
-    """Writable views for scalar access (the arrays are contiguous: writes go through)."""
-    for a in arrays:
-        assert a.flags.c_contiguous
-    return [memoryview(a) for a in arrays]
-
-
-class _Attractor:
-    """μY. base ∪ (allowed ∩ cpre(Y)), built incrementally layer by layer.
-
-    ``missing[x·|U|+u]`` counts the successors of ``(x, u)`` not yet in Y; a pair whose
-    count drops to 0 puts ``x`` (if allowed) into the next layer.  Every transition is
-    looked at once over the whole life of the object: O(m + p) in total."""
-
-    def __init__(self, g: Game, allowed: np.ndarray):
-        self.g, self.allowed = g, np.ascontiguousarray(allowed, dtype=bool)
-        self.missing = g.count.copy()
-        # rho[pair]: rank of the layer that completed the pair = max rank of its successors
-        self.rho = np.full(g.npairs, g.n + 2, dtype=np.int64)
-        self.inY = np.zeros(g.n, dtype=bool)
-        self.rank = np.full(g.n, -1, dtype=np.int64)
-        self.layers = 0
-
-    def add(self, states: np.ndarray, rank: int) -> int:
-        """Add ``states`` (not in Y) with ``rank`` and close under ``allowed ∩ cpre``;
-        the layer added at step i gets rank ``rank + i``.  Returns the next free rank."""
-        g, ptr = self.g, self.g.pred_ptr
-        layer = g.dedupe(np.asarray(states, dtype=np.int64))
-        layer = layer[~self.inY[layer]]
-        while layer.size:
-            if layer.size <= _SMALL and int((ptr[layer + 1] - ptr[layer]).sum()) <= _SMALL:
-                layer, rank = self._add_scalar(layer.tolist(), rank)
-                continue
-            self.inY[layer] = True
-            self.rank[layer] = rank
-            rank += 1
-            self.layers += 1
-            P = g.preds(layer)
-            np.subtract.at(self.missing, P, 1)
-            done = P[self.missing[P] == 0]        # ∀x' ∈ r(x,u): x' ∈ Y, just now
-            self.rho[done] = rank - 1
-            xs = done // g.U
-            xs = xs[self.allowed[xs] & ~self.inY[xs]]
-            layer = g.dedupe(xs)
-        return rank
-
-    def _add_scalar(self, layer: list, rank: int):
-        """The same layers, scalar; hands back the first layer that is large again."""
-        g = self.g
-        missing, rho, inY, rk, allowed, ptr, pred = _views(
-            self.missing, self.rho, self.inY, self.rank, self.allowed, g.pred_ptr, g.pred_pair)
-        U = g.U
-        for x in layer:
-            inY[x] = True
-            rk[x] = rank
-        while layer:
-            if sum(ptr[x + 1] - ptr[x] for x in layer) > _SMALL:
-                return np.array(layer, dtype=np.int64), rank
-            nxt = []
-            for x in layer:
-                for p in pred[ptr[x]:ptr[x + 1]]:
-                    c = missing[p] - 1
-                    missing[p] = c
-                    if c == 0:                    # ∀x' ∈ r(x,u): x' ∈ Y, just now
-                        rho[p] = rank
-                        y = p // U
-                        if allowed[y] and not inY[y]:
-                            inY[y] = True
-                            rk[y] = rank + 1
-                            nxt.append(y)
-            self.layers += 1
-            rank += 1
-            layer = nxt
-        return np.zeros(0, dtype=np.int64), rank
-
-
-def _nu_core(g: Game, cand: np.ndarray, anchor: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """νZ. anchor ∪ (cand ∩ cpre(Z)) by removal: a pair turns bad at its first successor
-    outside Z, a candidate leaves Z when its last good input turns bad.  O(m + p).
-    Returns (Z, bad) with ``bad`` exact on the pairs of the states of cand ∪ anchor."""
-    inZ = np.ascontiguousarray(cand | anchor)
-    anchor = np.ascontiguousarray(anchor, dtype=bool)
-    # ∃x' ∈ r(x,u): x' ∉ Z — only the pairs of states in Z matter (exact there)
-    bad = _pairs_leaving(g, inZ, among=inZ)
-    good = _row_count((g.enabled & ~bad).reshape(g.n, g.U))
-    ptr = g.pred_ptr
-    layer = np.flatnonzero(inZ & ~anchor & (good == 0))
-    inZ[layer] = False
-    while layer.size:
-        if layer.size <= _SMALL and int((ptr[layer + 1] - ptr[layer]).sum()) <= _SMALL:
-            layer = _nu_scalar(g, layer.tolist(), inZ, bad, good, anchor)
-            continue
-        P = g.preds(layer)
-        P = g.dedupe(P[~bad[P]])
-        bad[P] = True
-        xs = P // g.U
-        np.subtract.at(good, xs, 1)
-        xs = xs[(good[xs] == 0) & inZ[xs] & ~anchor[xs]]
-        layer = g.dedupe(xs)
-        inZ[layer] = False
-    return inZ, bad
-
-
-def _nu_scalar(g: Game, layer: list, inZ, bad, good, anchor) -> np.ndarray:
-    """Removal layers of :func:`_nu_core`, scalar, while they stay small."""
-    vZ, vbad, vgood, vanc, ptr, pred = _views(inZ, bad, good, anchor, g.pred_ptr, g.pred_pair)
-    U = g.U
-    while layer:
-        if sum(ptr[x + 1] - ptr[x] for x in layer) > _SMALL:
-            return np.array(layer, dtype=np.int64)
-        nxt = []
-        for x in layer:
-            for p in pred[ptr[x]:ptr[x + 1]]:
-                if not vbad[p]:                   # (y, u) loses its last guarantee
-                    vbad[p] = True
-                    y = p // U
-                    c = vgood[y] - 1
-                    vgood[y] = c
-                    if c == 0 and vZ[y] and not vanc[y]:
-                        vZ[y] = False
-                        nxt.append(y)
-        layer = nxt
-    return np.zeros(0, dtype=np.int64)
 
 
 # ----------------------------------------------------------------------------- results
@@ -391,7 +106,7 @@ def _finish(g: Game, kind: str, W: np.ndarray, rank: np.ndarray, role: np.ndarra
     thresh = np.where(W, thresh, -1)
     rho = rho.reshape(g.n, g.U)
     permissive = rho <= thresh[:, None]
-    strategy = np.where(_row_any(permissive), _row_argmin(np.where(permissive, rho, big + 1)), -1)
+    strategy = np.where(row_any(permissive), row_argmin(np.where(permissive, rho, big + 1)), -1)
     initial = np.asarray(g.system.initial, dtype=np.int64)
     losing = initial[~W[initial]]
     return SynthesisResult(kind, W, permissive, strategy.astype(np.int64), losing,
@@ -410,7 +125,7 @@ def safety(system, safe=None) -> SynthesisResult:
     Permissive: every u with r(x, u) ⊆ W (the maximally permissive safety controller)."""
     t0 = time.perf_counter()
     g = Game.of(system)
-    W, bad = _nu_core(g, _all(g, safe), np.zeros(g.n, dtype=bool))
+    W, bad = nu_core(g, _all(g, safe), np.zeros(g.n, dtype=bool))
     rho = np.where(bad, g.n + 2, 0)                # 0: r(x,u) ⊆ W
     return _finish(g, "safety", W, np.zeros(g.n, dtype=np.int64),
                    np.full(g.n, _RESET), rho, t0, 1)
@@ -419,7 +134,7 @@ def safety(system, safe=None) -> SynthesisResult:
 def _reach(system, kind, safe, target) -> SynthesisResult:
     t0 = time.perf_counter()
     g = Game.of(system)
-    A = _Attractor(g, _all(g, safe))
+    A = Attractor(g, _all(g, safe))
     A.add(np.flatnonzero(_all(g, target)), 0)
     role = np.where(A.rank == 0, _RESET, _PROGRESS)
     return _finish(g, kind, A.inY, A.rank, role, A.rho, t0, A.layers)
@@ -456,12 +171,12 @@ def reach_stay(system, safe, target) -> SynthesisResult:
     t0 = time.perf_counter()
     g = Game.of(system)
     safe, target = _all(g, safe), _all(g, target)
-    A = _Attractor(g, safe)
+    A = Attractor(g, safe)
     stay = np.zeros(g.n, dtype=bool)
     r, it = 0, 0
     while True:
         it += 1
-        core = _nu_core(g, safe & target & ~A.inY, A.inY)[0] & ~A.inY
+        core = nu_core(g, safe & target & ~A.inY, A.inY)[0] & ~A.inY
         if not core.any():
             break
         ids = np.flatnonzero(core)
@@ -487,7 +202,7 @@ def recurrence(system, safe, target) -> SynthesisResult:
     while True:
         it += 1
         B = safe & target & cpre(g, Z)         # ∃u ∈ U(x) ∀x' ∈ r(x,u): x' ∈ Z
-        A = _Attractor(g, safe)
+        A = Attractor(g, safe)
         A.add(np.flatnonzero(B), 0)
         if np.array_equal(A.inY, Z):
             break
@@ -569,122 +284,6 @@ def tightest_band(grid, make_region: Callable[[Fraction], object], candidates: S
     return Band(cands[hi], results[hi], probes, time.perf_counter() - t0)
 
 
-# ------------------------------------------------------------------------------ Ŝ_C
-@dataclass(eq=False)
-class ControllerAutomaton:
-    """A finite controller Ŝ_C = (X̂_C, X̂_C0, Û_C, r̂_C) over the states of a grid
-    abstraction Ŝ, with R̂_C = {(x̂_C, x̂, û_C, û) : x̂ = states[x̂_C] ∧ û = base(x̂_C, û_C)}.
-
-    ``states[i]`` is the Ŝ state id of controller state ``i`` (so R̂_CX is the identity
-    x̂_C = x̂); ``initial`` are controller state indices; ``inputs`` the labels of Û_C;
-    ``transitions`` an int64 array of rows ``(i, v, j)`` meaning ``j ∈ r̂_C(i, v)``, sorted
-    and unique.  ``input_index[v]`` is the Ŝ input index of controller input ``v`` (the
-    identity û = û_C; ``None`` means index v itself) and ``input_map`` optionally overrides
-    it per state: ``{(i, v): Ŝ input index}``.  ``labels`` are the (mode, point) of each
-    state, kept for :meth:`to_json`.
-
-    The JSON form (:meth:`to_json`, :meth:`from_json`) is also how a user gives an explicit
-    Ŝ_C (the paper's Fig. 2); docs/specifications.md describes it."""
-
-    states: list[int]
-    initial: list[int]
-    inputs: list[tuple]
-    transitions: np.ndarray
-    input_index: list[int] | None = None
-    input_map: dict[tuple[int, int], int] | None = None
-    labels: list[tuple[str, tuple[Fraction, ...]]] | None = None
-    abstraction: str = ""
-    note: str = ""
-
-    def __post_init__(self):
-        t = np.asarray(self.transitions, dtype=np.int64).reshape(-1, 3)
-        if len(t):
-            t = np.unique(t, axis=0)          # lexicographic (i, v, j), duplicates removed
-        self.transitions = t
-        self.states = [int(s) for s in self.states]
-        self.initial = sorted({int(i) for i in self.initial})
-
-    @property
-    def n_states(self) -> int:
-        return len(self.states)
-
-    @property
-    def n_inputs(self) -> int:
-        return len(self.inputs)
-
-    @property
-    def n_transitions(self) -> int:
-        return int(len(self.transitions))
-
-    def base_input(self, i: int, v: int) -> int:
-        """The Ŝ input û with (x̂_C, x̂, û_C, û) ∈ R̂_C for controller state i, input v."""
-        if self.input_map is not None and (i, v) in self.input_map:
-            return int(self.input_map[(i, v)])
-        return int(v if self.input_index is None else self.input_index[v])
-
-    def base_inputs(self, i: np.ndarray, v: np.ndarray) -> np.ndarray:
-        """Vectorised :meth:`base_input`."""
-        idx = np.arange(self.n_inputs) if self.input_index is None else np.asarray(self.input_index)
-        out = idx[v].astype(np.int64) if len(v) else np.zeros(0, dtype=np.int64)
-        if self.input_map:
-            for k, (a, b) in enumerate(zip(i.tolist(), v.tolist())):
-                if (a, b) in self.input_map:
-                    out[k] = self.input_map[(a, b)]
-        return out
-
-    def system(self) -> FiniteSystem:
-        """Ŝ_C as a :class:`FiniteSystem` over the controller state indices."""
-        t = self.transitions
-        return FiniteSystem(self.n_states, self.n_inputs, np.asarray(self.initial, dtype=np.int64),
-                            t[:, 0].copy(), t[:, 1].copy(), t[:, 2].copy(),
-                            state_label=lambda i: self.labels[i] if self.labels else self.states[i],
-                            input_label=lambda v: self.inputs[v], name="Ŝ_C")
-
-    def reachable_part(self) -> "ControllerAutomaton":
-        """The restriction of Ŝ_C to the states reachable from X̂_C0."""
-        keep = np.flatnonzero(self.system().reachable())
-        loc = np.full(self.n_states, -1, dtype=np.int64)
-        loc[keep] = np.arange(len(keep))
-        t = self.transitions
-        t = t[loc[t[:, 0]] >= 0] if len(t) else t
-        t = np.stack([loc[t[:, 0]], t[:, 1], loc[t[:, 2]]], axis=1) if len(t) else t
-        imap = None
-        if self.input_map is not None:
-            imap = {(int(loc[i]), v): u for (i, v), u in self.input_map.items() if loc[i] >= 0}
-        return ControllerAutomaton([self.states[k] for k in keep], [int(loc[i]) for i in self.initial],
-                                   list(self.inputs), t, self.input_index, imap,
-                                   [self.labels[k] for k in keep] if self.labels else None,
-                                   self.abstraction, self.note)
-
-    # ----------------------------------------------------------------------- JSON
-    def to_json(self) -> dict:
-        """Deterministic JSON form; numbers are exact strings (``"4/125"``)."""
-        from ..model.numbers import to_json_number
-        if self.labels is None:
-            raise ValueError("to_json needs the state labels (build the automaton from a grid)")
-        out = {
-            "format": 1,
-            "kind": "relcheck.controller",
-            "abstraction": self.abstraction,
-            "note": self.note,
-            "inputs": [[to_json_number(x) for x in u] for u in self.inputs],
-            "states": [{"mode": m, "point": [to_json_number(x) for x in p]} for m, p in self.labels],
-            "initial": list(self.initial),
-            "transitions": self.transitions.tolist(),
-        }
-        if self.input_map:
-            out["input_map"] = [[i, v, u] for (i, v), u in sorted(self.input_map.items())]
-        if self.input_index is not None and list(self.input_index) != list(range(self.n_inputs)):
-            out["input_index"] = list(self.input_index)
-        return out
-
-    @staticmethod
-    def from_json(data, grid, path: str = "controller") -> "ControllerAutomaton":
-        """Load and validate the JSON form against the grid abstraction Ŝ; errors are
-        :class:`~relcheck.model.errors.DesignError` naming the key path."""
-        return _controller_from_json(data, grid, path)
-
-
 def build_sc(grid, result: SynthesisResult, *, use: str = "permissive",
              reachable: bool = True) -> ControllerAutomaton:
     """Ŝ_C from a synthesis result on Ŝ = ``grid.system``.
@@ -723,156 +322,3 @@ def build_sc(grid, result: SynthesisResult, *, use: str = "permissive",
     if has_labels:      # (mode, point) of the states kept only: exact points cost Fraction arithmetic
         sc.labels = [(m, grid.lattice.point(k)) for m, k in (grid.state_of(int(x)) for x in sc.states)]
     return sc
-
-
-def _controller_from_json(data, grid, path: str) -> ControllerAutomaton:
-    from ..model.numbers import parse_number
-
-    def err(p, msg, **kw):
-        return DesignError(p, msg, **kw)
-
-    def integer(v, p, lo, hi):
-        if isinstance(v, bool) or not isinstance(v, int):
-            raise err(p, "must be an integer", value=v)
-        if not lo <= v < hi:
-            raise err(p, "index out of range", value=v, expected=f"an integer in [{lo}, {hi})")
-        return v
-
-    def number(v, p):
-        if isinstance(v, float):
-            raise err(p, "binary floats are not accepted", value=v,
-                      hint='write the number as a string, e.g. "0.032" or "4/125"')
-        try:
-            return parse_number(v)
-        except ValueError as e:
-            raise err(p, str(e), value=v) from None
-
-    def vector(v, p, n):
-        if isinstance(v, (str, int)) and not isinstance(v, bool) and n == 1:
-            v = [v]
-        if not isinstance(v, list) or len(v) != n:
-            raise err(p, f"must be a list of {n} numbers", value=v)
-        return tuple(number(x, f"{p}[{i}]") for i, x in enumerate(v))
-
-    if not isinstance(data, dict):
-        raise err(path, "must be a JSON object", value=type(data).__name__)
-    known = {"format", "kind", "run_id", "abstraction", "note", "inputs", "states", "initial",
-             "transitions", "input_map", "input_index"}
-    unknown = sorted(set(data) - known)
-    if unknown:
-        raise err(f"{path}.{unknown[0]}", "unknown key", expected="one of " + ", ".join(sorted(known)))
-    if data.get("format", 1) != 1:
-        raise err(f"{path}.format", "unsupported format", value=data.get("format"), expected="1")
-    if data.get("kind", "relcheck.controller") != "relcheck.controller":
-        raise err(f"{path}.kind", "not a relcheck controller", value=data.get("kind"),
-                  expected='"relcheck.controller"')
-    plant, lat = grid.plant, grid.lattice
-    base_inputs = [tuple(u) for u in grid.inputs]
-    for key in ("inputs", "states", "transitions"):
-        if key not in data:
-            raise err(f"{path}.{key}", "missing required key")
-    # inputs
-    raw = data["inputs"]
-    if not isinstance(raw, list) or not raw:
-        raise err(f"{path}.inputs", "must be a non-empty list of input vectors", value=raw)
-    inputs = [vector(u, f"{path}.inputs[{i}]", plant.m) for i, u in enumerate(raw)]
-    if len(set(inputs)) != len(inputs):
-        raise err(f"{path}.inputs", "inputs must be distinct")
-    # states
-    raw = data["states"]
-    if not isinstance(raw, list):
-        raise err(f"{path}.states", "must be a list of {mode, point}", value=raw)
-    states, labels, seen = [], [], {}
-    for i, s in enumerate(raw):
-        p = f"{path}.states[{i}]"
-        if not isinstance(s, dict) or set(s) - {"mode", "point"} or "mode" not in s or "point" not in s:
-            raise err(p, "must be an object {mode, point}", value=s)
-        mode = s["mode"]
-        if not plant.has_mode(mode):
-            raise err(f"{p}.mode", "names an unknown mode", value=mode,
-                      expected="one of " + ", ".join(plant.modes[:12]) + (", …" if len(plant.modes) > 12 else ""))
-        pt = vector(s["point"], f"{p}.point", lat.n)
-        k = []
-        for ax, (x, e) in enumerate(zip(pt, lat.eta)):
-            q = x / (2 * e)
-            if q.denominator != 1:
-                raise err(f"{p}.point[{ax}]", "not a lattice point of the abstraction", value=str(x),
-                          hint=f"points are multiples of 2η = {2 * e}")
-            k.append(int(q))
-        if not lat.contains_k(k):
-            raise err(f"{p}.point", "outside the abstraction's domain", value=[str(x) for x in pt])
-        sid = grid.state_id(mode, k)
-        if sid in seen:
-            raise err(p, f"repeats state {seen[sid]} (R̂_C is the identity on states)")
-        seen[sid] = i
-        states.append(sid)
-        labels.append((mode, lat.point(k)))
-    n = len(states)
-    # initial
-    raw = data.get("initial", [])
-    if not isinstance(raw, list):
-        raise err(f"{path}.initial", "must be a list of state indices", value=raw)
-    initial = [integer(v, f"{path}.initial[{i}]", 0, n) for i, v in enumerate(raw)]
-    # transitions
-    raw = data["transitions"]
-    if not isinstance(raw, list):
-        raise err(f"{path}.transitions", "must be a list of [state, input, state]", value=raw)
-    trans = []
-    for i, t in enumerate(raw):
-        p = f"{path}.transitions[{i}]"
-        if not isinstance(t, list) or len(t) != 3:
-            raise err(p, "must be [state, input, state] (indices)", value=t)
-        trans.append((integer(t[0], f"{p}[0]", 0, n), integer(t[1], f"{p}[1]", 0, len(inputs)),
-                      integer(t[2], f"{p}[2]", 0, n)))
-    # input relation
-    input_map = None
-    if "input_map" in data:
-        raw = data["input_map"]
-        if not isinstance(raw, list):
-            raise err(f"{path}.input_map", "must be a list of [state, input, abstract input index]", value=raw)
-        input_map = {}
-        for i, t in enumerate(raw):
-            p = f"{path}.input_map[{i}]"
-            if not isinstance(t, list) or len(t) != 3:
-                raise err(p, "must be [state, input, abstract input index]", value=t)
-            key = (integer(t[0], f"{p}[0]", 0, n), integer(t[1], f"{p}[1]", 0, len(inputs)))
-            if key in input_map:
-                raise err(p, "repeats a (state, input) pair", value=t)
-            input_map[key] = integer(t[2], f"{p}[2]", 0, len(base_inputs))
-    if "input_index" in data:
-        raw = data["input_index"]
-        if not isinstance(raw, list) or len(raw) != len(inputs):
-            raise err(f"{path}.input_index", "must list one abstract input index per input", value=raw)
-        input_index = [integer(v, f"{path}.input_index[{i}]", 0, len(base_inputs)) for i, v in enumerate(raw)]
-    else:
-        input_index = []
-        for i, u in enumerate(inputs):
-            if u in base_inputs:
-                input_index.append(base_inputs.index(u))
-            elif input_map is not None and all((s, i) in input_map for s in range(n)):
-                input_index.append(0)    # never used: input_map covers every state
-            else:
-                raise err(f"{path}.inputs[{i}]", "is not an input of the abstraction",
-                          value=[str(x) for x in u],
-                          expected="one of " + ", ".join(str([str(x) for x in b]) for b in base_inputs),
-                          hint="R̂_C relates û_C to the equal û; give input_map otherwise")
-    if input_index == list(range(len(inputs))):
-        input_index = None
-    note = data.get("note", "")
-    if not isinstance(note, str):
-        raise err(f"{path}.note", "must be a string", value=note)
-    return ControllerAutomaton(states, initial, inputs, np.array(trans, dtype=np.int64).reshape(-1, 3),
-                               input_index, input_map, labels,
-                               str(data.get("abstraction", "")), note)
-
-
-MAX_AUTOMATON_BYTES = 256 * 2 ** 20
-
-
-def load_controller(path, grid) -> ControllerAutomaton:
-    """Read an explicit Ŝ_C from a JSON file (decimals kept exact).  The file is read as
-    untrusted input: a regular file of at most 256 MiB, JSON within the caps of
-    :func:`relcheck.io.inputfile.load_json` (nesting depth, value count, number length)."""
-    from ..io.inputfile import load_json
-    data = load_json(path, MAX_AUTOMATON_BYTES, "controller automaton (JSON)")
-    return ControllerAutomaton.from_json(data, grid, "controller")
