@@ -30,7 +30,7 @@ MAX_TEXT = 10000             # characters of a free-text string (title, referenc
 MAX_INT_BITS = 665           # |n| < 2^665 ≈ 10^200: the 200-character cap of number strings
 
 TOML, JSON = "toml", "json"  # the two dialects: they differ only in words ("table"/"object")
-_CONTAINER = {TOML: ("must be a table", "a TOML table"), JSON: ("must be a JSON object", "a JSON object")}
+_CONTAINER = {TOML: ("must be a table", "a TOML table"), JSON: ("not a JSON object", "a JSON object")}
 _FLOAT_HINT = {TOML: "write the number as a TOML decimal or a string, e.g. 0.032 or \"4/125\"",
                JSON: 'write the number as a string, e.g. "0.032" or "4/125"'}
 

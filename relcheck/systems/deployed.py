@@ -20,7 +20,10 @@ import time
 from dataclasses import dataclass, field
 from fractions import Fraction
 
+from ..io.validate import JSON, Table, index, json_header, vector
 from .moore import minimise
+
+DEPLOYED_KIND = "relcheck.deployed-controller"
 
 # ============================================================ the determinised controller
 
@@ -313,8 +316,9 @@ class DeployedController:
 
     @staticmethod
     def from_json(data, path: str = "controller") -> "DeployedController":
-        """The machine of :meth:`to_json`, validated (a DesignError names the key path)."""
-        return _load(data, path)
+        """The machine of :meth:`to_json`, validated (:func:`deployed_from_json`: a
+        DesignError names the key path)."""
+        return deployed_from_json(data, path)
 
 
 def measurement_step(plant) -> dict:
@@ -417,86 +421,59 @@ def _measurement_json(meas: dict) -> dict:
     return out
 
 
-def _load(data, path: str) -> DeployedController:
-    from ..model.errors import DesignError
-    from ..model.numbers import parse_number
-
-    def need(d, key, typ, p):
-        if not isinstance(d, dict) or key not in d or not isinstance(d[key], typ) or isinstance(d[key], bool):
-            raise DesignError(f"{p}.{key}", "missing or of the wrong type", expected=typ.__name__,
-                              value=d.get(key) if isinstance(d, dict) else None)
-        return d[key]
-
-    def num(v, p):
-        try:
-            return parse_number(v)
-        except ValueError as e:
-            raise DesignError(p, f"not an exact number: {e}", value=v) from None
-
-    def vec(v, p, dim=None):
-        if not isinstance(v, list) or not v or (dim is not None and len(v) != dim):
-            raise DesignError(p, "not a vector of exact numbers" + (f" of length {dim}" if dim else ""), value=v)
-        return tuple(num(x, f"{p}[{i}]") for i, x in enumerate(v))
-    if not isinstance(data, dict):
-        raise DesignError(path, "not a JSON object", value=type(data).__name__)
-    if need(data, "kind", str, path) != "relcheck.deployed-controller":
-        raise DesignError(f"{path}.kind", "not a deployed controller", value=data.get("kind"),
-                          expected="relcheck.deployed-controller (DIR/deployed/controller.json of relcheck certify --out DIR)")
-    if need(data, "format", int, path) != 1:
-        raise DesignError(f"{path}.format", "unknown format version", value=data.get("format"), expected="1")
-    raw_in = need(data, "inputs", list, path)
-    inputs = [vec(u, f"{path}.inputs[{i}]", len(raw_in[0]) if raw_in and isinstance(raw_in[0], list) else None)
-              for i, u in enumerate(raw_in)]
-    meas_raw = need(data, "measurement", dict, path)
-    dim = need(meas_raw, "dimension", int, f"{path}.measurement")
-    delta = num(need(meas_raw, "delta", str, f"{path}.measurement"), f"{path}.measurement.delta")
-    if dim < 1 or delta <= 0:
-        raise DesignError(f"{path}.measurement", "dimension must be ≥ 1 and delta > 0", value=meas_raw)
-    consts = []
-    for k, c in enumerate(meas_raw.get("constant_outputs", [])):
-        p = f"{path}.measurement.constant_outputs[{k}]"
-        modes = need(c, "modes", list, p)
-        consts.append({"modes": [str(m) for m in modes], "value": vec(need(c, "value", list, p), f"{p}.value", dim)})
-    raw = need(data, "states", list, path)
+def deployed_from_json(data, path: str = "controller") -> DeployedController:
+    """The machine of :meth:`DeployedController.to_json`, validated with the core of
+    :mod:`relcheck.io.validate`: a :class:`~relcheck.model.errors.DesignError` names the key
+    path (``controller.states[0].input: not an input index``).  Unknown keys are ignored
+    (a reader of relcheck's own files ignores keys it does not know: docs/report-schema.md)."""
+    t = Table(data, path, dialect=JSON)
+    json_header(t, DEPLOYED_KIND, "a deployed controller",
+                expected_kind=f"{DEPLOYED_KIND} (DIR/deployed/controller.json of relcheck certify --out DIR)")
+    raw_in = t.list("inputs", required=True)
+    dim_u = len(raw_in[0]) if raw_in and isinstance(raw_in[0], list) else None
+    inputs = [vector(u, f"{t.sub('inputs')}[{i}]", None, dim_u, JSON, nonempty=True) for i, u in enumerate(raw_in)]
+    measurement = _measurement_from_json(t.table("measurement", required=True))
+    dim = measurement["dimension"]
+    n = len(t.list("states", required=True))
     out, trans = [], []
-    for i, st in enumerate(raw):
-        p = f"{path}.states[{i}]"
-        if need(st, "id", int, p) != i:
-            raise DesignError(f"{p}.id", "states must be listed in id order", value=st.get("id"), expected=str(i))
-        v = need(st, "input", int, p)
-        if not 0 <= v < len(inputs):
-            raise DesignError(f"{p}.input", "not an input index", value=v, expected=f"0..{len(inputs) - 1}")
-        t = {}
-        for k, tr in enumerate(need(st, "transitions", list, p)):
-            q = f"{p}.transitions[{k}]"
-            y = vec(need(tr, "measurement", list, q), f"{q}.measurement", dim)
-            to = need(tr, "to", int, q)
-            if not 0 <= to < len(raw):
-                raise DesignError(f"{q}.to", "not a state id", value=to, expected=f"0..{len(raw) - 1}")
-            if y in t:
-                raise DesignError(f"{q}.measurement", "a second transition on the same measurement", value=list(map(str, y)))
-            t[y] = to
-        out.append(v)
-        trans.append(t)
+    for i, st in enumerate(t.tables("states", required=True)):
+        if st.integer("id", required=True) != i:
+            raise st.err("id", "states must be listed in id order", value=st.get("id"), expected=str(i))
+        out.append(index(st.get("input", required=True), st.sub("input"), len(inputs), what="an input index"))
+        moves = {}
+        for tr in st.tables("transitions", required=True):
+            y = vector(tr.get("measurement", required=True), tr.sub("measurement"), None, dim, JSON, nonempty=True)
+            to = index(tr.get("to", required=True), tr.sub("to"), n, what="a state id")
+            if y in moves:
+                raise tr.err("measurement", "a second transition on the same measurement", value=list(map(str, y)))
+            moves[y] = to
+        trans.append(moves)
     by_y = {}
-    for k, e in enumerate(need(data, "initial_by_measurement", list, path)):
-        p = f"{path}.initial_by_measurement[{k}]"
-        y = vec(need(e, "measurement", list, p), f"{p}.measurement", dim)
-        s = need(e, "state", int, p)
-        if not 0 <= s < len(raw):
-            raise DesignError(f"{p}.state", "not a state id", value=s, expected=f"0..{len(raw) - 1}")
-        by_y[y] = s
+    for e in t.tables("initial_by_measurement", required=True):
+        y = vector(e.get("measurement", required=True), e.sub("measurement"), None, dim, JSON, nonempty=True)
+        by_y[y] = index(e.get("state", required=True), e.sub("state"), n, what="a state id")
     if not by_y:
-        raise DesignError(f"{path}.initial_by_measurement", "no initial state")
-    design = need(data, "design", dict, path)
+        raise t.err("initial_by_measurement", "no initial state")
+    design = t.table("design", required=True)
     for key in ("title", "sha256"):
-        need(design, key, str, f"{path}.design")
-    obligations = data.get("obligations", {})
+        design.string(key, required=True)
+    obligations = t.get("obligations", {})
     if not isinstance(obligations, dict) or not all(isinstance(v, str) for v in obligations.values()):
-        raise DesignError(f"{path}.obligations", "not an object of verdicts", value=obligations)
-    return DeployedController(inputs, out, trans, by_y, [], {k: str(v) for k, v in design.items()},
-                              need(data, "verdict", str, path), {"delta": delta, "dimension": dim, "constant_outputs": consts},
-                              dict(obligations))
+        raise t.err("obligations", "not an object of verdicts", value=obligations)
+    return DeployedController(inputs, out, trans, by_y, [], {k: str(v) for k, v in design.data.items()},
+                              t.string("verdict", required=True), measurement, dict(obligations))
+
+
+def _measurement_from_json(m: Table) -> dict:
+    """How the measurement is passed to C (:func:`measurement_step`): the dimension (≥ 1),
+    the level Δ (> 0) and the modes with a constant output."""
+    dim, delta = m.integer("dimension", required=True), m.number("delta", required=True)
+    if dim < 1 or delta <= 0:
+        raise m.err(None, "dimension must be ≥ 1 and delta > 0", value=m.data)
+    consts = [{"modes": [str(x) for x in c.list("modes", required=True)],
+               "value": vector(c.get("value", required=True), c.sub("value"), None, dim, JSON, nonempty=True)}
+              for c in m.tables("constant_outputs", [])]
+    return {"delta": delta, "dimension": dim, "constant_outputs": consts}
 
 
 def class_of(D, n_det: int) -> list:
