@@ -34,6 +34,8 @@ class DesignError(RelcheckError, ValueError):
         return (_rebuild, (type(self), self.path, self.message, self.value, self.expected, self.hint, self.source))
 
     def render(self) -> str:
+        """The one-line message: ``[source: ]path: message (got value); expected …. Hint: …``
+        (the value cut to 120 characters)."""
         where = f"{self.source}: " if self.source else ""
         text = f"{where}{self.path}: {self.message}" if self.path else f"{where}{self.message}"
         if self.value is not None:

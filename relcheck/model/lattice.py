@@ -107,32 +107,39 @@ class Lattice:
 
     @staticmethod
     def of(a: GridAbstraction) -> "Lattice":
+        """The lattice ``[A]_η`` of the abstraction ``a``: the indices k with 2ηk inside its domain."""
         lo = tuple(math.ceil(l / (2 * e)) for l, e in zip(a.domain.lo, a.eta))
         hi = tuple(math.floor(h / (2 * e)) for h, e in zip(a.domain.hi, a.eta))
         return Lattice(a.eta, lo, hi, a.ties)
 
     @property
     def n(self) -> int:
+        """The dimension n."""
         return len(self.eta)
 
     @functools.cached_property
     def shape(self) -> tuple[int, ...]:
+        """The number of lattice points along each axis."""
         return tuple(h - l + 1 for l, h in zip(self.k_lo, self.k_hi))
 
     @functools.cached_property
     def size(self) -> int:
+        """The number of cells (lattice points) of the domain."""
         return math.prod(self.shape)
 
     def point(self, k) -> tuple[Fraction, ...]:
+        """The lattice point x̂ = 2ηk of the index ``k`` (exact)."""
         return tuple(2 * e * int(ki) for e, ki in zip(self.eta, k))
 
     def index_of(self, k) -> int:
+        """The row-major cell number of the index ``k``."""
         idx = 0
         for ki, lo, s in zip(k, self.k_lo, self.shape):
             idx = idx * s + (int(ki) - lo)
         return idx
 
     def k_of(self, index: int) -> tuple[int, ...]:
+        """The index k of the cell number ``index`` (inverse of :meth:`index_of`)."""
         out = []
         for lo, s in zip(reversed(self.k_lo), reversed(self.shape)):
             index, r = divmod(int(index), s)
@@ -140,6 +147,7 @@ class Lattice:
         return tuple(reversed(out))
 
     def contains_k(self, k) -> bool:
+        """Whether the index ``k`` lies in the domain's index box."""
         return all(lo <= ki <= hi for ki, lo, hi in zip(k, self.k_lo, self.k_hi))
 
     def round_point(self, x) -> tuple[int, ...]:

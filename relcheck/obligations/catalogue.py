@@ -60,6 +60,9 @@ def _step(kind: str):
 
 @dataclass(frozen=True)
 class Obligation:
+    """One row of the catalogue: the stable id, the paper's reference (``"Def. 3, cond. 2"``),
+    the statement template with its quantifier order, and the checker."""
+
     id: str
     reference: str
     statement: str                          # template, filled by :meth:`render`
@@ -67,6 +70,7 @@ class Obligation:
     role: str = ""                          # c | o | "" (which relation's numbers to substitute)
 
     def render(self, ctx: CheckContext) -> str:
+        """The statement with the design's κ, β, λ, norm and radius filled in."""
         vals = {}
         for role in ("c", "o"):
             r = ctx.relation(role).rel
@@ -79,6 +83,8 @@ class Obligation:
         return self.statement.format(**vals)
 
     def run(self, ctx: CheckContext) -> Result:
+        """Check the obligation on ``ctx``: the checker's result with this row's id, reference
+        and rendered statement."""
         res = self.check(ctx)
         res.id = self.id
         res.reference = self.reference

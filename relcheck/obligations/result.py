@@ -23,6 +23,8 @@ class Counterexample:
     replayed: bool = False
 
     def to_json(self) -> dict:
+        """``summary``, ``replayed`` and the obligation's own keys (docs/report-schema.md,
+        *Counterexamples*)."""
         return {"summary": self.summary, "replayed": self.replayed, **self.data}
 
 
@@ -50,6 +52,8 @@ class Result:
             raise ValueError(f"{self.id}: a violated verdict needs a counterexample")
 
     def to_json(self) -> dict:
+        """The obligation's entry of report.json (docs/report-schema.md, *Obligations*), without
+        its ``smt2`` paths, which the report writer adds."""
         return {
             "id": self.id,
             "reference": self.reference,
@@ -66,6 +70,8 @@ class Result:
 
 
 class Timer:
+    """A context manager that measures the wall-clock seconds of its block (``.seconds``)."""
+
     def __enter__(self):
         self.t0 = time.perf_counter()
         return self

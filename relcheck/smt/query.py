@@ -45,6 +45,8 @@ class Query:
 
     @property
     def session(self) -> z3backend.Session:
+        """The backend session (:class:`relcheck.smt.z3backend.Session`), created on first use
+        (a query used only to build a script never creates one)."""
         if self._session is None:
             share = self._share.session if self._share is not None else None
             self._session = z3backend.Session(logic=self.logic, optimize=self.optimize, timeout_ms=self.timeout_ms,
@@ -62,9 +64,11 @@ class Query:
         return Term.var(name, sort)
 
     def real(self, name: str) -> Term:
+        """The real variable ``name`` (declared on first use; a name has one sort per query)."""
         return self._var(name, "Real")
 
     def int(self, name: str) -> Term:
+        """The integer variable ``name`` (declared on first use)."""
         return self._var(name, "Int")
 
     def var(self, name: str) -> Term:
@@ -76,10 +80,12 @@ class Query:
 
     @staticmethod
     def const(q) -> Term:
+        """The exact rational constant ``q``."""
         return Term.const(q)
 
     @staticmethod
     def to_real(e: Term) -> Term:
+        """``e`` as a real term (identity: integer terms are cast where they meet a real)."""
         return e               # terms are cast where they meet a Real (relcheck.smt.text)
 
     @staticmethod
@@ -90,32 +96,41 @@ class Query:
     # --------------------------------------------------------------------- formulas
     @staticmethod
     def And(*fs) -> str:
+        """The conjunction of the formulas ``fs`` (``true`` for none)."""
         return and_(*fs)
 
     @staticmethod
     def Or(*fs) -> str:
+        """The disjunction of the formulas ``fs`` (``false`` for none)."""
         return or_(*fs)
 
     @staticmethod
     def Not(f) -> str:
+        """The negation of ``f``."""
         return not_(f)
 
     @staticmethod
     def If(cond, a: Term, b: Term) -> Term:
+        """The term ``if cond then a else b``."""
         return ite(cond, a, b)
 
     def abs(self, e: Term) -> Term:
+        """The term ``|e|``."""
         return ite(e >= 0, e, -e)
 
     @staticmethod
     def true() -> str:
+        """The formula ``true``."""
         return "true"
 
     @staticmethod
     def false() -> str:
+        """The formula ``false``."""
         return "false"
 
     def add(self, *fs):
+        """Assert the formulas ``fs`` in the current scope (given to the solver at the next
+        :meth:`push` or :meth:`check`)."""
         for f in fs:
             if f is True or f == "true":
                 continue
@@ -140,23 +155,27 @@ class Query:
             self._frames[-1].extend(pending)
 
     def push(self):
+        """Open a scope (what is asserted from now on is dropped by :meth:`pop`)."""
         self.last = UNKNOWN
         self._flush()
         self.session.push()
         self._frames.append([])
 
     def pop(self):
+        """Close the innermost scope, with the assertions made in it."""
         self.last = UNKNOWN
         self._pending.clear()          # text not yet asserted belongs to the popped scope
         self.session.pop()
         self._frames.pop()
 
     def set_timeout(self, ms: int):
+        """The solver's time limit in milliseconds, for the next checks."""
         self.timeout_ms = int(ms)
         if self._session is not None:
             self._session.set_timeout(self.timeout_ms)
 
     def maximize(self, term: Term):
+        """Maximise the variable ``term`` (a query with ``optimize=True``: the tightest κ)."""
         if not self.optimize:
             raise TypeError("maximize needs Query(optimize=True)")
         if not term.linear or len(term.c) != 1 or term.k:
@@ -166,6 +185,8 @@ class Query:
 
     # ---------------------------------------------------------------------- solving
     def check(self) -> str:
+        """``sat``, ``unsat`` or ``unknown`` of what is asserted; :attr:`reason` says why when
+        ``unknown`` (a timeout is named as such, and becomes the verdict unknown, never holds)."""
         self._flush()
         r = self.session.check()
         self.last = r
@@ -186,6 +207,7 @@ class Query:
 
     @property
     def seconds(self) -> float:
+        """The solver time of the last check."""
         return self._session.seconds if self._session is not None else 0.0
 
     @staticmethod
@@ -201,12 +223,15 @@ class Query:
         return self.session.value(self._name(var))
 
     def value_is_exact(self, var) -> bool:
+        """Whether the model value of ``var`` is rational (not an algebraic approximation)."""
         return self.session.value_is_exact(self._name(var))
 
     def values(self, vs) -> list[Fraction]:
+        """The exact model values of the variables ``vs``."""
         return [self.value(v) for v in vs]
 
     def objective_value(self):
+        """``(value, strict)`` of the optimum after :meth:`maximize` (``None`` when unbounded)."""
         return self.session.objective_value()
 
     # ---------------------------------------------------------------------- scripts

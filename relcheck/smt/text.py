@@ -36,6 +36,7 @@ def real_literal(q) -> str:
 
 
 def int_literal(n: int) -> str:
+    """The SMT-LIB2 literal of the integer ``n`` (negative ones as ``(- n)``)."""
     return str(n) if n >= 0 else f"(- {-n})"
 
 
@@ -61,18 +62,22 @@ class Term:
     # ----------------------------------------------------------------- constructors
     @staticmethod
     def var(name: str, sort: str = "Real") -> "Term":
+        """The variable ``name`` of sort ``sort`` (``Real`` or ``Int``)."""
         return Term({name: _ONE}, _ZERO, frozenset((name,)) if sort == "Int" else _NONE, None, sort)
 
     @staticmethod
     def const(q) -> "Term":
+        """The exact rational constant ``q``."""
         return Term({}, q if type(q) is _F else _F(q))
 
     @staticmethod
     def rendered(text: str, sort: str = "Real") -> "Term":
+        """A term given by its text (non-linear: ``ite``, ``abs``), of sort ``sort``."""
         return Term(None, None, _NONE, text, sort)
 
     @property
     def linear(self) -> bool:
+        """Whether the term is a linear combination (not a rendered text)."""
         return self.raw is None
 
     def __repr__(self):
@@ -236,6 +241,7 @@ def lin(coeffs, terms, const=0) -> Term:
 
 # ---------------------------------------------------------------------- formulas
 def and_(*fs) -> str:
+    """The SMT-LIB2 conjunction of ``fs``, simplified: ``true`` dropped, ``false`` absorbing."""
     fs = [f for f in fs if f is not True and f != "true"]
     if any(f is False or f == "false" for f in fs):
         return "false"
@@ -243,6 +249,7 @@ def and_(*fs) -> str:
 
 
 def or_(*fs) -> str:
+    """The SMT-LIB2 disjunction of ``fs``, simplified: ``false`` dropped, ``true`` absorbing."""
     fs = [f for f in fs if f is not False and f != "false"]
     if any(f is True or f == "true" for f in fs):
         return "true"
@@ -250,6 +257,7 @@ def or_(*fs) -> str:
 
 
 def not_(f) -> str:
+    """The SMT-LIB2 negation of ``f`` (``true``/``false`` folded)."""
     if f is True or f == "true":
         return "false"
     if f is False or f == "false":
@@ -258,12 +266,14 @@ def not_(f) -> str:
 
 
 def ite(cond: str, a: Term, b: Term) -> Term:
+    """The term ``(ite cond a b)``; mixed sorts are cast to Real."""
     mixed = a.sort != b.sort
     sort = "Int" if a.sort == b.sort == "Int" else "Real"
     return Term.rendered(f"(ite {cond} {a.render(real=mixed)} {b.render(real=mixed)})", sort)
 
 
 def abs_(t: Term) -> Term:
+    """The term ``|t|`` as ``(ite (>= t 0) t (- t))``."""
     return ite(t >= 0, t, -t)
 
 
@@ -285,21 +295,26 @@ class Script:
         self.asserts: list[str] = list(asserts or [])
 
     def real(self, name: str) -> Term:
+        """Declare the real constant ``name`` and return it as a term."""
         self.decls[name] = "Real"
         return Term.var(name, "Real")
 
     def int(self, name: str) -> Term:
+        """Declare the integer constant ``name`` and return it as a term."""
         self.decls[name] = "Int"
         return Term.var(name, "Int")
 
     def add(self, *fs):
+        """Append the assertions ``fs`` (``true`` dropped)."""
         self.asserts.extend(f for f in fs if f is not True and f != "true")
 
     def extend(self, other: "Script"):
+        """Append another script's declarations and assertions."""
         self.decls.update(other.decls)
         self.asserts.extend(other.asserts)
 
     def text(self, *, check: bool = True) -> str:
+        """The script as SMT-LIB2 text, with ``(check-sat)`` unless ``check`` is False."""
         lines = [f"(declare-const {n} {s})" for n, s in self.decls.items()]
         lines += [f"(assert {a})" for a in self.asserts]
         if check:

@@ -5,7 +5,7 @@ A :class:`Session` is one z3 solver (or optimiser) fed with SMT-LIB2 text
 constant name as exact :class:`~fractions.Fraction` values.  ``unknown`` and timeouts come
 back with the solver's reason.  Nothing here knows about obligations: the solver
 interface is :class:`relcheck.smt.query.Query` (pySMT's ``solvers/solver.py`` plays the
-same role); a second backend (cvc5, :mod:`relcheck.smt.cvc5backend`) sits beside this one.
+same role); the cvc5 cross-check (:mod:`relcheck.pipeline.crosscheck`) re-solves the same text.
 """
 from __future__ import annotations
 
@@ -18,6 +18,7 @@ SAT, UNSAT, UNKNOWN = "sat", "unsat", "unknown"
 
 
 def solver_name() -> str:
+    """The solver and its version for the reports, e.g. ``"z3 4.13.0"``."""
     return f"z3 {z3.get_version_string()}"
 
 
@@ -56,6 +57,7 @@ class Session:
         self.seconds = 0.0
 
     def set_timeout(self, ms: int):
+        """The solver's time limit in milliseconds."""
         self.solver.set("timeout", int(ms))
 
     def feed(self, decls: dict, assertions: list[str], all_decls: dict | None = None):
@@ -71,15 +73,20 @@ class Session:
             self.solver.from_string("\n".join(lines))
 
     def push(self):
+        """Open a solver scope."""
         self.solver.push()
 
     def pop(self):
+        """Close the innermost solver scope."""
         self.solver.pop()
 
     def maximize(self, name: str):
+        """Maximise the constant ``name`` (an optimiser session)."""
         self._objective = self.solver.maximize(self._consts[name])
 
     def check(self) -> str:
+        """``sat``, ``unsat`` or ``unknown`` (with :attr:`reason`); a z3 exception (a resource
+        limit) is ``unknown`` with the exception as the reason, never a verdict."""
         t0 = time.perf_counter()
         self.reason = ""
         try:
@@ -108,6 +115,7 @@ class Session:
         return exact(self._eval(name))
 
     def value_is_exact(self, name: str) -> bool:
+        """Whether the model value of ``name`` is an integer or a rational (not algebraic)."""
         v = self._eval(name)
         return z3.is_int_value(v) or z3.is_rational_value(v)
 

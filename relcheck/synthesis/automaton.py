@@ -61,14 +61,17 @@ class ControllerAutomaton:
 
     @property
     def n_states(self) -> int:
+        """|X̂_C|."""
         return len(self.states)
 
     @property
     def n_inputs(self) -> int:
+        """|Û_C|."""
         return len(self.inputs)
 
     @property
     def n_transitions(self) -> int:
+        """The number of transitions of r̂_C."""
         return int(len(self.transitions))
 
     def base_input(self, i: int, v: int) -> int:

@@ -79,13 +79,16 @@ class SynthesisResult:
 
     @property
     def n_winning(self) -> int:
+        """The number of winning states."""
         return int(np.count_nonzero(self.winning))
 
     @property
     def n_permitted(self) -> int:
+        """The number of (state, input) pairs the permissive controller allows."""
         return int(np.count_nonzero(self.permissive))
 
     def summary(self) -> dict:
+        """The result in a few numbers (JSON-friendly) for ``relcheck synthesize --json``."""
         return {"kind": self.kind, "winning": self.n_winning,
                 "permitted_pairs": self.n_permitted, "realisable": self.realisable,
                 "losing_initial": [int(x) for x in self.losing_initial],

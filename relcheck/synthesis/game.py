@@ -116,6 +116,7 @@ def _pairs_leaving(g: Game, Z: np.ndarray, among: np.ndarray | None = None) -> n
 # Row reductions of (n × |U|) matrices: column loops are much faster than axis=1
 # reductions when |U| is small (the inner dimension defeats numpy's vectorisation).
 def row_any(M: np.ndarray) -> np.ndarray:
+    """Per row of a bool matrix: whether any entry is set (column loops for few columns)."""
     if M.shape[1] > 16 or M.shape[1] == 0:
         return M.any(axis=1)
     acc = M[:, 0].copy()

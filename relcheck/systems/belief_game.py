@@ -43,6 +43,8 @@ class BeliefGame:
 
     # ------------------------------------------------------------------ graph
     def intern(self, key) -> int:
+        """The game id of the belief ``key`` (a new id when first seen; more than the cap of
+        explored controller states is a :class:`LimitExceeded`)."""
         if key not in self.index:
             if len(self.keys) >= self.cap:
                 raise LimitExceeded(f"controller state cap exceeded: more than {self.cap} explored controller states "
@@ -52,6 +54,7 @@ class BeliefGame:
         return self.index[key]
 
     def opts(self, gid) -> list:
+        """The inputs enabled for every candidate of belief ``gid`` (computed once)."""
         if gid not in self.options:
             self.options[gid] = list(self._options(self.keys[gid]))
         return self.options[gid]
@@ -65,6 +68,7 @@ class BeliefGame:
         return per[v]
 
     def expanded(self, gid, v) -> bool:
+        """Whether the pair (belief ``gid``, input ``v``) has been expanded."""
         return v in self.graph.get(gid, {})
 
     # ------------------------------------------------------------------ the game
@@ -79,6 +83,8 @@ class BeliefGame:
         return min(opts, key=lambda v: (self.losing[self.losing_pair[(gid, v)][1]], v), default=None)
 
     def choice(self, gid, play_losing: bool = False):
+        """The input the controller plays at ``gid``: the first one not known to lose; with
+        ``play_losing`` at a losing belief, the one whose successor lost first."""
         v = self.pick(gid)
         if v is None and play_losing and gid in self.losing:
             v = self.losing_choice(gid)

@@ -57,12 +57,17 @@ class DetController:
 
     @property
     def cgrid(self):
+        """The c-abstraction Ŝ."""
         return self.c.grid
 
     def matched_inputs(self, v, cands):
+        """(Ŝ input, plant input u, o-input) of controller input ``v`` (as in
+        :meth:`relcheck.systems.controller.OFController.matched_inputs`)."""
         return self.K.matched_inputs(v, cands)
 
     def enabled_common(self, cands):
+        """The inputs enabled for every candidate (as in
+        :meth:`relcheck.systems.controller.OFController.enabled_common`)."""
         return self.K.enabled_common(cands)
 
     def plant_input(self, m) -> tuple:
@@ -288,6 +293,7 @@ class DeployedController:
 
     @property
     def n_states(self) -> int:
+        """The number of states of D."""
         return len(self.out)
 
     def init(self, y0):
@@ -302,6 +308,8 @@ class DeployedController:
         return (s, None) if t is None else (t, self.inputs[self.out[t]])
 
     def to_json(self) -> dict:
+        """D as exact JSON (``kind: relcheck.deployed-controller``, docs/deployment.md §4):
+        read back by :meth:`from_json`."""
         from ..model.numbers import to_json_number as j
         return {"format": 1, "kind": "relcheck.deployed-controller",
                 "design": dict(self.design), "verdict": self.verdict, "obligations": dict(self.obligations),
@@ -509,7 +517,9 @@ class DeployedRun:
         return v, self.D.inputs[v], None
 
     def label(self, m) -> int:
+        """The deployed state of the M_det state ``m``."""
         return self.cls[m]
 
     def candidates_of(self, m):
+        """The candidates of the M_det state ``m``."""
         return self.M.candidates_of(m)

@@ -15,6 +15,10 @@ import numpy as np
 
 @dataclass
 class FiniteSystem:
+    """A finite system S = (X, X0, U, r) (Def. 1) on states 0..n−1 and inputs 0..m−1:
+    the transitions ``x' ∈ r(x, u)`` as three int64 arrays sorted by (x, u), with
+    ``offsets`` giving each pair's slice, so U(x) = {u : r(x, u) ≠ ∅}."""
+
     n_states: int
     n_inputs: int
     initial: np.ndarray            # state ids
@@ -44,6 +48,7 @@ class FiniteSystem:
 
     @property
     def n_transitions(self) -> int:
+        """The number of transitions."""
         return int(len(self.src))
 
     def post(self, x: int, u: int) -> np.ndarray:

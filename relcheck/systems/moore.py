@@ -29,12 +29,15 @@ class _Partition:
         self.marked = [0] * len(blocks)
 
     def size(self, b) -> int:
+        """The number of states in block ``b``."""
         return self.end[b] - self.start[b]
 
     def members(self, b):
+        """The states of block ``b``."""
         return self.elems[self.start[b]:self.end[b]]
 
     def mark(self, s) -> int:
+        """Mark state ``s`` in its block (moved into the block's marked prefix); returns the block."""
         b = self.block_of[s]
         i, j = self.pos[s], self.start[b] + self.marked[b]
         if i >= j:                       # not marked yet: swap into the marked prefix

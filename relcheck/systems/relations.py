@@ -21,20 +21,27 @@ from .abstraction import GridSystem
 
 @dataclass
 class RelationModel:
+    """A relation of the design on its grid: R(ε) (eq. R(epsilon)_ex) or Ř(ε) (eq.
+    checkR(epsilon)_ex), with its exact norm, radius ρ, input matching and d map
+    (docs/semantics.md §1.1)."""
+
     rel: Relation
     grid: GridSystem
     plant: Plant
 
     @property
     def n(self) -> int:
+        """The plant's state dimension n."""
         return self.plant.n
 
     @cached_property
     def norm(self) -> Norm:
+        """The relation's norm ‖W·‖ (:class:`relcheck.encode.norms.Norm`: exact value and encodings)."""
         return Norm.of(self.rel.norm, self.n, self.rel.weights)
 
     @property
     def weights(self) -> tuple[Fraction, ...]:
+        """The weights W = diag(weights) of the norm."""
         return self.norm.weights
 
     def radius(self, eps: Fraction) -> Fraction:
@@ -51,10 +58,12 @@ class RelationModel:
         return self.norm.within(a, b, bound)
 
     def distance_text(self, a, b) -> str:
+        """‖W(a − b)‖ for a report (exact; ``sqrt(…)`` for the 2-norm)."""
         v = self.norm_value([Fraction(x) - Fraction(y) for x, y in zip(a, b)])
         return f"sqrt({fmt(v)})" if self.rel.norm == "2" else fmt(v)
 
     def d(self, u_first, u_second) -> Fraction:
+        """d(a, b) = scale·‖a − b‖ + offset on input vectors (ď for Ř; docs/semantics.md §1.9)."""
         return self.rel.d(u_first, u_second)
 
     # -------------------------------------------------------------- input matching
