@@ -16,6 +16,7 @@ DESIGNS = ("mizoguchi-ushio-2016", "quantized-inputs")
 
 
 def regenerate(name: str, root: Path, jobs: int = 1, progress=None):
+    """Certify the shipped design ``name`` with its queries kept and rewrite ``root/name``."""
     from .pipeline.certify import certify
     from .io.loader import load_design
     from .obligations.context import Options
@@ -37,6 +38,7 @@ def summary(report: dict) -> dict:
 
 
 def main(argv=None) -> int:
+    """``python -m relcheck.proofs [--root DIR] [--only NAME …] [--jobs N]``."""
     p = argparse.ArgumentParser(prog="python -m relcheck.proofs", description=__doc__.splitlines()[0])
     p.add_argument("--root", default="proofs", help="the proofs/ directory (default: ./proofs)")
     p.add_argument("--only", nargs="+", choices=DESIGNS)

@@ -78,6 +78,7 @@ def budget(max_memory: int | None) -> tuple[int, str]:
 
 
 def size_text(b: int) -> str:
+    """A byte count for a message (``1.5 GiB``; ``about 2^N bytes`` beyond 2⁷⁰)."""
     for unit, k in (("TiB", 2 ** 40), ("GiB", 2 ** 30), ("MiB", 2 ** 20), ("KiB", 2 ** 10)):
         if b >= k:
             if b >= 2 ** 70:
@@ -116,6 +117,7 @@ def tables_for(command: str, design, engine: str = "auto", only=None) -> list[st
 
 
 def estimates(design, names) -> list[TableEstimate]:
+    """The estimated size of the transition table of each abstraction in ``names``."""
     return [table_estimate(design, n) for n in names]
 
 

@@ -22,6 +22,8 @@ WAY_OUT = ("Coarsen η of that abstraction (halving η on one axis halves its ce
 
 
 def run(args) -> int:
+    """``relcheck certify``: the pipeline (:func:`relcheck.pipeline.certify.certify`), the
+    reports in ``--out`` and the exit code of the overall verdict (0, 1, 3)."""
     d = load_design(args.design)
     require(d, tables_for("certify", d), getattr(args, "max_memory", None), WAY_OUT)
     prog = Progress(not args.quiet)

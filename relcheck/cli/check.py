@@ -41,6 +41,8 @@ def _budgeted(d, args) -> tuple[list[str] | None, Result | None]:
 
 
 def run(args) -> int:
+    """``relcheck check``: the catalogue's obligations (or ``--only``), the table or JSON, the
+    queries in ``--smt2``, and the exit code of their conjunction."""
     d = load_design(args.design)
     if args.only:
         bad = [i for i in args.only if i not in BY_ID]

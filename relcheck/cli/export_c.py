@@ -11,6 +11,8 @@ MAX_BYTES = 64 * 2 ** 20
 
 
 def run(args) -> int:
+    """``relcheck export-c``: validate a saved deployed controller
+    (:meth:`relcheck.systems.deployed.DeployedController.from_json`) and write its C99 files."""
     from ..io.c_export import footprint, write_deployed
     from ..io.outdir import OutputDir
     from ..systems.deployed import DeployedController

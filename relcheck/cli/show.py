@@ -9,6 +9,7 @@ from .budget import require, tables_for
 
 
 def run(args) -> int:
+    """``relcheck show``: the design's summary (:mod:`relcheck.io.summary`), as text or JSON."""
     d = load_design(args.design)
     require(d, tables_for("show", d), getattr(args, "max_memory", None),
             "Coarsen η of that abstraction (halving η on one axis halves its cells), or give a larger "

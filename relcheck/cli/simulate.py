@@ -16,6 +16,8 @@ DEFAULT_OUT = "simulation"
 
 
 def run(args) -> int:
+    """``relcheck simulate``: certify, then run the closed loop with random losses and the
+    runtime monitor (:func:`relcheck.pipeline.simulate.simulate`); write the trace and plots."""
     design = load_design(args.design)
     steps, seed = getattr(args, "steps", 60), getattr(args, "seed", 0)
     if isinstance(steps, bool) or not isinstance(steps, int) or not 0 <= steps <= MAX_STEPS:

@@ -11,6 +11,7 @@ from .exits import EXIT
 
 
 def add_parser(sub, design_arg, positive, executor_args):
+    """Add the ``sweep`` subcommand and its options to ``sub`` (docs/distributed.md, *Sweeps*)."""
     w = sub.add_parser("sweep", help="certify or check every combination of design settings (--set KEY=V1,V2,…)")
     design_arg(w)
     w.add_argument("--set", action="append", required=True, metavar="KEY=V1,V2,…",
@@ -28,6 +29,7 @@ def add_parser(sub, design_arg, positive, executor_args):
 
 
 def run(args) -> int:
+    """``relcheck sweep``: validate every combination, run them on the executor, write the table."""
     from ..pipeline.executor import default_jobs, make_executor
     from ..pipeline.sweep import exit_verdict, execute, parse_set, plan
     from ..pipeline.sweep_table import markdown, write_sweep

@@ -22,6 +22,8 @@ from ..systems.spec import band_candidates, band_region
 
 
 def run(args) -> int:
+    """``relcheck synthesize``: Ŝ_C from the specification, with spec.asr,
+    side.restrictive-rc and thm1.state-feedback; ``--out`` writes Ŝ_C as JSON."""
     d = load_design(args.design)
     require(d, tables_for("synthesize", d), getattr(args, "max_memory", None),
             "Coarsen η of the c-abstraction (halving η on one axis halves its cells); "

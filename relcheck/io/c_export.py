@@ -113,6 +113,7 @@ def _header_comment(D, fp) -> list[str]:
 
 
 def header(D, fp) -> str:
+    """``controller.h``: the C99 interface of the deployed controller D (docs/deployment.md §4)."""
     dim = int(D.measurement.get("dimension", 1))
     udim = len(D.inputs[0]) if D.inputs else 0
     L = _header_comment(D, fp) + [
@@ -142,6 +143,8 @@ def header(D, fp) -> str:
 
 
 def source(D, fp) -> str:
+    """``controller.c``: D's tables (inputs, transitions sorted by measurement level, initial
+    states) and the init/step functions (binary search per state)."""
     lv = levels(D)["levels"]
     dim = int(D.measurement.get("dimension", 1))
     n = D.n_states

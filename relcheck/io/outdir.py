@@ -195,6 +195,7 @@ def _lstat(path):
 
 
 def describe_os_error(e: OSError) -> str:
+    """An OS error for a message: its text and its errno name (``No space left on device (ENOSPC)``)."""
     name = errno.errorcode.get(e.errno, "") if e.errno else ""
     return f"{e.strerror or e}" + (f" ({name})" if name else "")
 
@@ -260,6 +261,7 @@ class _Lock:
                 raise
 
     def release(self):
+        """Release the lock: unlink the lock file while it is still ours, then close it."""
         if self.fd is None:
             return
         try:

@@ -50,6 +50,8 @@ BUNDLE = 64   # obligations with more queries write one script with (reset) betw
 
 
 def smt2_paths(r) -> list[str]:
+    """The paths under ``smt2/`` of ``r``'s kept queries: one file per query, or one
+    ``all.smt2`` (queries separated by ``(reset)``) beyond :data:`BUNDLE` queries."""
     if len(r.smt2) > BUNDLE:
         return [f"{_safe(r.id)}/all.smt2"]
     return [f"{_safe(r.id)}/{i:04d}.smt2" for i in range(len(r.smt2))]
@@ -62,6 +64,7 @@ def _smt2_bodies(r) -> list[str]:
 
 
 def parameters_text(params: dict) -> str:
+    """The tightest-parameter lines of the terminal output."""
     lines = ["", "parameters:"]
     for role, p in params.items():
         lines.append(f"  {role}: claimed κ = {p['claimed_kappa']}, tightest κ = {p['tightest_kappa_text']}"
@@ -100,6 +103,7 @@ def smt2_digests(r) -> list[str]:
 
 
 def certification_json(cert) -> dict:
+    """report.json of a certification (docs/report-schema.md, schema ``relcheck.report/1``)."""
     from ..smt import query as smt
     d = cert.design
     res = []

@@ -193,6 +193,7 @@ class FigureWorker:
             self._done = ([], "interrupted")
 
     def result(self):
+        """``(figure paths, error)`` of the forked figure worker, waiting for it to finish."""
         import os
         import pickle
         if self._pid is None:

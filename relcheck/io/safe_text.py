@@ -119,10 +119,12 @@ class TerminalWriter:
         self._stream = stream
 
     def write(self, text) -> int:
+        """Write ``text`` with control characters made visible (:func:`terminal`)."""
         self._stream.write(terminal(text))
         return len(text)
 
     def flush(self):
+        """Flush the wrapped stream."""
         self._stream.flush()
 
     def __getattr__(self, name):          # fileno, isatty, encoding, buffer, ...

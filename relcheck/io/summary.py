@@ -19,6 +19,9 @@ def _count(k: int):
 
 
 def design_summary(d: Design) -> dict:
+    """The summary of ``relcheck show --json``: dimensions, modes, edges, inputs, and per
+    abstraction its lattice and (when a relation uses it) its table's sizes and the pairs
+    the out-of-domain semantics disables (docs/semantics.md §1.4)."""
     p = d.plant
     used = set(used_abstractions(d))
     out = {"title": d.title, "reference": d.reference, "dimension": p.n, "modes": list(p.modes),
@@ -54,6 +57,7 @@ def _list(items, limit: int = 40) -> str:
 
 
 def format_summary(s: dict) -> str:
+    """The text form of :func:`design_summary` (every name through :func:`one_line`)."""
     L = one_line
     lines = [L(s["title"]), f"  plant: n = {s['dimension']}, modes {L(_list(s['modes']))}, inputs {L(s['inputs'])}",
              f"  mode edges: {L(_list(s['edges']))}"]

@@ -56,6 +56,7 @@ def available() -> bool:
 
 
 def solver_name() -> str:
+    """cvc5 and its version, for the report."""
     import cvc5
     return f"cvc5 {getattr(cvc5, '__version__', '?')}"
 
@@ -67,6 +68,7 @@ def expected_status(text: str) -> str:
 
 
 def query_name(text: str) -> str:
+    """The query id in a script's ``; relcheck query`` comment (``""`` when absent)."""
     m = _NAME.search(text)
     return m.group(1) if m else ""
 
@@ -108,6 +110,7 @@ def solve_cvc5(text: str, timeout_ms: int = 60_000) -> tuple[str, str]:
 
 
 def solve_z3(text: str, timeout_ms: int = 60_000) -> str:
+    """z3's answer to a script (``error`` when z3 cannot read it)."""
     from ..smt.query import check_smt2
     try:
         return check_smt2(text, timeout_ms)
@@ -135,6 +138,7 @@ def _regenerate(cert):
 
 
 def text_sha256(text: str) -> str:
+    """The SHA-256 (hex) of a query text as UTF-8: what report.json's ``smt2_sha256`` holds."""
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 

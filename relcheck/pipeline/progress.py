@@ -7,6 +7,9 @@ import time
 
 
 class Progress:
+    """A progress callable: ``progress(item, stage=…)`` prints ``[elapsed] stage: item`` on
+    stderr when enabled (only the command line creates an enabled one)."""
+
     def __init__(self, enabled: bool = True, stream=None):
         self.enabled = enabled
         self.stream = stream or sys.stderr

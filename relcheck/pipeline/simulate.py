@@ -81,6 +81,7 @@ class Trace:
 
     @property
     def steps(self) -> list:
+        """The records after time 0."""
         return self.records[1:]
 
     def dropouts(self) -> list:
@@ -88,6 +89,7 @@ class Trace:
         return [sum(1 for r in self.steps if r.losses[c]) for c in range(len(self.channels))]
 
     def csv_header(self) -> list:
+        """The column names of trace.csv."""
         n = len(self.records[0].xi)
         m = len(self.records[1].u) if len(self.records) > 1 else 0
         ny = len(self.records[0].y)
@@ -100,6 +102,7 @@ class Trace:
 
     @staticmethod
     def csv_row(r) -> list:
+        """One record as a row of trace.csv (exact values as ``p/q``, floats beside them)."""
         return ([r.time, r.q_from, r.input_index]
                 + [exact_cell(x) for x in r.u] + [float_cell(x) for x in r.u]
                 + [r.edge_map, r.mode] + [int(b) for b in r.losses]
@@ -174,6 +177,7 @@ def channel_labels(plant) -> list:
 
 
 def losses_of(plant, mode) -> tuple:
+    """Per channel, whether mode ``mode`` means a lost packet (the paper's modes are bit strings)."""
     if _bit_modes(plant):
         return tuple(ch == "1" for ch in mode)
     return (mode != plant.modes[0],)

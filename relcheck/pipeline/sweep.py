@@ -59,6 +59,9 @@ class SweepJob:
 
 @dataclass
 class Sweep:
+    """The result of a sweep: the design, the command, the settings, one row per combination,
+    the executor's description and the time."""
+
     design: str
     command: str
     settings: list
@@ -68,6 +71,7 @@ class Sweep:
 
     @property
     def keys(self) -> list[str]:
+        """The swept design keys, in order."""
         return [s.key for s in self.settings]
 
 
@@ -273,6 +277,7 @@ def execute(source: str, jobs: list[SweepJob], executor, settings: list[Setting]
 
 
 def failed_row(job: SweepJob, failure) -> dict:
+    """The row of a combination whose task failed: verdict unknown with the reason, never holds."""
     return {"index": job.index, "values": dict(job.assignment), "verdict": "unknown",
             "reason": f"task failed: {failure.reason}", "error": failure.error, "seconds": None,
             "tightest_kappa_c": None, "tightest_kappa_o": None, "c_states": None, "o_states": None,

@@ -86,6 +86,7 @@ def csv_text(sweep: Sweep) -> str:
 
 
 def sweep_json(sweep: Sweep) -> dict:
+    """sweep.json: the settings, every row and the coarsest certifying combination."""
     return {"schema": SCHEMA, "design": sweep.design, "command": sweep.command,
             "settings": [{"key": s.key, "values": list(s.texts)} for s in sweep.settings],
             "executor": sweep.executor, "seconds": round(sweep.seconds, 3),
