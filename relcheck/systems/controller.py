@@ -354,49 +354,46 @@ class ControllerTable:
 
     @staticmethod
     def from_json(data, path: str = "controller") -> "ControllerTable":
-        from ..model.errors import DesignError
-        from ..model.numbers import parse_number
+        """The controller.json of :meth:`OFController.to_json`, validated with the core of
+        :mod:`relcheck.io.validate` (a DesignError names the key path, e.g.
+        ``controller.states[2].transitions[0].to: not a state id``).  Unknown keys are
+        ignored, as a reader of relcheck's own files does (docs/report-schema.md)."""
+        from ..io.validate import JSON, Table, index, vector
+        t = Table(data, path, dialect=JSON)
+        kind = t.get("kind", required=True)
+        if kind != "relcheck.output-feedback-controller":
+            raise t.err("kind", "not an output-feedback controller", value=kind)
+        vec = lambda v, p: vector(v, p, None, None, JSON)      # noqa: E731
+        inputs = [vec(u, f"{t.sub('inputs')}[{i}]") for i, u in enumerate(t.list("inputs", required=True))]
+        n = len(t.list("states", required=True))
 
-        def need(d, key, typ, p):
-            if not isinstance(d, dict) or key not in d or not isinstance(d[key], typ):
-                raise DesignError(f"{p}.{key}", "missing or of the wrong type", value=None if not isinstance(d, dict) else d.get(key),
-                                  expected=typ.__name__)
-            return d[key]
-        if need(data, "kind", str, path) != "relcheck.output-feedback-controller":
-            raise DesignError(f"{path}.kind", "not an output-feedback controller", value=data.get("kind"))
-        num = lambda v, p: _num(v, p, parse_number, DesignError)
-        inputs = [tuple(num(x, f"{path}.inputs[{i}]") for x in u) for i, u in enumerate(need(data, "inputs", list, path))]
+        def cands(st, key):
+            return [(c.string("mode", required=True), vec(c.get("point", required=True), c.sub("point")))
+                    for c in st.tables(key, required=True)]
         states = []
-        raw = need(data, "states", list, path)
-        for i, st in enumerate(raw):
-            p = f"{path}.states[{i}]"
-            if need(st, "id", int, p) != i:
-                raise DesignError(f"{p}.id", "states must be listed in id order", value=st.get("id"), expected=str(i))
+        for i, st in enumerate(t.tables("states", required=True)):
+            if st.integer("id", required=True) != i:
+                raise st.err("id", "states must be listed in id order", value=st.get("id"), expected=str(i))
             v = st.get("input")
-            if v is not None and not (isinstance(v, int) and 0 <= v < len(inputs)):
-                raise DesignError(f"{p}.input", "not an input index", value=v)
+            if v is not None:
+                index(v, st.sub("input"), len(inputs), what="an input index")
             trans = {}
-            for k, t in enumerate(need(st, "transitions", list, p)):
-                y = tuple(num(x, f"{p}.transitions[{k}].measurement") for x in need(t, "measurement", list, f"{p}.transitions[{k}]"))
-                to = need(t, "to", int, f"{p}.transitions[{k}]")
-                if not 0 <= to < len(raw):
-                    raise DesignError(f"{p}.transitions[{k}].to", "not a state id", value=to)
-                trans[y] = to
-            cand = lambda lst, q: [(need(c, "mode", str, q), tuple(num(x, q) for x in need(c, "point", list, q))) for c in lst]
-            states.append({"candidates": cand(need(st, "candidates", list, p), f"{p}.candidates"),
-                           "observer_candidates": cand(need(st, "observer_candidates", list, p), f"{p}.observer_candidates"),
+            for tr in st.tables("transitions", required=True):
+                y = vec(tr.get("measurement", required=True), tr.sub("measurement"))
+                trans[y] = index(tr.get("to", required=True), tr.sub("to"), n, what="a state id")
+            states.append({"candidates": cands(st, "candidates"), "observer_candidates": cands(st, "observer_candidates"),
                            "observer": st.get("observer"), "input": v, "transitions": trans})
-        initial = need(data, "initial", list, path)
-        if not all(isinstance(i, int) and 0 <= i < len(states) for i in initial):
-            raise DesignError(f"{path}.initial", "not state ids", value=initial)
-        band = {k: num(v, f"{path}.eps_band.{k}") for k, v in need(data, "eps_band", dict, path).items()}
+        initial = t.list("initial", required=True)
+        if not all(isinstance(i, int) and not isinstance(i, bool) and 0 <= i < n for i in initial):
+            raise t.err("initial", "not state ids", value=initial)
+        band_t = t.table("eps_band", required=True)
+        band = {k: band_t.number(k) for k in band_t.data}
         by_y = {}
-        for k, e in enumerate(data.get("initial_by_measurement", [])):
-            p = f"{path}.initial_by_measurement[{k}]"
-            y = tuple(num(x, f"{p}.measurement") for x in need(e, "measurement", list, p))
-            q = need(e, "state", int, p)
+        for e in t.tables("initial_by_measurement", []):
+            y = vec(e.get("measurement", required=True), e.sub("measurement"))
+            q = e.integer("state", required=True)
             if q not in initial:
-                raise DesignError(f"{p}.state", "not an initial state id", value=q)
+                raise e.err("state", "not an initial state id", value=q)
             by_y[y] = q
         return ControllerTable(inputs, list(initial), states, band, by_y)
 
