@@ -18,12 +18,18 @@ from .rounding import round_to
 
 @dataclass
 class SymCell:
+    """A cell of a grid abstraction in a query: the bounded integer indices k and the point
+    x̂ = 2ηk as real terms (docs/semantics.md §2.1)."""
+
     k: list          # integer variables
     point: list      # real terms 2η_i k_i
 
 
 @dataclass
 class SymSucc:
+    """One abstract successor along a mode edge: its rounded indices k' = rd(…), its point,
+    and the formula ``present`` (it lies in the domain; §2.2)."""
+
     edge: Edge
     k: list
     point: list

@@ -31,6 +31,7 @@ class Norm:
 
     @staticmethod
     def of(p: str, n: int, weights=None) -> "Norm":
+        """The norm of a relation: ``p`` with the weights W (all 1 when none are given)."""
         w = tuple(Fraction(x) for x in weights) if weights else tuple(Fraction(1) for _ in range(n))
         return Norm(p, w)
 

@@ -27,6 +27,9 @@ from ..smt.text import Term, abs_, and_, lin
 
 @dataclass
 class PlantSucc:
+    """A plant successor x' = A ξ + B u + c + E w (+ d) as terms, with its disturbance
+    and enclosure variables and their bounds (to be asserted by the caller)."""
+
     terms: list          # x'_i as terms
     w: list              # the disturbance variables (empty without E)
     bounds: list         # formulas w ∈ W and the bound on d

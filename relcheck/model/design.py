@@ -57,6 +57,7 @@ class Box:
     hi: Vec
 
     def contains(self, x) -> bool:
+        """Whether ``lo ≤ x ≤ hi`` (exact)."""
         return all(l <= v <= h for l, v, h in zip(self.lo, x, self.hi))
 
 
@@ -153,6 +154,7 @@ class Edge:
     when: tuple[Vec, ...] | None = None
 
     def enabled(self, u) -> bool:
+        """Whether the edge exists under the plant input ``u`` (always, without ``when``)."""
         return self.when is None or tuple(u) in self.when
 
 
@@ -166,10 +168,12 @@ class InputSet:
 
     @staticmethod
     def finite(values) -> "InputSet":
+        """A finite input set of the given vectors (exact)."""
         return InputSet("finite", tuple(tuple(parse_number(x) for x in v) for v in values))
 
     @property
     def dim(self) -> int:
+        """The input dimension m."""
         return len(self.values[0]) if self.kind == "finite" else len(self.box.lo)
 
 
@@ -186,10 +190,12 @@ class Output:
 
     @staticmethod
     def quantized(C, step=Fraction(1), ties="half-up") -> "Output":
+        """H = step · rd(C ξ / step) with the tie rule ``ties`` (the paper's rd_Z for step 1)."""
         return Output("quantized", C=tuple(tuple(parse_number(x) for x in r) for r in C), step=parse_number(step), ties=ties)
 
     @staticmethod
     def constant(value) -> "Output":
+        """H ≡ ``value`` (the paper's y = 0 when the sensor packet is lost)."""
         return Output("constant", value=tuple(parse_number(v) for v in value))
 
 
@@ -219,6 +225,7 @@ class Plant:
 
     @property
     def m(self) -> int:
+        """The input dimension m."""
         return self.inputs.dim
 
     def edges_from(self, mode: str, u=None) -> tuple[Edge, ...]:
@@ -341,6 +348,7 @@ class LinearConstraint:
     hi: Fraction | None = None
 
     def holds(self, x) -> bool:
+        """Whether ``lo ≤ a · x ≤ hi`` (exact)."""
         v = sum((c * t for c, t in zip(self.a, x)), Fraction(0))
         return (self.lo is None or v >= self.lo) and (self.hi is None or v <= self.hi)
 
@@ -354,6 +362,7 @@ class Region:
     modes: tuple[str, ...] | None = None
 
     def contains(self, mode: str, x) -> bool:
+        """Whether the state (``mode``, ``x``) is in the region."""
         if self.modes is not None and mode not in self.modes:
             return False
         return all(c.holds(x) for c in self.constraints)
@@ -397,16 +406,20 @@ class Design:
 
     @property
     def c_relation(self) -> Relation:
+        """The c-relation R(ε), claimed a (κ, β, λ)-acASR from Ŝ to S (Def. 3)."""
         return self.relations["c"]
 
     @property
     def o_relation(self) -> Relation:
+        """The o-relation Ř(ε), claimed a (κ', β', λ')-acSR from S to Š (Def. 2)."""
         return self.relations["o"]
 
     @property
     def c_abstraction(self) -> GridAbstraction:
+        """The c-abstraction Ŝ (the grid of the c-relation)."""
         return self.abstractions[self.relations["c"].abstraction]
 
     @property
     def o_abstraction(self) -> GridAbstraction:
+        """The o-abstraction Š (the grid of the o-relation)."""
         return self.abstractions[self.relations["o"].abstraction]

@@ -19,6 +19,9 @@ from .strategy import Family, Piece, Run, decide
 
 @dataclass
 class CellState:
+    """The common part of a relation query (docs/semantics.md §2.5): the cell, the plant
+    state ξ, ε and κ (a constant, or the optimiser's variable)."""
+
     cell: object          # SymCell
     xi: list              # the plant state's terms
     eps: object           # ε

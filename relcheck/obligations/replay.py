@@ -202,6 +202,8 @@ def _dist_to_initial(rm, s, pt):
 
 
 def replay_init_acasr(rm: RelationModel, mode, pt, kappa):
+    """Replay a c.acasr.init model (Def. 3, cond. 1): the abstract initial state ``pt`` of
+    ``mode`` has no plant initial state within ρ(κ).  None when it does (not a counterexample)."""
     for s in rm.plant.initial:
         if s.mode == mode and rm.within(pt, _dist_to_initial(rm, s, pt), rm.radius(kappa)):
             return None
@@ -211,6 +213,8 @@ def replay_init_acasr(rm: RelationModel, mode, pt, kappa):
 
 
 def replay_init_acsr(rm: RelationModel, mode, x0, kappa):
+    """Replay an o.acsr.init model (Def. 2, cond. 1): the plant initial state ``x0`` has no
+    abstract initial state within ρ(κ).  None when it does or ``x0`` is not initial."""
     ok_entry = any(s.mode == mode and (s.point == tuple(x0) if s.point is not None else s.box.contains(x0))
                    for s in rm.plant.initial)
     if not ok_entry:
@@ -224,6 +228,8 @@ def replay_init_acsr(rm: RelationModel, mode, x0, kappa):
 
 
 def replay_monotone(rm: RelationModel, k, xi, e1, e2):
+    """Replay a monotonicity model: (cell, ξ) ∈ R(e1) but ∉ R(e2) with κ ≤ e1 ≤ e2.
+    None when that is not so."""
     if not (rm.rel.kappa <= e1 <= e2):
         return None
     pt = rm.grid.lattice.point(k)
@@ -235,6 +241,8 @@ def replay_monotone(rm: RelationModel, k, xi, e1, e2):
 
 
 def replay_output_consistency(rm: RelationModel, mode, k, x1, x2, eps):
+    """Replay an output-condition model (Sec. 3): x1 and x2 both within ρ(ε) of the cell,
+    with H(x1) ≠ H(x2).  None when that is not so."""
     pt = rm.grid.lattice.point(k)
     rho = rm.radius(eps)
     if eps < rm.rel.kappa or not rm.within(x1, pt, rho) or not rm.within(x2, pt, rho):

@@ -45,6 +45,8 @@ def induced_norm(A, weights, norm: str):
 
 
 def smallest_beta(ctx: CheckContext, role: str):
+    """The smallest β that can hold at all: the largest induced norm ‖W A_e W⁻¹‖ over the
+    plant's maps (exact; a sympy algebraic number for the 2-norm; docs/semantics.md §2.9)."""
     rm = ctx.relation(role)
     vals = [induced_norm(rm.plant.maps[e.map].A, rm.weights, rm.rel.norm) for e in rm.plant.edges]
     if rm.rel.norm == "2":
@@ -212,4 +214,5 @@ def _bisect(ctx, role, step, lo_init, iters=24) -> dict:
 
 
 def tightest_parameters(ctx: CheckContext) -> dict:
+    """report.json's ``parameters.tightest``: :func:`tightest_kappa` for ``c`` and ``o``."""
     return {role: tightest_kappa(ctx, role) for role in ("c", "o")}

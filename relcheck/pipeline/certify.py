@@ -5,7 +5,7 @@ Stages: abstractions → relation obligations (Defs. 2, 3, Sec. 3, side assumpti
 synthesis of Ŝ_C → spec.asr, side.restrictive-rc, thm1 → observer → controller →
 ctrl.nonblocking, thm2, thm3, thm4.  The overall verdict is that of thm4.closed-loop,
 established by the theorem when every hypothesis holds, or directly (as for the paper,
-whose output condition fails: READING.md, decision 6); the report says which.
+whose output condition fails: docs/semantics.md §1.6); the report says which.
 """
 from __future__ import annotations
 
@@ -26,6 +26,10 @@ PAPER = {"observer_states": 10, "controller_states": 27,
 
 @dataclass
 class Certification:
+    """The outcome of :func:`certify`: the results in pipeline order, Ŝ_C, the controller,
+    the overall verdict with its basis and failed stage (docs/semantics.md §5.5), sizes,
+    tightest parameters, ``extra`` and the time (report.json: docs/report-schema.md)."""
+
     design: object
     ctx: CheckContext
     results: list = field(default_factory=list)
@@ -42,6 +46,7 @@ class Certification:
     figure_worker: object = field(default=None, repr=False)   # report_figures.FigureWorker, when started
 
     def result(self, oid):
+        """The result of obligation ``oid`` (None when it was not run)."""
         return next((r for r in self.results if r.id == oid), None)
 
 
@@ -103,11 +108,13 @@ class _Relations:
             say("relation obligations and tightest κ (in the background)", stage="obligations")
 
     def cancel(self):
+        """Stop the background relation obligations (kills the child)."""
         if not self.done:
             self.done = True
             self.bg.cancel()
 
     def join(self):
+        """Wait for the relation obligations and put their results first."""
         if not self.done:
             results, params = self.bg.result()      # (if interrupted here, cancel() still kills the child)
             self.done = True

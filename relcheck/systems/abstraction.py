@@ -3,7 +3,7 @@
 ``r̂(x̂, û)`` holds, for every mode edge ``m → m'`` with map ``(A, B, c)``, the state
 ``(rd(A x̂ + B û + c), m')``.  The rounding is exact integer arithmetic on the lattice
 indices (``x̂ = 2ηk``), vectorised with numpy.  A successor outside the domain box
-disables ``û`` at ``x̂`` (``block``) or is removed (``drop``) (READING.md, decision 4).
+disables ``û`` at ``x̂`` (``block``) or is removed (``drop``) (docs/semantics.md §1.4).
 
 Disturbances ``E w`` are not part of the abstraction: it is built from the nominal map
 (``w = 0``) and the relation obligations quantify over every ``w ∈ W``, so κ has to
@@ -48,10 +48,12 @@ class TableEstimate:
 
     @property
     def transitions(self) -> int:
+        """An upper bound on the transitions: cells · inputs · edges."""
         return self.cells * self.inputs * self.edges
 
     @property
     def bytes(self) -> int:
+        """The estimated peak bytes of building the table (docs/design-format.md, *Resource budget*)."""
         return (BYTES_PER_TRANSITION * self.transitions + BYTES_PER_CELL_AXIS * self.n * self.cells
                 + BYTES_PER_PAIR * self.cells * self.modes * self.inputs + 2 ** 20)
 
@@ -93,6 +95,7 @@ class GridSystem:
 
     @property
     def system(self) -> FiniteSystem:
+        """The finite system Ŝ (Def. 1), built on first use."""
         return self._build()
 
     @property
@@ -128,16 +131,20 @@ class GridSystem:
 
     @property
     def modes(self) -> tuple[str, ...]:
+        """The plant's modes (the abstraction has the plant's mode edges; docs/semantics.md §1.12)."""
         return self.plant.modes
 
     @property
     def ncells(self) -> int:
+        """The number of lattice cells per mode."""
         return self.lattice.size
 
     def state_id(self, mode: str, k) -> int:
+        """The state id of (``mode``, lattice index ``k``)."""
         return self.plant.mode_index(mode) * self.ncells + self.lattice.index_of(k)
 
     def state_of(self, sid: int) -> tuple[str, tuple[int, ...]]:
+        """(mode, lattice index) of the state id ``sid``."""
         got = self._state_cache.get(sid)
         if got is None:
             m, c = divmod(int(sid), self.ncells)
@@ -145,11 +152,13 @@ class GridSystem:
         return got
 
     def describe_state(self, sid: int) -> dict:
+        """The state ``sid`` for a report: mode, index and exact point."""
         mode, k = self.state_of(sid)
         return {"mode": mode, "index": list(k), "point": [str(x) for x in self.lattice.point(k)]}
 
     @property
     def inputs(self) -> tuple[tuple[Fraction, ...], ...]:
+        """The abstract inputs Û of the abstraction."""
         return self.spec.inputs
 
 

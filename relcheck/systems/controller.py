@@ -1,5 +1,5 @@
 """The output-feedback controller bar-S_C = bold-S_C ×_{bold-R_C(ε)} S̃ (Defs. 6, 7, Thm. 4),
-built reachable-only and output-determined (READING.md, decision 7).
+built reachable-only and output-determined (docs/semantics.md §1.7).
 
 A controller state is ``(bold-x̂_C, x̃)``: the candidate set of Ŝ_C states (R̂_C is the
 identity, so bold-x̂ = bold-x̂_C) and the observer state.  The controller applies an input
@@ -7,9 +7,10 @@ identity, so bold-x̂ = bold-x̂_C) and the observer state.  The controller appl
 the matched u and the observer the matched ǔ.  On a measurement y' the observer moves to
 ``x̃' = r̃(x̃, ǔ, y')`` and the candidates to the successors ``x̂' ∈ r̂_C(x̂_C, û_C)`` that are
 consistent, through bold-R(ε) (eq. def_bf_R(epsilon)), with some plant state: ∃ξ related
-to a current candidate (ε1* = κ/(1−β)) and to a current observer candidate
-(ε2* = κ'/(1−β')), whose successor x' satisfies H(x') = y', (x̂', x') ∈ R_X(ε1*) and
-(x', x̌') ∈ Ř_X(ε2*) for some x̌' ∈ x̃'.
+to a current candidate at ε1* = (κ + λ·d_max)/(1 − β) and to a current observer candidate
+at ε2* = (κ' + λ'·ď_max)/(1 − β') (the band's tops, docs/semantics.md §1.8), whose
+successor x' satisfies H(x') = y', (x̂', x') ∈ R_X(ε1*) and (x', x̌') ∈ Ř_X(ε2*) for some
+x̌' ∈ x̃'.
 """
 from __future__ import annotations
 
@@ -26,6 +27,11 @@ from .relations import RelationModel
 
 @dataclass
 class OFController:
+    """The output-feedback controller bar-S_C (Def. 4 applied to bold-S_C and S̃, Thm. 4),
+    built reachable-only: each state is (candidates bold-x̂_C, observer state x̃), with the
+    input chosen by the belief game and one successor per measurement (docs/semantics.md
+    §1.7, §4)."""
+
     c: RelationModel
     o: RelationModel
     sc: object                  # synthesis.ControllerAutomaton (Ŝ_C)
@@ -55,9 +61,12 @@ class OFController:
 
     @property
     def cgrid(self):
+        """The c-abstraction Ŝ."""
         return self.c.grid
 
     def intern(self, key) -> int:
+        """The id of the controller state ``key`` (a new id when first seen; more than the cap
+        is a :class:`LimitExceeded`)."""
         if key not in self.index:
             if len(self.states) >= self.cap:
                 raise LimitExceeded(f"controller state cap exceeded: more than {self.cap} reachable controller states "
@@ -113,7 +122,7 @@ class OFController:
         plant = self.c.plant
         obs_init = self.observer.initial_beliefs()
         # the controller only sees y0: its initial candidates are the x̂_C0 related (at κ)
-        # to some plant initial point with that measurement (output-determined, decision 7)
+        # to some plant initial point with that measurement (output-determined, docs/semantics.md §1.7)
         from .observer import initial_related
         by_y: dict = {y0: set() for y0 in obs_init}
         for s in plant.initial:
@@ -313,6 +322,7 @@ class OFController:
         return list(reversed(steps))
 
     def candidates_of(self, qid) -> list:
+        """The candidates of controller state ``qid`` for a report (mode, index, point)."""
         return [self.cgrid.describe_state(self.sc.states[i]) for i in sorted(self.states[qid][0])]
 
     def to_json(self) -> dict:
@@ -398,6 +408,7 @@ class ControllerTable:
         return ControllerTable(inputs, list(initial), states, band, by_y)
 
     def to_json(self) -> dict:
+        """controller.json again (the form :meth:`from_json` reads)."""
         from ..model.numbers import to_json_number as j
         return {"format": 1, "kind": "relcheck.output-feedback-controller",
                 "eps_band": {k: j(v) for k, v in self.eps_band.items()},
@@ -421,7 +432,7 @@ def _num(v, p, parse, err):
 
 
 def _bands(ctx):
-    """The band tops (ε1*, ε2*) of R and Ř (READING.md, decision 8)."""
+    """The band tops (ε1*, ε2*) of R and Ř (docs/semantics.md §1.8)."""
     c, o = ctx.relation("c"), ctx.relation("o")
     plant = ctx.design.plant
     finite = plant.inputs.values if plant.inputs.kind == "finite" else None

@@ -1,11 +1,11 @@
-"""The symbolic observer S̃ (Def. 5, Thm. 2), implementable form (READING.md, decisions 6–8).
+"""The symbolic observer S̃ (Def. 5, Thm. 2), implementable form (docs/semantics.md §1.6–1.8).
 
 States are non-empty sets of o-abstract states.  The initial state comes from the first
 measurement y0.  On o-input ǔ and measurement y', a candidate x̌' ∈ ř(x̌, ǔ) of some
 x̌ ∈ x̃ is kept only if some plant state ξ with (ξ, x̌) ∈ Ř_X(ε*) has, under a plant input
 matched to ǔ, a successor x' with (x', x̌') ∈ Ř_X(κ' + β'ε* + λ'ď) and H(x') = y' — as in
 the proof of Thm. 2.  ε* = (κ' + λ' ď_max)/(1 − β') is the top of the band the error
-bound can reach from ε0 = κ' (decision 8); each test is an exact LRA query.  No output
+bound can reach from ε0 = κ' (§1.8); each test is an exact LRA query.  No output
 condition is needed.  Built on the fly, reachable part only, with a state cap.
 """
 from __future__ import annotations
@@ -39,6 +39,8 @@ def max_d(rm: RelationModel, first_inputs, second_inputs) -> Fraction:
 
 
 def band_top(rm: RelationModel, dmax: Fraction) -> Fraction:
+    """The top of the ε band, (κ + λ·d_max)/(1 − β) for the largest d over matched inputs
+    ``dmax`` (docs/semantics.md §1.8)."""
     return (rm.rel.kappa + rm.rel.lam * dmax) / (1 - rm.rel.beta)
 
 
@@ -117,9 +119,12 @@ class Observer:
 
     @property
     def grid(self):
+        """The o-abstraction Š."""
         return self.rm.grid
 
     def intern(self, belief: frozenset) -> int:
+        """The id of the observer state ``belief`` (a new id when first seen; more than the cap
+        is a :class:`LimitExceeded`)."""
         if belief not in self.index:
             if len(self.beliefs) >= self.cap:
                 raise LimitExceeded(f"observer state cap exceeded: more than {self.cap} reachable observer states "
@@ -130,6 +135,8 @@ class Observer:
 
     # -- Def. 5 / proof of Thm. 2, item 1: x̃0 = {x̌0 : ∃x0 ∈ X0: H(x0) = y0 ∧ (x0, x̌0) ∈ Ř_X(κ')}
     def initial_beliefs(self) -> dict:
+        """``{y0: observer id}``: x̃0(y0) for each first measurement y0, the o-states related
+        at κ' to a plant initial state that measures y0 (Def. 5; proof of Thm. 2, item 1)."""
         if self.initial:
             return self.initial
         rm, plant = self.rm, self.rm.plant
@@ -284,4 +291,5 @@ class Observer:
         return len(self.beliefs)
 
     def describe(self, bid: int) -> list:
+        """The candidates of observer state ``bid`` for a report (mode, index, point)."""
         return [self.grid.describe_state(s) for s in sorted(self.beliefs[bid])]

@@ -80,16 +80,20 @@ class Engine:
         return self.rho(bc + self.rel.beta * eps)
 
     def point(self, cell):
+        """The lattice point of cell number ``cell``."""
         return self.lat.point(self.lat.k_of(cell))
 
     def kp_of(self, cells):
+        """The lattice indices of the cell numbers ``cells``, one int64 array per axis."""
         idx = np.unravel_index(np.asarray(cells, dtype=np.int64), self.lat.shape)
         return [ix.astype(np.int64) + lo for ix, lo in zip(idx, self.lat.k_lo)]
 
     def endpoints(self):
+        """The ends of the ε range to check: [lo] when it is a point or unbounded, else [lo, hi]."""
         return [self.lo] if self.hi is None or self.hi == self.lo else [self.lo, self.hi]
 
     def zero(self):
+        """The zero vector of the state dimension."""
         return [Fraction(0)] * self.lat.n
 
     def check(self, q):

@@ -160,6 +160,7 @@ class SupProblem:
 
     # ------------------------------------------------------------ solver and LP
     def variables(self):
+        """The names of the real variables of the tree, sorted."""
         names = set()
         _collect(self.tree, names)
         names.discard("")

@@ -30,6 +30,7 @@ INT64_SAFE = 2 ** 62
 
 
 def sgn(x) -> int:
+    """The sign of ``x``: −1, 0 or 1."""
     return (x > 0) - (x < 0)
 
 
@@ -44,6 +45,7 @@ class Succ:
     counts: dict                        # target mode index -> int (N,)
 
     def count(self, t: int, n: int) -> np.ndarray:
+        """The number of successors in target mode ``t`` of each of the ``n`` cells."""
         c = self.counts.get(t)
         return c if c is not None else np.zeros(n, dtype=np.int64)
 
