@@ -219,3 +219,53 @@ def test_readme_command_table_options_exist():
         known = {s for a in sub.choices[cmd]._actions for s in a.option_strings}
         for opt in re.findall(r"--[a-z][a-z0-9-]*", usage):
             assert opt in known, f"README: relcheck {cmd} has no option {opt}"
+
+
+# ------------------------------------------------------------------------ docstrings
+# Files being rewritten on another branch (the executor, the closed-loop split): their
+# docstrings are added when that work is merged.  An entry that is complete fails the test,
+# so the list cannot go stale.
+DOCSTRINGS_PENDING = {
+    "relcheck/obligations/closed.py", "relcheck/obligations/strategy.py", "relcheck/obligations/thm2.py",
+    "relcheck/pipeline/executor.py", "relcheck/pipeline/dask_executor.py",
+    "relcheck/smt/task.py",
+}
+
+
+def _public_without_docstring(src: str) -> list[str]:
+    """``"line name"`` of each public definition of ``src`` without a docstring:
+    module-level functions and classes, and the methods of public classes (at any depth),
+    whose names have no leading underscore.  Functions nested in functions are local."""
+    import ast
+    out = []
+
+    def walk(body, prefix):
+        for n in body:
+            if isinstance(n, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)) and not n.name.startswith("_"):
+                if ast.get_docstring(n) is None:
+                    out.append(f"{n.lineno} {prefix}{n.name}")
+                if isinstance(n, ast.ClassDef):
+                    walk(n.body, f"{prefix}{n.name}.")
+    walk(ast.parse(src).body, "")
+    return out
+
+
+def test_every_public_definition_has_a_docstring():
+    missing, pending_done = [], []
+    for path in sorted((ROOT / "relcheck").rglob("*.py")):
+        rel = str(path.relative_to(ROOT))
+        found = _public_without_docstring(path.read_text("utf-8"))
+        if rel in DOCSTRINGS_PENDING:
+            if not found:
+                pending_done.append(rel)
+            continue
+        missing += [f"{rel}:{f}" for f in found]
+    assert not missing, f"{len(missing)} public definitions without a docstring:\n" + "\n".join(missing)
+    assert not pending_done, f"complete now, remove from DOCSTRINGS_PENDING: {pending_done}"
+
+
+def test_the_docstring_count_sees_what_it_must():
+    src = ('def f():\n    def g():\n        pass\nclass A:\n    """A."""\n    def m(self):\n        pass\n'
+           '    def _p(self):\n        pass\n    class C:\n        def n(self):\n            """N."""\n'
+           'class _B:\n    def q(self):\n        pass\n')
+    assert [s.split(" ")[1] for s in _public_without_docstring(src)] == ["f", "A.m", "A.C"]
