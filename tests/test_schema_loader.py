@@ -148,3 +148,16 @@ def test_new_map_and_edge_keys_in_schema_and_loader(what, maps, accepted, valida
     p.write_text(BASE.replace(MAP, maps, 1), encoding="utf-8")
     refused_by_schema = _check(p, validator, expect_loader="accepted" if accepted else "refused")
     assert refused_by_schema is (not accepted)     # each of these problems is visible to the schema
+
+
+@pytest.mark.parametrize("extra,ok", [
+    ('directions = [[1]]\n', True),
+    ('directions = [[1]]\nnorm = "1"\n', False),
+    ('directions = [[1]]\nweights = [1]\n', False),
+    ('directions = []\n', False),
+])
+def test_schema_knows_polyhedral_directions(extra, ok, validator):
+    """relations.*.directions (a polyhedral ∞-norm, on main since cec4487): the schema's
+    half of the agreement; the loader's half is the corpus tests above once it reads the key."""
+    data = tomllib.loads(BASE.replace('[relations.c]\n', '[relations.c]\n' + extra, 1))
+    assert validator.is_valid(data) is ok
