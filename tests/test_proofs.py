@@ -31,7 +31,7 @@ def test_paper_certificate_content():
     rep = _committed("mizoguchi-ushio-2016")
     v = {o["id"]: o["verdict"] for o in rep["obligations"]}
     assert rep["verdict"] == "certified"
-    assert v["o.output-consistency"] == "violated"     # READING.md decision 6
+    assert v["o.output-consistency"] == "violated"     # docs/semantics.md §1.6
     advice = {o["id"] for o in rep["obligations"] if o["details"].get("part_of_verdict") is False}
     assert advice == {"spec.plant"}                  # the lattice guarantee: advice, not claimed
     assert all(v[i] == "holds" for i in v if i not in {"o.output-consistency"} | advice)

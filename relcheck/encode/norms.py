@@ -39,6 +39,8 @@ class Norm:
 
     @staticmethod
     def of(p: str, n: int, weights=None, directions=None) -> "Norm":
+        """The norm of a relation: ``p`` with the weights W (all 1 when none are given), or
+        the polyhedral ∞-norm ``max_i |t_i · v|`` of the ``directions`` t_i."""
         if directions:
             return Norm(p, tuple(tuple(Fraction(x) for x in r) for r in directions), False)
         w = tuple(Fraction(x) for x in weights) if weights else tuple(Fraction(1) for _ in range(n))
