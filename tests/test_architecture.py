@@ -66,12 +66,7 @@ ONLY_IN = {
 
 MAX_MODULE_LINES, MAX_FUNCTION_LINES = 600, 100
 # "path" (a module) or "path:qualified.name" (a function): why it is longer
-TOO_LONG = {
-    "relcheck/io/loader.py":
-        "660 lines: the design loader, being split by section by the lead (issue 15); nothing else is over 600",
-    "relcheck/io/loader.py:_abstraction":
-        "102 lines: one [abstractions.NAME] table read key by key; split with the loader",
-}
+TOO_LONG: dict[str, str] = {}
 
 
 def _module_name(path: Path) -> str:

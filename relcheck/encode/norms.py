@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from functools import cached_property
 
+from ..model.linalg import solve
 from ..smt.text import Term, abs_, and_, ite, lin, or_, real_literal
 
 
@@ -64,7 +65,7 @@ class Norm:
         planes = [(r, s) for r in self.rows for s in (1, -1)]
         out = set()
         for combo in itertools.combinations(range(len(planes)), n):
-            v = _solve([planes[c][0] for c in combo], [Fraction(planes[c][1]) for c in combo])
+            v = solve([planes[c][0] for c in combo], [Fraction(planes[c][1]) for c in combo])
             if v is not None and all(abs(sum((t * x for t, x in zip(r, v)), Fraction(0))) <= 1 for r in self.rows):
                 out.add(tuple(v))
         return tuple(sorted(out))
@@ -254,29 +255,6 @@ class Norm:
                     atoms += [f"(< {bare[i]} {real_literal(dc - r)})", f"(> {bare[i]} {real_literal(dc + r)})"]
             out.append(or_(*atoms))
         return out
-
-def _solve(M, b):
-    """The exact solution of the square system M v = b (None when M is singular)."""
-    n = len(M)
-    a = [[Fraction(x) for x in row] + [Fraction(y)] for row, y in zip(M, b)]
-    for col in range(n):
-        piv = next((r for r in range(col, n) if a[r][col] != 0), None)
-        if piv is None:
-            return None
-        a[col], a[piv] = a[piv], a[col]
-        for r in range(n):
-            if r != col and a[r][col] != 0:
-                f = a[r][col] / a[col][col]
-                a[r] = [x - f * y for x, y in zip(a[r], a[col])]
-    return [a[i][n] / a[i][i] for i in range(n)]
-
-
-def full_column_rank(rows) -> bool:
-    """Whether the k × n matrix ``rows`` has rank n (so ``max_i |t_i · v|`` is a norm)."""
-    n = len(rows[0])
-    return any(_solve([rows[i] for i in combo], [0] * n) is not None
-               for combo in itertools.combinations(range(len(rows)), n))
-
 
 def dmap_term(dm, first, second) -> Term:
     """``d(a, b) = scale·‖a − b‖ + offset`` of a d map (Def. 2's d, ď, d̄: docs/semantics.md

@@ -74,6 +74,28 @@ def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
                     hint="coarsen η or shrink [lo, hi]")
     ties = t.string("ties", default="half-up", choices=TIE_RULES)
     ood = t.string("out_of_domain", default="block", choices=DOMAIN_SEMANTICS)
+    inputs = _abstract_inputs(t, plant)
+    if plant.switched:
+        for mode in plant.modes:
+            for u in inputs:
+                if not plant.edges_from(mode, u):
+                    raise t.err("inputs", f"the abstract input [{', '.join(map(fmt, u))}] has no dynamics in mode {mode!r}",
+                                value=list(u), hint="a switched plant's edges name the input values they run under "
+                                                    "(`when`): use abstract inputs that some edge of every mode names")
+    initial = _abstract_initial(t, plant, eta, ties)
+    box = Box(lo, hi)
+    for mode, p in initial:
+        if not box.contains(p):
+            raise t.err("initial", "an initial state lies outside the abstraction's domain",
+                        value=list(p), expected=f"inside [{', '.join(map(fmt, lo))}] × [{', '.join(map(fmt, hi))}]")
+    t.finish()
+    return GridAbstraction(name=name, eta=eta, domain=box, ties=ties, out_of_domain=ood,
+                           inputs=tuple(inputs), initial=tuple(initial))
+
+
+def _abstract_inputs(t: _Table, plant: Plant) -> tuple:
+    """``abstractions.NAME.inputs``: "plant" (the finite plant input set), explicit
+    ``values``, or a ``grid`` over a box input set."""
     inp = t.get("inputs", "plant")
     if inp == "plant":
         if plant.inputs.kind != "finite":
@@ -109,13 +131,13 @@ def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
         it.finish()
     else:
         raise t.err("inputs", 'must be "plant" or a table', value=inp)
-    if plant.switched:
-        for mode in plant.modes:
-            for u in inputs:
-                if not plant.edges_from(mode, u):
-                    raise t.err("inputs", f"the abstract input [{', '.join(map(fmt, u))}] has no dynamics in mode {mode!r}",
-                                value=list(u), hint="a switched plant's edges name the input values they run under "
-                                                    "(`when`): use abstract inputs that some edge of every mode names")
+    return tuple(inputs)
+
+
+def _abstract_initial(t: _Table, plant: Plant, eta, ties) -> list:
+    """``abstractions.NAME.initial``: explicit lattice points, or the plant's initial points
+    rounded to the lattice."""
+    n = plant.n
     init_v = t.get("initial")
     initial = []
     if init_v is None:
@@ -137,14 +159,7 @@ def _abstraction(name: str, t: _Table, plant: Plant) -> GridAbstraction:
                 if (x / (2 * e)).denominator != 1:
                     raise it.err("point", f"coordinate {j} is not a lattice point 2ηk", value=x)
             initial.append((mode, p))
-    box = Box(lo, hi)
-    for mode, p in initial:
-        if not box.contains(p):
-            raise t.err("initial", "an initial state lies outside the abstraction's domain",
-                        value=list(p), expected=f"inside [{', '.join(map(fmt, lo))}] × [{', '.join(map(fmt, hi))}]")
-    t.finish()
-    return GridAbstraction(name=name, eta=eta, domain=box, ties=ties, out_of_domain=ood,
-                           inputs=tuple(inputs), initial=tuple(initial))
+    return initial
 
 
 def _grid_points(box: Box, step):
@@ -242,7 +257,7 @@ def _relation(name: str, t: _Table, design_abs: dict, plant: Plant) -> Relation:
 def _directions(t: _Table, norm: str, weights, n: int):
     """``directions``: the rows t_i of a polyhedral ∞-norm ‖v‖ = max_i |t_i · v|
     (docs/design-format.md, relations)."""
-    from ..encode.norms import full_column_rank
+    from ..model.linalg import full_column_rank
     if norm != "inf":
         raise t.err("directions", "directions define a polyhedral ∞-norm", value=norm, hint='use norm = "inf"')
     if weights is not None:

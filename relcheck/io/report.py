@@ -1,6 +1,8 @@
 """Reports: the terminal table, SMT-LIB2 files, report.json and report.md."""
 from __future__ import annotations
 
+from fractions import Fraction
+
 import hashlib
 import re
 from pathlib import Path
@@ -192,6 +194,15 @@ def certification_markdown(cert, figures=()) -> str:
         ce = ex["thm4_every_epsilon"].get("counterexample")
         if ce:
             L.append(f"\nOutside the band: {T(ce['summary'])}")
+    if "enclosures" in ex:
+        L += ["", "## Sampled maps", "",
+              "Each continuous-time map is sampled with a validated enclosure: the map used is the rational centre, and "
+              "every obligation quantifies over the enclosure term within the radii (docs/semantics.md §1.13; the exact "
+              "centres and radii: `relcheck show DESIGN --json`).", "",
+              "| map | τ | widest radius (enclosure width) |", "|---|---|---|"]
+        for name, e in ex["enclosures"].items():
+            w = Fraction(e["width"])
+            L.append(f"| {md_code(name)} | {T(e['tau'])} | {T(e['width']) if w == 0 else f'≈ {float(w):.3g}'} |")
     if "plant_guarantee" in ex:
         L += _md_plant_guarantee(ex["plant_guarantee"])
     L += ["", "## Obligations", ""]

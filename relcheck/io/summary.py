@@ -7,6 +7,8 @@ through :func:`relcheck.io.safe_text.one_line`.
 """
 from __future__ import annotations
 
+from fractions import Fraction
+
 from ..systems.abstraction import build_abstraction, used_abstractions
 from ..model.design import Design
 from ..model.numbers import fmt
@@ -25,7 +27,7 @@ def design_summary(d: Design) -> dict:
     p = d.plant
     used = set(used_abstractions(d))
     out = {"title": d.title, "reference": d.reference, "dimension": p.n, "modes": list(p.modes),
-           "edges": [f"{e.source}→{e.target} ({e.map})" for e in p.edges],
+           "edges": [f"{e.source}→{e.target} ({e.map})" + _guard_text(e) for e in p.edges],
            "inputs": ([[fmt(x) for x in u] for u in p.inputs.values] if p.inputs.kind == "finite"
                       else {"box": [[fmt(x) for x in p.inputs.box.lo], [fmt(x) for x in p.inputs.box.hi]]}),
            "abstractions": {}, "relations": {}, "unused_abstractions": sorted(set(d.abstractions) - used)}
@@ -47,6 +49,36 @@ def design_summary(d: Design) -> dict:
         out["relations"][name] = {"abstraction": r.abstraction, "kind": r.kind, "kappa": fmt(r.kappa),
                                   "beta": fmt(r.beta), "lambda": fmt(r.lam), "norm": r.norm,
                                   "inputs": r.matching.kind}
+        if r.directions:
+            out["relations"][name]["directions"] = [[fmt(x) for x in row] for row in r.directions]
+    sampled = sampled_maps(d)
+    if sampled:
+        out["sampled_maps"] = sampled
+    return out
+
+
+def _guard_text(e) -> str:
+    return "" if e.when is None else " when u ∈ {" + ", ".join("(" + ", ".join(fmt(x) for x in u) + ")" for u in e.when) + "}"
+
+
+def _exact(M) -> list[list[str]]:
+    return [[str(x) for x in row] for row in M]
+
+
+def sampled_maps(d: Design) -> dict:
+    """Each sampled (continuous-time) map's enclosure as exact rational strings ("p/q"):
+    τ, the centres and radii of Φ = e^{Aτ}, Γ_B, γ_c and Γ_E, the arb precision used and the
+    widest radius, so that anyone can re-check the enclosure (docs/semantics.md §1.13)."""
+    out = {}
+    for name, m in d.plant.maps.items():
+        sm = m.source
+        if sm is None:
+            continue
+        parts = {"Phi": sm.Phi, "Gamma_B": sm.Gamma_B, "gamma_c": sm.gamma_c}
+        if sm.Gamma_E is not None:
+            parts["Gamma_E"] = sm.Gamma_E
+        out[name] = {"tau": str(sm.tau), "precision_bits": sm.precision_bits, "width": str(sm.width()),
+                     **{k: {"centre": _exact(e.centre), "radius": _exact(e.radius)} for k, e in parts.items()}}
     return out
 
 
@@ -74,4 +106,8 @@ def format_summary(s: dict) -> str:
     for name, r in s["relations"].items():
         lines.append(f"  relation {L(name)}: ({r['kappa']}, {r['beta']}, {r['lambda']})-{r['kind']} on abstraction "
                      f"{L(r['abstraction'])}, {r['norm']}-norm, inputs {r['inputs']}")
+    for name, m in s.get("sampled_maps", {}).items():
+        w = Fraction(m["width"])
+        lines.append(f"  map {L(name)}: sampled over τ = {m['tau']} (zero-order hold), validated enclosure, widest radius "
+                     f"{'0' if w == 0 else f'≈ {float(w):.3g}'} ({m['precision_bits']}-bit arb; exact values: --json)")
     return "\n".join(lines)

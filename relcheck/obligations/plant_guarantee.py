@@ -91,12 +91,18 @@ def _b(x):
 
 
 # ------------------------------------------------------------------ the obligation
-def check_plant_guarantee(ctx, cert, runs: int = 24, steps: int = 200) -> Result:
-    """spec.plant (module docstring), over the synthesised Ŝ_C of ``cert``."""
+def check_plant_guarantee(ctx, cert, closed_loop_run=None, runs: int = 24, steps: int = 200) -> Result:
+    """spec.plant (module docstring), over the synthesised Ŝ_C of ``cert``.
+
+    ``closed_loop_run(seed, steps)`` returns one exact run of the output-feedback closed loop
+    as ``[(mode, x), ...]`` (or None when the run was cut short); the pipeline passes its
+    simulator (relcheck.pipeline.simulate).  Without it, a state-feedback design is run with
+    :func:`state_feedback_run`."""
     spec = ctx.design.controller.specification
+    run = closed_loop_run or (lambda seed, n: state_feedback_run(ctx, cert, n, seed))
     with Timer() as tm:
         bad = _ball_outside(ctx, cert, spec)
-        cex = _leaving_run(ctx, cert, spec, runs, steps) if bad is not None else None
+        cex = _leaving_run(ctx.design.plant, spec, run, runs, steps) if bad is not None else None
     if bad is None:
         return _result(HOLDS, tm, "exact, over the states of Ŝ_C", reason=(
             "every state of Ŝ_C lies in the regions with its whole certified ball "
@@ -135,25 +141,22 @@ def _ball_outside(ctx, cert, spec) -> dict | None:
     return None
 
 
-def _leaving_run(ctx, cert, spec, runs, steps):
-    """An exact closed-loop run that leaves a written region, or None: the output-feedback
-    controller's own simulation when there is one, else the state-feedback loop."""
-    from ..pipeline.simulate import MonitorViolation, simulate
+def _leaving_run(plant, spec, run, runs, steps):
+    """An exact closed-loop run (``run(seed, steps)``) that leaves a written safe region,
+    as a counterexample, or None.  With sampled maps the run follows the enclosures'
+    centres; it counts only when it leaves the region by more than the drift bound of the
+    true sampled plant (:func:`_drift`), so the counterexample holds for the real plant."""
     regions = [(n, getattr(spec, n)) for n in ("safe",) if getattr(spec, n) is not None]
     if not regions:
         return None
     for seed in range(runs):
-        if cert.controller is not None:
-            try:
-                tr = simulate(ctx.design, cert.controller, steps=steps, seed=seed, dropout_rate=0.2 if seed % 2 else 0.0)
-            except MonitorViolation:
-                continue
-            path = [(r.mode, r.xi) for r in tr.records]
-        else:
-            path = _state_feedback_run(ctx, cert, steps, seed)
+        path = run(seed, steps)
+        if not path:
+            continue
+        drift = _drift(plant, path)
         for t, (mode, x) in enumerate(path):
             for name, reg in regions:
-                if not reg.contains(mode, x):
+                if _outside(reg, mode, x, drift[t]):
                     return Counterexample(
                         {"seed": seed, "step": t, "region": name, "trajectory": [{"mode": m, "x": [str(v) for v in xv]}
                                                                                   for m, xv in path[:t + 1]]},
@@ -162,7 +165,54 @@ def _leaving_run(ctx, cert, spec, runs, steps):
     return None
 
 
-def _state_feedback_run(ctx, cert, steps, seed):
+def _drift(plant, path) -> list[Fraction]:
+    """Exact bounds e_t ≥ ‖x_t − x̃_t‖_∞ between the run's states x̃_t (the centres' map)
+    and the true sampled plant's under the same modes, inputs and disturbances:
+    e_0 = 0, e_{t+1} = L·e_t + max_i (Σ_j rA_ij (|x̃_t,j| + e_t) + Σ_p rB_ip ū_p + rc_i +
+    Σ_q rE_iq w̄_q), with L the largest row sum of |A| + rA over the maps and ū, w̄ the
+    largest |u_p|, |w_q| (docs/semantics.md §1.13).  All zero without sampled maps."""
+    radii = [(m, m.radius) for m in plant.maps.values() if m.radius is not None]
+    if not radii:
+        return [Fraction(0)] * len(path)
+    L = max(max(sum((abs(a) + (r.A[i][j] if r is not None else 0) for j, a in enumerate(row)), Fraction(0))
+                for i, row in enumerate(m.A))
+            for m, r in [(m, m.radius) for m in plant.maps.values()])
+    ubar = _largest_abs(plant.inputs)
+    out = [Fraction(0)]
+    for _, x in path[:-1]:
+        e = out[-1]
+        step = Fraction(0)
+        for m, r in radii:
+            wbar = [max(abs(lo), abs(hi)) for lo, hi in zip(m.W.lo, m.W.hi)] if m.W is not None else []
+            for i in range(len(x)):
+                b = sum((r.A[i][j] * (abs(Fraction(xj)) + e) for j, xj in enumerate(x)), Fraction(0))
+                b += sum((rb * ub for rb, ub in zip(r.B[i], ubar)), Fraction(0)) + r.c[i]
+                if r.E is not None:
+                    b += sum((re * wb for re, wb in zip(r.E[i], wbar)), Fraction(0))
+                step = max(step, b)
+        out.append(L * e + step)
+    return out
+
+
+def _largest_abs(inputs) -> list[Fraction]:
+    if inputs.kind == "finite":
+        return [max(abs(Fraction(u[p])) for u in inputs.values) for p in range(len(inputs.values[0]))]
+    return [max(abs(lo), abs(hi)) for lo, hi in zip(inputs.box.lo, inputs.box.hi)]
+
+
+def _outside(reg: Region, mode, x, e: Fraction) -> bool:
+    """Whether every state within ∞-distance ``e`` of ``x`` (in ``mode``) is outside ``reg``."""
+    if reg.modes is not None and mode not in reg.modes:
+        return True
+    for c in reg.constraints:
+        v = sum((Fraction(a) * Fraction(xi) for a, xi in zip(c.a, x)), Fraction(0))
+        m = e * sum((abs(Fraction(a)) for a in c.a), Fraction(0))
+        if (c.lo is not None and v + m < c.lo) or (c.hi is not None and v - m > c.hi):
+            return True
+    return False
+
+
+def state_feedback_run(ctx, cert, steps, seed):
     """The state-feedback closed loop (Thm. 1), exactly: the controller follows the abstract
     state x̂ (initial: the abstract initial state of x0), applies an input Ŝ_C permits and,
     seeing the real successor, moves to the abstract successor in its mode nearest to it."""

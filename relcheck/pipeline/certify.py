@@ -147,14 +147,15 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     from .output_feedback import output_feedback
     from ..obligations.finite import check_restrictive_rc, check_spec_asr
     from ..obligations.thm1 import composed_reachable, thm1_state_feedback
-    from ..synthesis.fixpoints import build_sc, load_controller, synthesize_spec
-    from ..obligations.plant_guarantee import effective_spec
     from .executor import make_executor
     ex = executor or make_executor(jobs)       # executor: relcheck.pipeline.executor.Executor (--executor)
     t0 = time.perf_counter()
     say = progress or (lambda *a, **k: None)
     ctx = CheckContext(design, options or Options())
     cert = Certification(design, ctx)
+    enclosures = {name: {"tau": str(m.source.tau), "width": str(m.source.width())}
+                  for name, m in design.plant.maps.items() if m.source is not None}
+    cert.extra.update({"enclosures": enclosures} if enclosures else {})    # docs/semantics.md §1.13
     say("building abstractions", stage="abstractions")
     ctx.grids   # build the abstractions now (progress reports the stage)
     cg = ctx.relation("c").grid
@@ -168,13 +169,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         rel.join()
     say("Ŝ_C", stage="synthesis")
     spec = design.controller.specification
-    if design.controller.automaton:
-        cert.sc = load_controller(design.controller.automaton, cg)
-        cert.extra["sc_source"] = design.controller.automaton
-    elif spec is not None:
-        cert.synthesis = synthesize_spec(cg, effective_spec(ctx, spec))     # guarantee = "plant": shrunk regions
-        cert.sc = build_sc(cg, cert.synthesis)
-        cert.extra["sc_source"] = f"synthesised ({spec.kind})"
+    _spec_controller(cert, ctx, cg, spec)
     if cert.sc is None or cert.sc.n_states == 0:
         why = "no specification or automaton" if cert.sc is None else \
             f"the specification is unrealisable from the initial states (losing: {cert.synthesis.losing_initial.tolist()})"
@@ -248,6 +243,20 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     return cert
 
 
+def _spec_controller(cert, ctx, cg, spec):
+    """Ŝ_C: the design's automaton, or synthesised from the specification (on the regions
+    shrunk by the certified bound when ``guarantee = "plant"``: docs/semantics.md §1.15)."""
+    from ..obligations.plant_guarantee import effective_spec
+    from ..synthesis.fixpoints import build_sc, load_controller, synthesize_spec
+    if ctx.design.controller.automaton:
+        cert.sc = load_controller(ctx.design.controller.automaton, cg)
+        cert.extra["sc_source"] = ctx.design.controller.automaton
+    elif spec is not None:
+        cert.synthesis = synthesize_spec(cg, effective_spec(ctx, spec))
+        cert.sc = build_sc(cg, cert.synthesis)
+        cert.extra["sc_source"] = f"synthesised ({spec.kind})"
+
+
 def _plant_level(cert, ctx, spec, say):
     """spec.plant and extra.plant_guarantee: what the specification's regions promise the
     real plant (relcheck.obligations.plant_guarantee)."""
@@ -255,7 +264,7 @@ def _plant_level(cert, ctx, spec, say):
         return
     say("the specification on the real plant", stage="closed loop")
     cert.extra["plant_guarantee"] = plant_regions(ctx, spec)
-    r = check_plant_guarantee(ctx, cert)
+    r = check_plant_guarantee(ctx, cert, _closed_loop_run(ctx, cert) if cert.controller is not None else None)
     r.statement = ("every real closed-loop run meets the written regions of the specification "
                    f"(guarantee = {spec.guarantee!r}: the synthesis used the regions "
                    + ("shrunk by the certified bound)" if spec.guarantee == "plant" else "as written)"))
@@ -263,6 +272,20 @@ def _plant_level(cert, ctx, spec, say):
     # on what the regions mean for the real plant, never part of the verdict
     r.details["part_of_verdict"] = spec.guarantee == "plant"
     cert.results.append(r)
+
+
+def _closed_loop_run(ctx, cert):
+    """One exact run of the output-feedback closed loop per seed (relcheck.pipeline.simulate;
+    every other seed with sensor dropouts), for spec.plant's search of a leaving run."""
+    from .simulate import MonitorViolation, simulate
+
+    def run(seed, steps):
+        try:
+            tr = simulate(ctx.design, cert.controller, steps=steps, seed=seed, dropout_rate=0.2 if seed % 2 else 0.0)
+        except MonitorViolation:
+            return None
+        return [(r.mode, r.xi) for r in tr.records]
+    return run
 
 
 def _plant_verdict(cert, spec):
