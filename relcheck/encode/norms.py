@@ -19,6 +19,7 @@ what a ball is.
 """
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 from dataclasses import dataclass
@@ -61,14 +62,7 @@ class Norm:
         (every n of the 2k facet hyperplanes that meet in one point of the ball)."""
         if self.p != "inf":
             raise ValueError("the unit ball's vertices are computed for ∞-type norms")
-        n = len(self.rows[0])
-        planes = [(r, s) for r in self.rows for s in (1, -1)]
-        out = set()
-        for combo in itertools.combinations(range(len(planes)), n):
-            v = solve([planes[c][0] for c in combo], [Fraction(planes[c][1]) for c in combo])
-            if v is not None and all(abs(sum((t * x for t, x in zip(r, v)), Fraction(0))) <= 1 for r in self.rows):
-                out.add(tuple(v))
-        return tuple(sorted(out))
+        return _vertices(self.rows)
 
     @cached_property
     def extent(self) -> tuple[Fraction, ...]:
@@ -255,6 +249,29 @@ class Norm:
                     atoms += [f"(< {bare[i]} {real_literal(dc - r)})", f"(> {bare[i]} {real_literal(dc + r)})"]
             out.append(or_(*atoms))
         return out
+
+def vertex_subsets(k: int, n: int) -> int:
+    """How many candidate vertices :func:`_vertices` solves for: C(k, n)·2ⁿ (the loader
+    caps it, relcheck.io.loader.MAX_VERTEX_SUBSETS)."""
+    return math.comb(k, n) * 2 ** n
+
+
+@functools.lru_cache(maxsize=64)
+def _vertices(rows) -> tuple[tuple[Fraction, ...], ...]:
+    """The unit ball's vertices: every n linearly independent rows with every choice of
+    signs s ∈ {±1}ⁿ give the point v with t_i·v = s_i; it is a vertex when every row has
+    |t·v| ≤ 1 (cached per set of rows: RelationModel is rebuilt on every access)."""
+    n = len(rows[0])
+    out = set()
+    for combo in itertools.combinations(rows, n):
+        for signs in itertools.product((1, -1), repeat=n):
+            v = solve(list(combo), list(signs))
+            if v is None:
+                break                               # singular: no sign choice helps
+            if all(abs(sum((t * x for t, x in zip(r, v)), Fraction(0))) <= 1 for r in rows):
+                out.add(tuple(v))
+    return tuple(sorted(out))
+
 
 def dmap_term(dm, first, second) -> Term:
     """``d(a, b) = scale·‖a − b‖ + offset`` of a d map (Def. 2's d, ď, d̄: docs/semantics.md

@@ -30,6 +30,7 @@ FORMAT_VERSION = 1
 MAX_INDEX = 2 ** 62          # |k| of a lattice point 2ηk, and cells × modes (int64 headroom)
 MAX_FILE_BYTES = 64 * 2 ** 20
 MAX_DIRECTIONS = 64
+MAX_VERTEX_SUBSETS = 20000    # C(k, n)·2ⁿ candidate vertices of a polyhedral unit ball
 
 
 
@@ -266,6 +267,11 @@ def _directions(t: _Table, norm: str, weights, n: int):
     rows = _matrix(t.get("directions"), t.sub("directions"), t.source, cols=n)
     if len(rows) > MAX_DIRECTIONS:
         raise t.err("directions", f"{len(rows)} directions", expected=f"at most {MAX_DIRECTIONS}")
+    subsets = math.comb(len(rows), n) * 2 ** n
+    if subsets > MAX_VERTEX_SUBSETS:
+        raise t.err("directions", f"{len(rows)} directions in ℝ^{n}: the unit ball's vertices need "
+                    f"C({len(rows)}, {n})·2^{n} = {subsets} candidate solves", expected=f"at most {MAX_VERTEX_SUBSETS}",
+                    hint="use fewer directions (a polyhedral norm pays off in low dimension)")
     if not full_column_rank(rows):
         raise t.err("directions", f"the directions do not span ℝ^{n}, so max_i |t_i · v| is not a norm",
                     hint="add directions until they span every axis")

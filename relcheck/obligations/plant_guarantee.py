@@ -120,24 +120,24 @@ def _result(verdict, tm, route, cex=None, reason="") -> Result:
 
 def _ball_outside(ctx, cert, spec) -> dict | None:
     """The first Ŝ_C state in a region's synthesis mask whose ball pokes out of the
-    written region (exact), or None."""
+    written region, or None.  A ball of radius r around x̂ lies in the written region iff
+    x̂ lies in the region shrunk by r (``moved(…, −1)``; for the 2-norm the shrink uses an
+    upper bound of the support, so "inside" stays sound): two exact masks over the lattice
+    (relcheck.systems.spec.region_mask)."""
+    import numpy as np
+    from ..systems.spec import region_mask
     g = ctx.relation("c").grid
-    r, norm = certified_radius(ctx), ctx.relation("c").norm
     used = effective_spec(ctx, spec)
+    ids = np.asarray(cert.sc.states, dtype=np.int64)
     for name in ("safe", "target"):
         written, mask = getattr(spec, name), getattr(used, name)
         if written is None:
             continue
-        for i, sid in enumerate(cert.sc.states):
-            mode, k = g.state_of(sid)
-            x = g.lattice.point(k)
-            if not mask.contains(mode, x):
-                continue
-            for c in written.constraints:
-                v = sum((a * xi for a, xi in zip(c.a, x)), Fraction(0))
-                m = r * norm.support(c.a)
-                if (c.lo is not None and v - m < c.lo) or (c.hi is not None and v + m > c.hi):
-                    return {"state": i, "mode": mode, "point": [str(t) for t in x], "region": name}
+        bad = np.flatnonzero(region_mask(g, mask)[ids] & ~region_mask(g, moved(ctx, written, -1))[ids])
+        if bad.size:
+            i = int(bad[0])
+            mode, k = g.state_of(cert.sc.states[i])
+            return {"state": i, "mode": mode, "point": [str(t) for t in g.lattice.point(k)], "region": name}
     return None
 
 

@@ -32,6 +32,7 @@ from fractions import Fraction
 import numpy as np
 
 from .context import CheckContext
+from ..systems.finite import reachable_mask
 from .result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result
 
 OID = "thm1.state-feedback"
@@ -44,30 +45,36 @@ def composed_reachable(sc, grid):
     Returns ``(initial, pairs, n_states)``: the Ŝ state ids of S_C's initial states, the
     enabled (state, input) pairs of its reachable states as ``{(mode index, Ŝ input): cell
     mask}`` (an input is enabled when its composed successor set is non-empty), and the
-    number of reachable states of S_C."""
-    S, C = grid.system, sc.system()
+    number of reachable states of S_C.
+
+    S_C's transitions are those (x̂_C, û_C, x̂'_C) of Ŝ_C with (x̂, û, x̂') ∈ r̂ for
+    x̂ = states[x̂_C], û the base input of û_C and x̂' = states[x̂'_C] (R̂_CX is the
+    identity): one sorted-key lookup per transition, then one graph search."""
+    S = grid.system
     X0 = set(int(x) for x in S.initial)
     init = [i for i in sc.initial if sc.states[i] in X0]
-    seen = np.zeros(sc.n_states, dtype=bool)
-    seen[init] = True
-    stack = list(init)
+    t = sc.transitions
+    states = np.asarray(sc.states, dtype=np.int64)
+    if not len(t) or not init:
+        return sorted({sc.states[i] for i in init}), {}, len(set(init))
+    i, v, j = t[:, 0], t[:, 1], t[:, 2]
+    x, u, y = states[i], sc.base_inputs(i, v), states[j]
+    U, N = S.n_inputs, S.n_states
+    keys = (S.src.astype(np.int64) * U + S.inp) * N + S.dst
+    order = None if np.all(keys[1:] >= keys[:-1]) else np.argsort(keys, kind="stable")
+    skeys = keys if order is None else keys[order]
+    want = (x * U + u) * N + y
+    pos = np.minimum(np.searchsorted(skeys, want), len(skeys) - 1)
+    ok = skeys[pos] == want                          # (x̂, û, x̂') ∈ r̂
+    seen = reachable_mask(sc.n_states, i[ok], j[ok], init)
+    live = ok & seen[i]                              # enabled pairs of reachable states
     pairs: dict[tuple[int, int], np.ndarray] = {}
-    while stack:
-        i = stack.pop()
-        x = sc.states[i]
-        m, cell = divmod(int(x), grid.ncells)
-        for v in C.enabled(i):
-            u = sc.base_input(i, v)
-            post_hat = set(S.post(x, u).tolist())
-            succ = [int(j) for j in C.post(i, v) if sc.states[int(j)] in post_hat]
-            if not succ:
-                continue
-            mask = pairs.setdefault((m, u), np.zeros(grid.ncells, dtype=bool))
-            mask[cell] = True
-            for j in succ:
-                if not seen[j]:
-                    seen[j] = True
-                    stack.append(j)
+    m_of, cell_of = np.divmod(x[live], grid.ncells)
+    for (m, uu) in set(zip(m_of.tolist(), u[live].tolist())):
+        sel = (m_of == m) & (u[live] == uu)
+        mask = np.zeros(grid.ncells, dtype=bool)
+        mask[cell_of[sel]] = True
+        pairs[(int(m), int(uu))] = mask
     return sorted({sc.states[i] for i in init}), pairs, int(seen.sum())
 
 

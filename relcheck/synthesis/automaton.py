@@ -9,6 +9,7 @@ path, e.g. ``controller.transitions[3][2]: index out of range``).
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -23,6 +24,53 @@ KIND = "relcheck.controller"
 MAX_AUTOMATON_BYTES = 256 * 2 ** 20
 KNOWN_KEYS = ("format", "kind", "run_id", "abstraction", "note", "inputs", "states", "initial",
               "transitions", "input_map", "input_index")
+
+
+def _sorted_unique_rows(t: np.ndarray, n: int, m: int) -> np.ndarray:
+    """``np.unique(t, axis=0)`` for rows (i, v, j) with 0 ≤ i, j < n, 0 ≤ v < m, through one
+    int64 key (i·m + v)·n + j when it fits (a 1-D sort; axis=0 sorts structured rows)."""
+    if t.min() >= 0 and t[:, 0].max() < n and t[:, 2].max() < n and t[:, 1].max() < m and n * n * max(m, 1) < 2 ** 62:
+        key = np.unique((t[:, 0] * m + t[:, 1]) * n + t[:, 2])
+        iv, j = np.divmod(key, n)
+        i, v = np.divmod(iv, m)
+        return np.stack([i, v, j], axis=1)
+    return np.unique(t, axis=0)
+
+
+class GridLabels(Sequence):
+    """The label (mode, x̂) of each state of Ŝ_C over a grid abstraction, computed on
+    access: exact points cost Fraction arithmetic, and a large Ŝ_C (the boost converter's
+    has 2·10⁵ states) is labelled only where a report, a simulation or sc.json asks."""
+
+    def __init__(self, grid, states):
+        self.grid, self.states = grid, np.asarray(states, dtype=np.int64)
+
+    def __len__(self) -> int:
+        return len(self.states)
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [self[j] for j in range(*i.indices(len(self)))]
+        m, k = self.grid.state_of(int(self.states[i]))
+        return m, self.grid.lattice.point(k)
+
+    def subset(self, keep) -> "GridLabels":
+        """The labels of the states ``keep`` (indices into this sequence)."""
+        return GridLabels(self.grid, self.states[np.asarray(keep, dtype=np.int64)])
+
+    def json_states(self) -> list[dict]:
+        """``[{"mode", "point"}, …]`` as in sc.json, vectorised: each axis' distinct
+        lattice coordinates are formatted once (exact strings)."""
+        g, lat = self.grid, self.grid.lattice
+        modes, cells = np.divmod(self.states, g.ncells)
+        ks = np.unravel_index(cells, lat.shape)
+        cols = []
+        for e, lo, kj in zip(lat.eta, lat.k_lo, ks):
+            vals, inv = np.unique(kj, return_inverse=True)
+            text = [to_json_number(2 * e * (int(v) + lo)) for v in vals]
+            cols.append([text[t] for t in inv.tolist()])
+        names = list(g.modes)
+        return [{"mode": names[m], "point": list(p)} for m, p in zip(modes.tolist(), zip(*cols))]
 
 
 @dataclass(eq=False)
@@ -54,7 +102,7 @@ class ControllerAutomaton:
     def __post_init__(self):
         t = np.asarray(self.transitions, dtype=np.int64).reshape(-1, 3)
         if len(t):
-            t = np.unique(t, axis=0)          # lexicographic (i, v, j), duplicates removed
+            t = _sorted_unique_rows(t, len(self.states), len(self.inputs))  # lexicographic (i, v, j)
         self.transitions = t
         self.states = [int(s) for s in self.states]
         self.initial = sorted({int(i) for i in self.initial})
@@ -111,7 +159,8 @@ class ControllerAutomaton:
             imap = {(int(loc[i]), v): u for (i, v), u in self.input_map.items() if loc[i] >= 0}
         return ControllerAutomaton([self.states[k] for k in keep], [int(loc[i]) for i in self.initial],
                                    list(self.inputs), t, self.input_index, imap,
-                                   [self.labels[k] for k in keep] if self.labels else None,
+                                   (self.labels.subset(keep) if isinstance(self.labels, GridLabels) else
+                                    [self.labels[k] for k in keep] if self.labels else None),
                                    self.abstraction, self.note)
 
     # ----------------------------------------------------------------------- JSON
@@ -125,7 +174,8 @@ class ControllerAutomaton:
             "abstraction": self.abstraction,
             "note": self.note,
             "inputs": [[to_json_number(x) for x in u] for u in self.inputs],
-            "states": [{"mode": m, "point": [to_json_number(x) for x in p]} for m, p in self.labels],
+            "states": (self.labels.json_states() if isinstance(self.labels, GridLabels) else
+                       [{"mode": m, "point": [to_json_number(x) for x in p]} for m, p in self.labels]),
             "initial": list(self.initial),
             "transitions": self.transitions.tolist(),
         }

@@ -44,7 +44,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from ..model.errors import DesignError
-from .automaton import ControllerAutomaton, load_controller  # noqa: F401  (re-exported: the API of Ŝ_C)
+from .automaton import ControllerAutomaton, GridLabels, load_controller  # noqa: F401  (re-exported: the API of Ŝ_C)
 from .game import Attractor, Game, cpre, cpre_inputs, nu_core, row_any, row_argmin  # noqa: F401  (re-exported)
 
 KINDS = ("safety", "reach", "reach-avoid", "reach-stay", "recurrence")
@@ -322,6 +322,6 @@ def build_sc(grid, result: SynthesisResult, *, use: str = "permissive",
                              note=f"synthesised: {result.kind} ({use})")
     if reachable:
         sc = sc.reachable_part()
-    if has_labels:      # (mode, point) of the states kept only: exact points cost Fraction arithmetic
-        sc.labels = [(m, grid.lattice.point(k)) for m, k in (grid.state_of(int(x)) for x in sc.states)]
+    if has_labels:      # (mode, point) of the states kept, computed on access
+        sc.labels = GridLabels(grid, sc.states)
     return sc

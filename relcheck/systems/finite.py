@@ -67,15 +67,22 @@ class FiniteSystem:
 
     def reachable(self) -> np.ndarray:
         """Boolean mask of the states reachable from X0."""
-        seen = np.zeros(self.n_states, dtype=bool)
-        stack = list(map(int, self.initial))
-        seen[stack] = True
-        first = self.offsets[np.arange(self.n_states) * self.n_inputs]
-        last = self.offsets[np.arange(self.n_states) * self.n_inputs + self.n_inputs]
-        while stack:
-            x = stack.pop()
-            for y in self.dst[first[x]:last[x]]:
-                if not seen[y]:
-                    seen[y] = True
-                    stack.append(int(y))
+        return reachable_mask(self.n_states, self.src, self.dst, self.initial)
+
+
+def reachable_mask(n: int, src, dst, initial) -> np.ndarray:
+    """Boolean mask of the states of the graph ``src[t] → dst[t]`` (states 0..n−1)
+    reachable from ``initial``: one breadth-first search from a virtual root joined to
+    the initial states (scipy.sparse.csgraph, linear in the edges)."""
+    initial = np.unique(np.asarray(initial, dtype=np.int64))
+    seen = np.zeros(n, dtype=bool)
+    if not len(initial):
         return seen
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import breadth_first_order
+    rows = np.concatenate([np.asarray(src, dtype=np.int64), np.full(len(initial), n, dtype=np.int64)])
+    cols = np.concatenate([np.asarray(dst, dtype=np.int64), initial])
+    g = csr_matrix((np.ones(len(rows), dtype=np.int8), (rows, cols)), shape=(n + 1, n + 1))
+    order = breadth_first_order(g, n, directed=True, return_predecessors=False)
+    seen[order[order < n]] = True
+    return seen
