@@ -24,13 +24,14 @@ from .finite import FiniteSystem
 _INT64_SAFE = 2 ** 62
 
 # Peak memory of _build_table (tracemalloc, numpy buffers included; docs/design-format.md,
-# *Resource budget*), measured on 14 shapes (n = 1..4, 1..30 modes, 1..8 inputs, 1..5
-# edges per mode, 10⁴..10⁶ cells): peak ≈ 97 B × T + 29 B × n·C, T = C·U·E the bound on
-# the transitions before duplicates and blocked pairs are removed.  The constants below
-# are those rounded up (the estimate was 12-25 % above every measured peak).
-BYTES_PER_TRANSITION = 104
-BYTES_PER_CELL_AXIS = 32
-BYTES_PER_PAIR = 16           # the finite system's offset table, per (state, input)
+# *Resource budget*), measured on 16 shapes (n = 1..4, 1..30 modes, 1..8 inputs, 1..5
+# edges per mode, 10⁴..10⁶ cells), T = C·U·E the bound on the transitions before
+# duplicates and blocked pairs are removed, P = C·M·U the (state, input) pairs.  The
+# constants below are a fit rounded up: the estimate is 19–59 % above every measured peak
+# of at least 10⁵ transitions.
+BYTES_PER_TRANSITION = 34
+BYTES_PER_CELL_AXIS = 8
+BYTES_PER_PAIR = 44           # the per-mode block, the finite system's offset table, per (state, input)
 
 
 @dataclass(frozen=True)
@@ -162,29 +163,97 @@ def _row_integer_form(Amap: AffineMap, u, lat: Lattice, i: int):
     return [int(c * D) for c in coef], int(const * D), D
 
 
+def _affine(a, b: int, kgrid, shape, dtype) -> np.ndarray:
+    """``b + Σ_j a_j k_j`` on the (broadcast) index arrays, as an array of ``shape``
+    (``b`` is added to the first term, before it is broadcast)."""
+    T = None
+    for aj, kj in zip(a, kgrid):
+        if aj:
+            term = aj * (kj if dtype is np.int64 else kj.astype(object))
+            T = term + b if T is None else T + term
+    if T is None:
+        return np.full(shape, b, dtype=dtype)
+    return np.array(np.broadcast_to(T, shape)) if T.shape != tuple(shape) else T
+
+
+def _fixed_point_form(a, b: int, D: int, kb):
+    """Integers ``(Q, Q0, K, P)`` with ``(t + ½)·2^P ∈ [V − K, V + K + 1)`` for
+    ``V = Σ_j Q_j k_j + Q0`` and every cell (``|k_j| ≤ kb_j``), all of ``|V| + K + 1`` below
+    2⁶² (int64-safe); ``None`` when no P ≥ 8 with 2^P > 64 K fits.  ``Q_j = ⌊a_j 2^P / D⌋`` and ``Q0 =
+    ⌊(b/D + ½) 2^P⌋`` leave errors e ∈ [0, 1) each, so the error Σ_j e_j k_j + e_0 of V lies
+    in [−K, K + 1) with ``K = Σ_j kb_j``."""
+    K = sum(kb)
+    M = -(-(sum(abs(aj) * m for aj, m in zip(a, kb)) + abs(b)) // D) + 1     # ≥ |t + ½| + ½
+    P = min(61 - M.bit_length(), 60)
+    while P >= 8 and (1 << P) > 64 * K:       # else too many cells would be uncertain
+        Q = [(aj << P) // D if m else 0 for aj, m in zip(a, kb)]      # k_j = 0: no term
+        Q0 = ((2 * b + D) << (P - 1)) // D
+        if sum(abs(q) * m for q, m in zip(Q, kb)) + abs(Q0) + K + 1 < _INT64_SAFE:
+            return Q, Q0, K, P
+        P -= 1
+    return None
+
+
+def _round_filtered(a, b: int, D: int, kgrid, shape, kb, ties: str) -> np.ndarray | None:
+    """``rd((Σ_j a_j k_j + b) / D)`` exactly, for coefficients too large for exact int64
+    arithmetic: a fixed-point filter in int64 decides every cell whose rounding the error
+    bound of :func:`_fixed_point_form` cannot change; the others (within 2K·2^-P of a
+    rounding boundary, the exact ties among them) are recomputed with Python integers.
+
+    With w = (t + ½)·2^P ∈ [V − K, V + K + 1): if no multiple of 2^P lies in [V − K, V + K]
+    then t + ½ is not an integer (t is no tie, so every tie rule rounds t to ⌊t + ½⌋) and
+    ⌊t + ½⌋ = ⌊(V − K) / 2^P⌋.  ``None`` when no fixed-point form fits int64."""
+    form = _fixed_point_form(a, b, D, kb)
+    if form is None:
+        return None
+    Q, Q0, K, P = form
+    # L = V − K − 1; with r = (V − K) mod 2^P, a multiple of 2^P lies in [V − K, V + K]
+    # iff r = 0 or r + 2K ≥ 2^P, iff L mod 2^P ≥ 2^P − 1 − 2K; otherwise r ≥ 1 and
+    # ⌊L / 2^P⌋ = ⌊(V − K) / 2^P⌋ (arithmetic shift: floor for negative L too)
+    L = _affine(Q, Q0 - K - 1, kgrid, shape, np.int64)
+    mask = (1 << P) - 1
+    unsure = (L & mask) >= mask - 2 * K
+    k = L >> P
+    if unsure.any():
+        cells = [np.broadcast_to(kj, shape)[unsure] for kj in kgrid]
+        T = np.full(cells[0].shape, b, dtype=object)
+        for aj, kj in zip(a, cells):
+            if aj:
+                T = T + aj * kj.astype(object)
+        k[unsure] = round_int_array(T, D, ties)
+    return k
+
+
 def successor_indices(Amap: AffineMap, u, lat: Lattice, kgrid, ties: str) -> list[np.ndarray]:
-    """Lattice indices of ``rd(A x̂ + B u + c)`` for every cell (exact)."""
+    """Lattice indices of ``rd(A x̂ + B u + c)`` for every cell (exact).
+
+    ``kgrid`` holds the per-axis lattice indices of the cells: flat arrays of equal length,
+    or arrays that broadcast against each other (the builder passes one axis per array,
+    ``np.meshgrid(..., sparse=True)``); the results have the broadcast shape.  Each axis
+    takes the first route that applies: exact int64 arithmetic when the bounds allow it,
+    else the int64 fixed-point filter with the uncertain cells redone in Python integers
+    (:func:`_round_filtered`), else Python integers on every cell."""
+    shape = np.broadcast_shapes(*(np.shape(kj) for kj in kgrid))
+    kb = [max(abs(lo), abs(hi)) for lo, hi in zip(lat.k_lo, lat.k_hi)]
     out = []
     for i in range(lat.n):
         a, b, D = _row_integer_form(Amap, u, lat, i)
-        bound = sum(abs(aj) * max(abs(lo), abs(hi)) for aj, lo, hi in zip(a, lat.k_lo, lat.k_hi)) + abs(b)
+        bound = sum(abs(aj) * m for aj, m in zip(a, kb)) + abs(b)
+        k = None
         if 2 * bound + D < _INT64_SAFE and 2 * D < _INT64_SAFE and all(abs(aj) < _INT64_SAFE for aj in a) and abs(b) < _INT64_SAFE:
-            T = np.full(kgrid[0].shape, b, dtype=np.int64)
-            for aj, kj in zip(a, kgrid):
-                if aj:
-                    T += aj * kj
-            k = round_int_array(T, D, ties)
-        else:  # exact big integers (object arrays): slow but never wrong
-            T = np.full(kgrid[0].shape, b, dtype=object)
-            for aj, kj in zip(a, kgrid):
-                if aj:
-                    T = T + aj * kj.astype(object)
-            k = round_int_array(T, D, ties)
+            k = round_int_array(_affine(a, b, kgrid, shape, np.int64), D, ties)
+        else:
+            k = _round_filtered(a, b, D, kgrid, shape, kb, ties)
+            if k is None:    # exact big integers (object arrays): slow but never wrong
+                k = round_int_array(_affine(a, b, kgrid, shape, object), D, ties)
         # a successor index beyond the lattice only matters as "outside the domain": clip it
         # to one step outside (exact comparisons), so that it fits int64 (η = 1e-19 with
         # an input of 10 gives k ≈ 5·10¹⁹)
         lo, hi = lat.k_lo[i] - 1, lat.k_hi[i] + 1
-        out.append(np.minimum(np.maximum(k, lo), hi).astype(np.int64))
+        if k.dtype == np.int64:
+            out.append(np.clip(k, lo, hi, out=k))
+        else:
+            out.append(np.minimum(np.maximum(k, lo), hi).astype(np.int64))
     return out
 
 
@@ -195,54 +264,82 @@ def build_abstraction(design: Design, name: str) -> GridSystem:
 
 
 def _build_table(design: Design, name: str):
-    """Build the finite system of the grid abstraction ``name`` exactly (vectorised)."""
+    """Build the finite system of the grid abstraction ``name`` exactly (vectorised).
+
+    The successors of one map under one input do not depend on the mode: they are computed
+    once per (map, input) on the broadcast index grid and shared by every edge.  Mode by
+    mode, a block ``succ[cell, input, edge]`` of successor ids (``nstates`` marks none) is
+    filled, sorted along the edges with repeats removed, and read out in C order: the
+    transitions come out sorted by (source, input, target) and unique, as FiniteSystem
+    stores them."""
     spec = design.abstractions[name]
     plant = design.plant
     lat = Lattice.of(spec)
-    kgrid = lat.k_grid()
-    ncells = lat.size
-    nU = len(spec.inputs)
-    cell_ids = np.arange(ncells, dtype=np.int64)
-    src_parts, inp_parts, dst_parts = [], [], []
-    blocked = dead = 0
+    axes = [np.arange(lo, hi + 1, dtype=np.int64) for lo, hi in zip(lat.k_lo, lat.k_hi)]
+    kgrid = np.meshgrid(*axes, indexing="ij", sparse=True)
+    ncells, nU, nM = lat.size, len(spec.inputs), len(plant.modes)
+    nstates = nM * ncells
+    none = np.int64(nstates)                 # "no successor": sorts after every state id
     strides = np.cumprod((1,) + lat.shape[::-1])[:-1][::-1]
+    block_sem = spec.out_of_domain == "block"
+    cache: dict = {}
+
+    def successors(mapname: str, j: int):
+        """(flat cell index of rd(A x̂ + B û_j + c), inside the domain) for every cell."""
+        got = cache.get((mapname, j))
+        if got is None:
+            kp = successor_indices(plant.maps[mapname], spec.inputs[j], lat, kgrid, spec.ties)
+            ok = np.ones(lat.shape, dtype=bool)
+            flat = np.zeros(lat.shape, dtype=np.int64)
+            for i in range(lat.n):
+                ok &= (kp[i] >= lat.k_lo[i]) & (kp[i] <= lat.k_hi[i])
+                flat += (kp[i] - lat.k_lo[i]) * strides[i]
+            got = cache[(mapname, j)] = (flat.reshape(-1), ok.reshape(-1))
+        return got
+
+    dst_parts, pair_parts = [], []
+    blocked = dead = 0
     for mi, mode in enumerate(plant.modes):
-        for j, u in enumerate(spec.inputs):
-            edges = plant.edges_from(mode, u)
-            succ, oks = [], []
-            for e in edges:
-                kp = successor_indices(plant.maps[e.map], u, lat, kgrid, spec.ties)
-                ok = np.ones(ncells, dtype=bool)
-                flat = np.zeros(ncells, dtype=np.int64)
-                for i in range(lat.n):
-                    ok &= (kp[i] >= lat.k_lo[i]) & (kp[i] <= lat.k_hi[i])
-                    flat += (kp[i] - lat.k_lo[i]) * strides[i]
-                tgt = plant.mode_index(e.target)
-                succ.append(tgt * ncells + flat)
-                oks.append(ok)
-            all_ok = np.logical_and.reduce(oks)
-            any_ok = np.logical_or.reduce(oks)
+        per_input = [plant.edges_from(mode, u) for u in spec.inputs]
+        E = max((len(es) for es in per_input), default=0)
+        succ = np.full((ncells, nU, max(E, 1)), none, dtype=np.int64)
+        for j, edges in enumerate(per_input):
+            if not edges:                       # no dynamics (the loader refuses it): disabled
+                dead += ncells
+                continue
+            parts = [successors(e.map, j) for e in edges]
+            all_ok = np.logical_and.reduce([ok for _, ok in parts])
+            any_ok = np.logical_or.reduce([ok for _, ok in parts])
             blocked += int(np.count_nonzero(~all_ok))
             dead += int(np.count_nonzero(~any_ok))
-            for s, ok in zip(succ, oks):
-                keep = all_ok if spec.out_of_domain == "block" else ok
-                src_parts.append(mi * ncells + cell_ids[keep])
-                inp_parts.append(np.full(int(np.count_nonzero(keep)), j, dtype=np.int64))
-                dst_parts.append(s[keep])
-    src = np.concatenate(src_parts)
-    inp = np.concatenate(inp_parts)
+            for ei, (e, (flat, ok)) in enumerate(zip(edges, parts)):
+                keep = all_ok if block_sem else ok
+                col = succ[:, j, ei]
+                col[keep] = flat[keep] + plant.mode_index(e.target) * ncells
+        first_pair = mi * ncells * nU
+        if E <= 1:                              # at most one successor per pair
+            succ = succ.reshape(-1)
+            pairs = np.flatnonzero(succ != none)
+            dst_parts.append(succ[pairs])
+            pairs += first_pair
+        else:                                   # two edges may round to the same state
+            succ.sort(axis=2)
+            rep = succ[:, :, 1:] == succ[:, :, :-1]
+            succ[:, :, 1:][rep] = none
+            present = succ != none
+            dst_parts.append(succ[present])
+            pairs = np.repeat(np.arange(first_pair, first_pair + ncells * nU, dtype=np.int64),
+                              present.sum(axis=2).reshape(-1))
+            del present, rep
+        pair_parts.append(pairs)
+        del succ, pairs
+    cache.clear()
     dst = np.concatenate(dst_parts)
-    nstates = len(plant.modes) * ncells
-    # remove duplicate transitions (two edges may round to the same state)
-    if nstates * nU * nstates < 2 ** 63:
-        key = (src * nU + inp) * nstates + dst
-        key, first = np.unique(key, return_index=True)
-    else:                         # the packed key would overflow int64: sort the triples
-        order = np.lexsort((dst, inp, src))
-        src, inp, dst = src[order], inp[order], dst[order]
-        first = np.flatnonzero(np.concatenate(([True], (np.diff(src) != 0) | (np.diff(inp) != 0)
-                                               | (np.diff(dst) != 0))))
-    src, inp, dst = src[first], inp[first], dst[first]
+    del dst_parts
+    src = np.concatenate(pair_parts)       # the pair x·|U| + u of every transition
+    del pair_parts
+    inp = src % nU
+    src //= nU
     init = np.array(sorted({plant.mode_index(m) * ncells + lat.index_of(lat.round_point(p))
                             for m, p in spec.initial}), dtype=np.int64)
 
