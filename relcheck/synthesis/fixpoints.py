@@ -86,7 +86,10 @@ class Game:
             self.pred_pair = pred.indices.astype(it, copy=False)
         elif m:
             # the same lists by a stable sort on the destination (pairs ascending within a state)
-            pair_of = np.repeat(np.arange(self.npairs, dtype=np.int64), self.count)
+            if m == self.starts.size:         # at most one successor per pair (functional)
+                pair_of = np.flatnonzero(self.enabled)
+            else:
+                pair_of = np.repeat(np.arange(self.npairs, dtype=np.int64), self.count)
             order = np.argsort(self.dst, kind="stable")
             self.pred_ptr = np.concatenate(([0], np.cumsum(np.bincount(self.dst, minlength=n)))).astype(np.int64)
             self.pred_pair = pair_of[order].astype(it, copy=False)
@@ -94,6 +97,16 @@ class Game:
             self.pred_ptr = np.zeros(n + 1, dtype=np.int64)
             self.pred_pair = np.zeros(0, dtype=it)
         self._scratch = np.zeros(max(n, self.npairs, 1), dtype=np.int64)
+        self._n_enabled = None
+        # at most one successor per pair: a pair occurs once in all predecessor lists
+        self.functional = m == self.starts.size
+
+    @property
+    def n_enabled(self) -> np.ndarray:
+        """|U(x)| per state (int64, computed once)."""
+        if self._n_enabled is None:
+            self._n_enabled = _row_count(self.enabled.reshape(self.n, self.U))
+        return self._n_enabled
 
     @staticmethod
     def of(system: "FiniteSystem | Game") -> "Game":
@@ -142,6 +155,9 @@ def _pairs_leaving(g: Game, Z: np.ndarray, among: np.ndarray | None = None) -> n
             return out
     if len(g.dst):
         leave = ~Z[g.dst]
+        if g.functional:               # one transition per enabled pair, in pair order
+            out[g.enabled] = leave
+            return out
         t = np.flatnonzero(leave)
         if t.size * 8 < leave.size:    # few: locate their pairs by binary search
             out[np.searchsorted(g.offsets, t, side="right") - 1] = True
@@ -151,8 +167,33 @@ def _pairs_leaving(g: Game, Z: np.ndarray, among: np.ndarray | None = None) -> n
 
 
 # Row reductions of (n × |U|) matrices: column loops are much faster than axis=1
-# reductions when |U| is small (the inner dimension defeats numpy's vectorisation).
+# reductions when |U| is small (the inner dimension defeats numpy's vectorisation).  With
+# two inputs a contiguous bool row is read as one uint16 and looked up in a table.
+def _two_bool_tables() -> dict[str, np.ndarray]:
+    """Tables indexed by the uint16 holding a row of two bools (native byte order: the
+    indices are built from the bytes themselves): the count of Trues and the lowest True
+    column (-1: none)."""
+    count, lowest = np.zeros(1 << 16, dtype=np.int64), np.full(1 << 16, -1, dtype=np.int64)
+    for first, second in ((0, 1), (1, 0), (1, 1)):
+        v = np.array([first, second], dtype=np.uint8).view(np.uint16)[0]
+        count[v], lowest[v] = first + second, 0 if first else 1
+    return {"count": count, "lowest": lowest}
+
+
+_TWO = _two_bool_tables()
+
+
+def _rows_of_two(M: np.ndarray) -> np.ndarray | None:
+    """The rows of a contiguous bool (n × 2) matrix as uint16 (a view), else None."""
+    if M.ndim == 2 and M.shape[1] == 2 and M.dtype == np.bool_ and M.flags.c_contiguous:
+        return M.reshape(-1).view(np.uint16)
+    return None
+
+
 def _row_any(M: np.ndarray) -> np.ndarray:
+    rows = _rows_of_two(M)
+    if rows is not None:
+        return rows != 0
     if M.shape[1] > 16 or M.shape[1] == 0:
         return M.any(axis=1)
     acc = M[:, 0].copy()
@@ -162,6 +203,9 @@ def _row_any(M: np.ndarray) -> np.ndarray:
 
 
 def _row_count(M: np.ndarray) -> np.ndarray:
+    rows = _rows_of_two(M)
+    if rows is not None:
+        return _TWO["count"][rows]
     if M.shape[1] > 16:
         return M.sum(axis=1)
     acc = np.zeros(M.shape[0], dtype=np.int64)
@@ -211,6 +255,8 @@ def cpre(system: "FiniteSystem | Game", Z: np.ndarray) -> np.ndarray:
 # memoryviews (a few µs) instead of a dozen numpy calls (~50 µs): deep, thin attractors
 # (long chains) would otherwise pay the numpy call overhead once per layer.
 _SMALL = 128
+_SMALL_NU = 32         # the same for the removal layers of _nu_core (measured: a scalar entry
+                       # costs about 1.5 µs, a numpy layer about 40 µs)
 
 
 def _views(*arrays):
@@ -295,33 +341,56 @@ def _nu_core(g: Game, cand: np.ndarray, anchor: np.ndarray) -> tuple[np.ndarray,
     Returns (Z, bad) with ``bad`` exact on the pairs of the states of cand ∪ anchor."""
     inZ = np.ascontiguousarray(cand | anchor)
     anchor = np.ascontiguousarray(anchor, dtype=bool)
-    # ∃x' ∈ r(x,u): x' ∉ Z — only the pairs of states in Z matter (exact there)
-    bad = _pairs_leaving(g, inZ, among=inZ)
-    good = _row_count((g.enabled & ~bad).reshape(g.n, g.U))
-    ptr = g.pred_ptr
-    layer = np.flatnonzero(inZ & ~anchor & (good == 0))
-    inZ[layer] = False
-    while layer.size:
-        if layer.size <= _SMALL and int((ptr[layer + 1] - ptr[layer]).sum()) <= _SMALL:
-            layer = _nu_scalar(g, layer.tolist(), inZ, bad, good, anchor)
-            continue
-        P = g.preds(layer)
-        P = g.dedupe(P[~bad[P]])
+    if (g.n - np.count_nonzero(inZ)) * 8 < g.n:
+        # few states outside Z: the pairs leaving Z are their predecessors (exact everywhere)
+        bad = np.zeros(g.npairs, dtype=bool)
+        P = g.preds(np.flatnonzero(~inZ))
+        if not g.functional:
+            P = g.dedupe(P)
         bad[P] = True
-        xs = P // g.U
-        np.subtract.at(good, xs, 1)
-        xs = xs[(good[xs] == 0) & inZ[xs] & ~anchor[xs]]
-        layer = g.dedupe(xs)
-        inZ[layer] = False
+        good = g.n_enabled.copy()
+        np.subtract.at(good, P // g.U, 1)
+    else:
+        # ∃x' ∈ r(x,u): x' ∉ Z — only the pairs of states in Z matter (exact there)
+        bad = _pairs_leaving(g, inZ, among=inZ)
+        good = _row_count((g.enabled & ~bad).reshape(g.n, g.U))
+    # good[x] = |{u ∈ U(x) : r(x, u) ⊆ Z}| on the candidates; states that can never leave
+    # Z (anchor) or were never in it get a count that no decrement brings to 0
+    keep = ~inZ | anchor
+    good[keep] = g.U + 1 + g.npairs
+    layer = np.flatnonzero(good == 0)
+    inZ[layer] = False
+    _nu_layers(g, layer, inZ, bad, good)
     return inZ, bad
 
 
-def _nu_scalar(g: Game, layer: list, inZ, bad, good, anchor) -> np.ndarray:
+def _nu_layers(g: Game, layer: np.ndarray, inZ, bad, good):
+    """The removal layers of :func:`_nu_core` (``layer`` has just left Z)."""
+    ptr, U, functional = g.pred_ptr, g.U, g.functional
+    while layer.size:
+        if layer.size <= _SMALL_NU and int((ptr[layer + 1] - ptr[layer]).sum()) <= _SMALL_NU:
+            layer = _nu_scalar(g, layer.tolist(), inZ, bad, good)
+            continue
+        P = g.preds(layer)
+        P = P[~bad[P]]
+        if not functional:         # a pair with two successors in the layer: once
+            P = g.dedupe(P)
+        bad[P] = True              # (x, u) loses its last guarantee
+        xs = P // U
+        np.subtract.at(good, xs, 1)
+        layer = g.dedupe(xs[good[xs] == 0])
+        inZ[layer] = False
+
+
+def _nu_scalar(g: Game, layer: list, inZ, bad, good) -> np.ndarray:
     """Removal layers of :func:`_nu_core`, scalar, while they stay small."""
-    vZ, vbad, vgood, vanc, ptr, pred = _views(inZ, bad, good, anchor, g.pred_ptr, g.pred_pair)
+    vZ, vbad, vgood, ptr, pred = _views(inZ, bad, good, g.pred_ptr, g.pred_pair)
     U = g.U
     while layer:
-        if sum(ptr[x + 1] - ptr[x] for x in layer) > _SMALL:
+        n_pred = 0
+        for x in layer:
+            n_pred += ptr[x + 1] - ptr[x]
+        if n_pred > _SMALL_NU:
             return np.array(layer, dtype=np.int64)
         nxt = []
         for x in layer:
@@ -331,7 +400,7 @@ def _nu_scalar(g: Game, layer: list, inZ, bad, good, anchor) -> np.ndarray:
                     y = p // U
                     c = vgood[y] - 1
                     vgood[y] = c
-                    if c == 0 and vZ[y] and not vanc[y]:
+                    if c == 0:
                         vZ[y] = False
                         nxt.append(y)
         layer = nxt
@@ -411,9 +480,43 @@ def safety(system, safe=None) -> SynthesisResult:
     t0 = time.perf_counter()
     g = Game.of(system)
     W, bad = _nu_core(g, _all(g, safe), np.zeros(g.n, dtype=bool))
-    rho = np.where(bad, g.n + 2, 0)                # 0: r(x,u) ⊆ W
-    return _finish(g, "safety", W, np.zeros(g.n, dtype=np.int64),
-                   np.full(g.n, _RESET), rho, t0, 1)
+    return _finish_safety(g, W, bad, t0)
+
+
+def _finish_safety(g: Game, W: np.ndarray, bad: np.ndarray, t0: float) -> SynthesisResult:
+    """:func:`_finish` for safety (rank 0 and role *reset* on W, ρ = 0 exactly on the
+    enabled pairs that stay in W), computed directly: permissive[x, u] = x ∈ W ∧ u ∈ U(x)
+    ∧ r(x, u) ⊆ W; the strategy is the lowest permitted input."""
+    perm = g.enabled & ~bad
+    if g.U == 2:
+        # a row of two bools read as one uint16 (numpy is slow on an inner axis of length 2)
+        rows = perm.view(np.uint16)
+        rows &= W.view(np.uint8).astype(np.uint16) * np.uint16(0x0101)
+        strategy = _TWO["lowest"][rows]
+    else:
+        perm &= np.repeat(W, g.U)
+        strategy = _lowest_permitted(perm.reshape(g.n, g.U))
+    permissive = perm.reshape(g.n, g.U)
+    initial = np.asarray(g.system.initial, dtype=np.int64)
+    losing = initial[~W[initial]]
+    rank = np.subtract(W, 1, dtype=np.int64)           # 0 on W, -1 off it
+    role = rank.copy() if _RESET == 0 else np.where(W, np.int64(_RESET), np.int64(-1))
+    return SynthesisResult("safety", W, permissive, strategy, losing, bool(losing.size == 0),
+                           time.perf_counter() - t0, rank=rank, role=role, iterations=1)
+
+
+def _lowest_permitted(permissive: np.ndarray) -> np.ndarray:
+    """Per row, the lowest column that is True (-1: none), as int64."""
+    n, U = permissive.shape
+    if U > 12:
+        return np.where(permissive.any(axis=1), permissive.argmax(axis=1), -1).astype(np.int64)
+    code = np.zeros(n, dtype=np.uint16)                # the row's bits, and a table
+    for j in range(U):
+        code |= permissive[:, j].view(np.uint8).astype(np.uint16) << j
+    lowest = np.full(1 << U, -1, dtype=np.int64)
+    for c in range(1, 1 << U):
+        lowest[c] = (c & -c).bit_length() - 1
+    return lowest[code]
 
 
 def _reach(system, kind, safe, target) -> SynthesisResult:
