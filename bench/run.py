@@ -6,6 +6,11 @@ pass).  Each point is run several times (until a repeat count or a time budget i
 and the median is reported with n.  Writes ``results.json`` and one PNG per curve into the
 output directory (``bench/`` for the full run, ``bench/quick/`` for ``--quick``) and prints
 the table of targets.
+
+``python -m bench --scots [DIR]`` runs the side by side with SCOTS v0.2 alone (the group
+``scots``, :mod:`bench.scots`; bench/SCOTS.md); a run of some groups only (``--only``,
+``--scots``) updates their keys in an existing results.json and records itself under
+``partial_runs``.
 """
 from __future__ import annotations
 
@@ -27,7 +32,7 @@ if __package__ in (None, ""):          # python bench/run.py
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
     __package__ = "bench"
 
-from bench import scaleout  # noqa: E402
+from bench import scaleout, scots  # noqa: E402
 from bench.machine import ROOT, load, machine, tree  # noqa: E402
 
 BENCH = Path(__file__).resolve().parent
@@ -54,7 +59,7 @@ def config(quick: bool) -> dict:
             "certify": {"mizoguchi-ushio-2016": 1, "quantized-inputs": 1},
             "repeat": 3, "budget": 10.0, "cap": 120, "cex_cap": 15, "tightest_cap": 20,
             "explicit_cap": 300, "observer_cap": 120, "certify_cap": 300, "side_for": side_for,
-            "dask_certify_repeat": 1,
+            "dask_certify_repeat": 1, "scots_repeat": 3,
         }
     return {
         "sym_proof": {"P": [2, 3, "paper", 4, 5, 6, 7, 8, 9, 10, 11, 12], "D2": [2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]},
@@ -67,7 +72,7 @@ def config(quick: bool) -> dict:
         "certify": {"mizoguchi-ushio-2016": 3, "quantized-inputs": 3},
         "repeat": 5, "budget": 20.0, "cap": 180, "cex_cap": 45, "tightest_cap": 45,
         "explicit_cap": 600, "observer_cap": 150, "certify_cap": 400, "side_for": side_for,
-        "dask_certify_repeat": 3,
+        "dask_certify_repeat": 3, "scots_repeat": 5,
     }
 
 
@@ -583,18 +588,51 @@ def print_targets(T):
 
 
 # ----------------------------------------------------------------------------- main
+GROUPS = ("engines", "synthesis", "abstraction", "observer", "certify", "deployed", "dask", "scots")
+GROUP_KEYS = {"engines": ("engines",), "synthesis": ("synthesis",), "abstraction": ("abstraction",),
+              "observer": ("observer",), "certify": ("check_paper", "certify"), "deployed": ("deployed",),
+              "dask": ("dask",), "scots": ("scots",)}
+
+
+def merge_partial(path: Path, R: dict, groups) -> dict:
+    """A run of some groups only updates their keys in an existing results.json (the
+    other groups' figures stay, with the header of the run that made them); the run is
+    recorded under ``partial_runs`` (groups, times, tree, load).  Without a file, R."""
+    try:
+        old = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return R
+    for g in groups:
+        for k in GROUP_KEYS[g]:
+            if k in R:
+                old[k] = R[k]
+    old.setdefault("partial_runs", []).append(
+        {"groups": list(groups), "command": R["command"], "started": R["started"], "finished": R["finished"],
+         "elapsed_s": R["elapsed_s"], "tree": R["tree"], "load_average": R["load_average"],
+         "machine": {k: R["machine"].get(k) for k in ("cpu_model", "cores_usable", "memory_gib", "python")},
+         "notes": R["notes"]})
+    return old
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench", description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="a short smoke run (a few minutes)")
     ap.add_argument("--out", type=Path, default=None, help="output directory (default bench/, or bench/quick/ with --quick)")
-    ap.add_argument("--only", nargs="*", choices=["engines", "synthesis", "abstraction", "observer", "certify", "deployed", "dask"],
-                    help="run only these groups")
+    ap.add_argument("--only", nargs="*", choices=GROUPS, help="run only these groups")
+    ap.add_argument("--scots", nargs="?", const="", default=None, metavar="DIR",
+                    help="side by side with SCOTS v0.2: build its DCDC example from DIR (default "
+                         "../shared/anchors/scots-v0.2 next to the repository) and run it with relcheck's DCDC "
+                         "pipeline; alone, it runs only that group")
+    ap.add_argument("--scots-design", default=None, metavar="DESIGN",
+                    help="relcheck's DCDC design for --scots (default: the embedded dcdc-boost once shipped, "
+                         "else bench/dcdc_scots.toml)")
     args = ap.parse_args(argv)
+    scots_dir = (Path(args.scots).resolve() if args.scots else scots.default_scots_dir())
     out = args.out or (BENCH / "quick" if args.quick else BENCH)
     out.mkdir(parents=True, exist_ok=True)
     cfg = config(args.quick)
     R = {"mode": "quick" if args.quick else "full",
-         "command": "python -m bench" + (" --quick" if args.quick else ""),
+         "command": "python -m bench" + " ".join([""] + list(argv if argv is not None else sys.argv[1:])),
          "started": datetime.now(timezone.utc).isoformat(timespec="seconds"),
          "machine": machine(), "tree": tree(), "load_average": {"start": load()},
          "method": {"timing": "wall time (time.perf_counter) and CPU time (time.process_time) of the call, in a fresh "
@@ -610,16 +648,20 @@ def main(argv=None) -> int:
          "notes": []}
     say(f"relcheck benchmarks ({R['mode']}) on {R['machine'].get('cpu_model')}, {R['machine']['cores_usable']} cores, "
         f"load {R['load_average']['start']}")
-    groups = args.only or ["engines", "synthesis", "abstraction", "observer", "certify", "deployed", "dask"]
+    groups = args.only or (["scots"] if args.scots is not None else list(GROUPS))
+    here = sys.modules[__name__]
     for gname in groups:
         {"engines": bench_engines, "synthesis": bench_synthesis, "abstraction": bench_abstraction,
          "observer": bench_observer, "certify": bench_certify, "deployed": bench_deployed,
-         "dask": lambda c, r: scaleout.bench_dask(c, r, sys.modules[__name__])}[gname](cfg, R)
+         "dask": lambda c, r: scaleout.bench_dask(c, r, here),
+         "scots": lambda c, r: scots.bench_scots(c, r, here, scots_dir, args.scots_design)}[gname](cfg, R)
         R["load_average"][f"after_{gname}"] = load()
     R["load_average"]["end"] = load()
     R["finished"] = datetime.now(timezone.utc).isoformat(timespec="seconds")
-    R["elapsed_s"] = time.perf_counter() - T0
-    R["targets"] = targets(R) + scaleout.dask_targets(R, sys.modules[__name__])
+    R["elapsed_s"] = elapsed = time.perf_counter() - T0
+    if set(groups) != set(GROUPS):
+        R = merge_partial(out / "results.json", R, groups)
+    R["targets"] = targets(R) + scaleout.dask_targets(R, here) + scots.scots_targets(R, here)
     (out / "results.json").write_text(json.dumps(R, indent=1, default=str, ensure_ascii=False) + "\n")
     try:
         from bench.plots import plot_all
@@ -630,7 +672,7 @@ def main(argv=None) -> int:
         traceback.print_exc()
         R["notes"].append(f"plotting failed: {e}")
     print_targets(R["targets"])
-    print(f"\nwrote {out / 'results.json'} and {len(R.get('figures', []))} PNGs in {out} ({R['elapsed_s'] / 60:.1f} min)")
+    print(f"\nwrote {out / 'results.json'} and {len(R.get('figures', []))} PNGs in {out} ({elapsed / 60:.1f} min)")
     return 0
 
 

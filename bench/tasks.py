@@ -433,3 +433,7 @@ def dask_certify(emit, workers=2, name="mizoguchi-ushio-2016", repeat=3):
 
 
 TASKS.update({f.__name__: f for f in (dask_overhead, dask_sweep, dask_certify)})
+
+from .scots import TASKS as _SCOTS_TASKS  # noqa: E402  (the side by side with SCOTS, issue 13)
+
+TASKS.update(_SCOTS_TASKS)
