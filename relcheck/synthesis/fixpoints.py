@@ -356,8 +356,8 @@ def _nu_core(g: Game, cand: np.ndarray, anchor: np.ndarray) -> tuple[np.ndarray,
         good = _row_count((g.enabled & ~bad).reshape(g.n, g.U))
     # good[x] = |{u ∈ U(x) : r(x, u) ⊆ Z}| on the candidates; states that can never leave
     # Z (anchor) or were never in it get a count that no decrement brings to 0
-    keep = ~inZ | anchor
-    good[keep] = g.U + 1 + g.npairs
+    if not inZ.all() or anchor.any():
+        good[~inZ | anchor] = g.U + 1 + g.npairs
     layer = np.flatnonzero(good == 0)
     inZ[layer] = False
     _nu_layers(g, layer, inZ, bad, good)
@@ -479,22 +479,28 @@ def safety(system, safe=None) -> SynthesisResult:
     Permissive: every u with r(x, u) ⊆ W (the maximally permissive safety controller)."""
     t0 = time.perf_counter()
     g = Game.of(system)
-    W, bad = _nu_core(g, _all(g, safe), np.zeros(g.n, dtype=bool))
-    return _finish_safety(g, W, bad, t0)
+    safe = _all(g, safe)
+    W, bad = _nu_core(g, safe, np.zeros(g.n, dtype=bool))
+    return _finish_safety(g, W, bad, t0, every_state_safe=bool(safe.all()))
 
 
-def _finish_safety(g: Game, W: np.ndarray, bad: np.ndarray, t0: float) -> SynthesisResult:
+def _finish_safety(g: Game, W: np.ndarray, bad: np.ndarray, t0: float,
+                   every_state_safe: bool = False) -> SynthesisResult:
     """:func:`_finish` for safety (rank 0 and role *reset* on W, ρ = 0 exactly on the
     enabled pairs that stay in W), computed directly: permissive[x, u] = x ∈ W ∧ u ∈ U(x)
-    ∧ r(x, u) ⊆ W; the strategy is the lowest permitted input."""
+    ∧ r(x, u) ⊆ W; the strategy is the lowest permitted input.  A state removed from Z has
+    every enabled pair bad, so the restriction to W only matters for the states that were
+    never safe (none when ``every_state_safe``)."""
     perm = g.enabled & ~bad
     if g.U == 2:
         # a row of two bools read as one uint16 (numpy is slow on an inner axis of length 2)
         rows = perm.view(np.uint16)
-        rows &= W.view(np.uint8).astype(np.uint16) * np.uint16(0x0101)
+        if not every_state_safe:
+            rows &= W.view(np.uint8).astype(np.uint16) * np.uint16(0x0101)
         strategy = _TWO["lowest"][rows]
     else:
-        perm &= np.repeat(W, g.U)
+        if not every_state_safe:
+            perm &= np.repeat(W, g.U)
         strategy = _lowest_permitted(perm.reshape(g.n, g.U))
     permissive = perm.reshape(g.n, g.U)
     initial = np.asarray(g.system.initial, dtype=np.int64)
