@@ -242,10 +242,14 @@ def naive_safety(S: FiniteSystem, safe: np.ndarray) -> np.ndarray:
         Z = new
 
 
+# the ν-core is fixpoints._nu_core here, synthesis.game.nu_core (re-exported) after the split
+NU_CORE = getattr(fixpoints, "nu_core", None) or fixpoints._nu_core
+
+
 def generic_safety_result(S: FiniteSystem, safe: np.ndarray):
     """The safety result through the generic builder _finish (ranks 0, role reset)."""
     g = Game.of(S)
-    W, bad = fixpoints._nu_core(g, safe, np.zeros(g.n, dtype=bool))
+    W, bad = NU_CORE(g, safe, np.zeros(g.n, dtype=bool))
     rho = np.where(bad, g.n + 2, 0)
     return fixpoints._finish(g, "safety", W, np.zeros(g.n, dtype=np.int64), np.full(g.n, fixpoints._RESET),
                              rho, 0.0, 1)
