@@ -25,6 +25,7 @@ from relcheck.model.design import TIE_RULES, AffineMap, LinearConstraint, Region
 from relcheck.model.lattice import Lattice, round_ratio
 from relcheck.synthesis import fixpoints
 from relcheck.synthesis.fixpoints import Game, safety, synthesize_spec
+from relcheck.synthesis.game import nu_core
 from relcheck.systems import abstraction
 from relcheck.systems.abstraction import build_abstraction, successor_indices
 from relcheck.systems.finite import FiniteSystem
@@ -242,14 +243,12 @@ def naive_safety(S: FiniteSystem, safe: np.ndarray) -> np.ndarray:
         Z = new
 
 
-# the ν-core is fixpoints._nu_core here, synthesis.game.nu_core (re-exported) after the split
-NU_CORE = getattr(fixpoints, "nu_core", None) or fixpoints._nu_core
 
 
 def generic_safety_result(S: FiniteSystem, safe: np.ndarray):
     """The safety result through the generic builder _finish (ranks 0, role reset)."""
     g = Game.of(S)
-    W, bad = NU_CORE(g, safe, np.zeros(g.n, dtype=bool))
+    W, bad = nu_core(g, safe, np.zeros(g.n, dtype=bool))
     rho = np.where(bad, g.n + 2, 0)
     return fixpoints._finish(g, "safety", W, np.zeros(g.n, dtype=np.int64), np.full(g.n, fixpoints._RESET),
                              rho, 0.0, 1)

@@ -78,6 +78,7 @@ def budget(max_memory: int | None) -> tuple[int, str]:
 
 
 def size_text(b: int) -> str:
+    """A byte count for a message (``1.5 GiB``; ``about 2^N bytes`` beyond 2⁷⁰)."""
     for unit, k in (("TiB", 2 ** 40), ("GiB", 2 ** 30), ("MiB", 2 ** 20), ("KiB", 2 ** 10)):
         if b >= k:
             if b >= 2 ** 70:
@@ -96,7 +97,8 @@ def tables_for(command: str, design, engine: str = "auto", only=None) -> list[st
     both; ``check`` both with the explicit engine, with ``auto`` those the explicit
     fallback may build, and with ``symbolic`` none but the c-abstraction's for
     side.uniform-input-r (which :mod:`relcheck.cli.check` skips over budget)."""
-    c, o = design.relations["c"].abstraction, design.relations["o"].abstraction
+    c = design.relations["c"].abstraction
+    o = design.relations["o"].abstraction if "o" in design.relations else c
     if command in ("show",):
         return list(used_abstractions(design))
     if command == "synthesize":
@@ -116,6 +118,7 @@ def tables_for(command: str, design, engine: str = "auto", only=None) -> list[st
 
 
 def estimates(design, names) -> list[TableEstimate]:
+    """The estimated size of the transition table of each abstraction in ``names``."""
     return [table_estimate(design, n) for n in names]
 
 

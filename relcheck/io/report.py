@@ -1,6 +1,8 @@
 """Reports: the terminal table, SMT-LIB2 files, report.json and report.md."""
 from __future__ import annotations
 
+from fractions import Fraction
+
 import hashlib
 import re
 from pathlib import Path
@@ -50,6 +52,8 @@ BUNDLE = 64   # obligations with more queries write one script with (reset) betw
 
 
 def smt2_paths(r) -> list[str]:
+    """The paths under ``smt2/`` of ``r``'s kept queries: one file per query, or one
+    ``all.smt2`` (queries separated by ``(reset)``) beyond :data:`BUNDLE` queries."""
     if len(r.smt2) > BUNDLE:
         return [f"{_safe(r.id)}/all.smt2"]
     return [f"{_safe(r.id)}/{i:04d}.smt2" for i in range(len(r.smt2))]
@@ -62,6 +66,7 @@ def _smt2_bodies(r) -> list[str]:
 
 
 def parameters_text(params: dict) -> str:
+    """The tightest-parameter lines of the terminal output."""
     lines = ["", "parameters:"]
     for role, p in params.items():
         lines.append(f"  {role}: claimed κ = {p['claimed_kappa']}, tightest κ = {p['tightest_kappa_text']}"
@@ -70,17 +75,19 @@ def parameters_text(params: dict) -> str:
 
 
 SCHEMA = "relcheck.report/1"
+# The readings of the paper the run relies on: (section of docs/semantics.md, topic, choice).
 DECISIONS = [
-    ("norm", "the relations' norm is named per relation; the paper's |·| is read as the ∞-norm (κ = η for rounding to a 2η grid holds in the ∞-norm only)"),
-    ("ties", "rd_2, rd_1 and rd_Z use the tie rule declared in the design (the paper's example: half-up); the abstraction builder, the SMT encoder and the replay use the same rule"),
-    ("exactness", "every datum is an exact rational from parsing on; no binary float decides a verdict (floats only in plots)"),
-    ("domain exit", "an abstract successor outside the domain disables the input (block) or is removed (drop), as declared per abstraction"),
-    ("all ε", "ε is a real variable with ε ≥ κ in every step query: one query covers every ε"),
-    ("output condition", "the output condition is checked and reported; the observer filters candidates by the measurement (proof of Thm. 2), so it does not rely on it"),
-    ("implementable systems", "the observer and the controller have exactly one successor per measured output (Def. 5 and Def. 6 read with the measurement)"),
-    ("ε band", "the observer, the controller and thm2/thm4 use the reachable band ε1 ∈ [κ, (κ + λ·d_max)/(1−β)], ε2 ∈ [κ', (κ' + λ'·ď_max)/(1−β')] (d_max: the largest d over matched inputs; the band is [κ, κ/(1−β)] when λ = 0); whether thm2/thm4 also hold for every ε is reported"),
-    ("ď's type", "ď is read as U × Ǔ → ℝ≥0"),
-    ("Ŝ_C", "Ŝ_C is synthesised from the specification (the permissive controller of docs/specifications.md: maximal for safety, rank-respecting for the liveness kinds), R̂_C the identity, unless an explicit automaton is given"),
+    ("1.1", "norm", "the relations' norm is named per relation; the paper's |·| is read as the ∞-norm (κ = η for rounding to a 2η grid holds in the ∞-norm only)"),
+    ("1.2", "ties", "rd_2, rd_1 and rd_Z use the tie rule declared in the design (the paper's example: half-up); the abstraction builder, the SMT encoder and the replay use the same rule"),
+    ("1.3", "exactness", "every datum is an exact rational from parsing on; no binary float decides a verdict (floats only in plots)"),
+    ("1.4", "domain exit", "an abstract successor outside the domain disables the input (block) or is removed (drop), as declared per abstraction"),
+    ("1.5", "all ε", "ε is a real variable with ε ≥ κ in every step query: one query covers every ε"),
+    ("1.6", "output condition", "the output condition is checked and reported; the observer filters candidates by the measurement (proof of Thm. 2), so it does not rely on it"),
+    ("1.7", "implementable systems", "the observer and the controller have exactly one successor per measured output (Def. 5 and Def. 6 read with the measurement)"),
+    ("1.8", "ε band", "the observer, the controller and thm2/thm4 use the reachable band ε1 ∈ [κ, (κ + λ·d_max)/(1−β)], ε2 ∈ [κ', (κ' + λ'·ď_max)/(1−β')] (d_max: the largest d over matched inputs; the band is [κ, κ/(1−β)] when λ = 0); whether thm2/thm4 also hold for every ε is reported"),
+    ("1.9", "ď's type", "ď is read as U × Ǔ → ℝ≥0"),
+    ("1.10", "side assumptions", "the four side assumptions of Thm. 3 (eqs. restrictive_R_Chat, assum_map, assum_R(epsilon), assum_Rcheck(epsilon)) are checked as obligations, never assumed"),
+    ("1.11", "Ŝ_C", "Ŝ_C is synthesised from the specification (the permissive controller of docs/specifications.md: maximal for safety, rank-respecting for the liveness kinds), R̂_C the identity, unless an explicit automaton is given"),
 ]
 
 
@@ -98,6 +105,7 @@ def smt2_digests(r) -> list[str]:
 
 
 def certification_json(cert) -> dict:
+    """report.json of a certification (docs/report-schema.md, schema ``relcheck.report/1``)."""
     from ..smt import query as smt
     d = cert.design
     res = []
@@ -122,7 +130,7 @@ def certification_json(cert) -> dict:
         "paper": ({"observer_states": 10, "controller_states": 27, "c_abstraction_states": 6724, "o_abstraction_states": 100,
                    "claims": {"c": "(0.005, 0.5, 0)-acASR", "o": "(0.05, 0.5, 0)-acSR", "closed_loop": "(0.055, 0.5, 0)-acASR"}}
                   if _is_paper(d) else {}),
-        "decisions": [{"topic": t, "choice": c} for t, c in DECISIONS],
+        "decisions": [{"topic": t, "choice": c, "section": s} for s, t, c in DECISIONS],
         "extra": cert.extra,
     }
 
@@ -149,23 +157,29 @@ def certification_markdown(cert, figures=()) -> str:
          f"**Solver:** {T(smt.solver_name())}; total time {cert.seconds:.2f} s", "",
          "## Summary", "", "| obligation | paper | verdict | queries | time |", "|---|---|---|---|---|"]
     for r in cert.results:
-        L.append(f"| {md_code(r.id)} | {T(r.reference)} | **{T(r.verdict)}** | {r.queries} | {r.seconds * 1000:.0f} ms |")
+        adv = " (advice, not claimed)" if r.details.get("part_of_verdict") is False else ""
+        L.append(f"| {md_code(r.id)} | {T(r.reference)} | **{T(r.verdict)}**{adv} | {r.queries} | {r.seconds * 1000:.0f} ms |")
     s = cert.sizes
     if s:
         paper = _is_paper(d)
         pc = (lambda v: f" | {v} |") if paper else (lambda v: " |")
         L += ["", "## Sizes", "", "| object | relcheck" + (" | paper |" if paper else " |"), "|---|---|" + ("---|" if paper else ""),
-              f"| c-abstraction Ŝ | {s['c_abstraction_states']} states, {s['c_abstraction_transitions']} transitions" + pc("41·41·4 = 6724"),
-              f"| o-abstraction Š | {s['o_abstraction_states']} states" + pc("5·5·4 = 100"),
-              f"| Ŝ_C (reachable) | {s['spec_states']} states, {s['spec_transitions']} transitions" + pc("Fig. 2 (not in the source)"),
-              f"| S_C = Ŝ_C ×_R̂C Ŝ (reachable) | {s.get('composed_states', '?')} states" + pc("—"),
-              f"| observer S̃ (reachable in the closed loop) | {s['observer_states']} states, at most {s['max_observer_candidates']} candidates" + pc("10"),
-              f"| output-feedback controller bar-S_C (permissive) | {s['controller_states']} states, at most {s['max_controller_candidates']} candidates" + pc("27"),
-              f"| deployed controller (determinised, minimised; docs/deployment.md) | {s.get('deployed_controller_states') if s.get('deployed_controller_states') is not None else 'not built'} states" + pc("27"), ""]
+              f"| c-abstraction Ŝ | {s['c_abstraction_states']} states, {s['c_abstraction_transitions']} transitions" + pc("41·41·4 = 6724")]
+        if "o_abstraction_states" in s:
+            L.append(f"| o-abstraction Š | {s['o_abstraction_states']} states" + pc("5·5·4 = 100"))
+        L += [f"| Ŝ_C (reachable) | {s['spec_states']} states, {s['spec_transitions']} transitions" + pc("Fig. 2 (not in the source)"),
+              f"| S_C = Ŝ_C ×_R̂C Ŝ (reachable) | {s.get('composed_states', '?')} states" + pc("—")]
+        if s.get("winning_states") is not None:
+            L.append(f"| winning domain of the specification on Ŝ | {s['winning_states']} states" + pc("—"))
+        if "observer_states" in s:
+            L += [f"| observer S̃ (reachable in the closed loop) | {s['observer_states']} states, at most {s['max_observer_candidates']} candidates" + pc("10"),
+                  f"| output-feedback controller bar-S_C (permissive) | {s['controller_states']} states, at most {s['max_controller_candidates']} candidates" + pc("27"),
+                  f"| deployed controller (determinised, minimised; docs/deployment.md) | {s.get('deployed_controller_states') if s.get('deployed_controller_states') is not None else 'not built'} states" + pc("27")]
+        L.append("")
         if paper:
             L.append("The sizes differ from the paper's because Fig. 2 (the paper's Ŝ_C) is not available: relcheck synthesises a "
                      "maximally permissive Ŝ_C from the documented specification (recurrence of |y_c − 1| ≤ δ, docs/specifications.md), "
-                     "and the observer and controller are the implementable, measurement-filtered systems of READING.md decisions 6–7 "
+                     "and the observer and controller are the implementable, measurement-filtered systems of docs/semantics.md §1.6–1.7 "
                      "(reachable part only, with the input chosen by the non-blocking belief game).")
     if cert.parameters:
         L += ["", "## Parameters", "", "| relation | claimed κ | tightest κ (claimed β) | smallest β that can hold | route |", "|---|---|---|---|---|"]
@@ -180,6 +194,17 @@ def certification_markdown(cert, figures=()) -> str:
         ce = ex["thm4_every_epsilon"].get("counterexample")
         if ce:
             L.append(f"\nOutside the band: {T(ce['summary'])}")
+    if "enclosures" in ex:
+        L += ["", "## Sampled maps", "",
+              "Each continuous-time map is sampled with a validated enclosure: the map used is the rational centre, and "
+              "every obligation quantifies over the enclosure term within the radii (docs/semantics.md §1.13; the exact "
+              "centres and radii: `relcheck show DESIGN --json`).", "",
+              "| map | τ | widest radius (enclosure width) |", "|---|---|---|"]
+        for name, e in ex["enclosures"].items():
+            w = Fraction(e["width"])
+            L.append(f"| {md_code(name)} | {T(e['tau'])} | {T(e['width']) if w == 0 else f'≈ {float(w):.3g}'} |")
+    if "plant_guarantee" in ex:
+        L += _md_plant_guarantee(ex["plant_guarantee"])
     L += ["", "## Obligations", ""]
     for r in cert.results:
         L += [f"### {md_code(r.id)} — {T(r.verdict)}", "", f"*{T(r.reference)}*", ""]
@@ -192,8 +217,28 @@ def certification_markdown(cert, figures=()) -> str:
             L.append(_md_cex(r.counterexample))
     if figures:
         L += ["## Figures", ""] + [f"![{T(Path(f).stem)}](figures/{_safe(Path(f).name)})" for f in figures] + [""]
-    L += ["## Decisions relied on", ""] + [f"- **{t}**: {c}" for t, c in DECISIONS] + [""]
+    L += ["## Decisions relied on", ""] + [f"- **{t}** (docs/semantics.md §{s}): {c}" for s, t, c in DECISIONS] + [""]
     return "\n".join(L)
+
+
+def _md_plant_guarantee(pg: dict) -> list[str]:
+    """The "Lattice and plant" section: each region as written, as synthesised on the
+    lattice and as guaranteed for the real plant (docs/specifications.md)."""
+    T = md_text
+    L = ["", "## Lattice and plant", "",
+         f"guarantee = {T(pg['guarantee'])}; certified distance between the real and the abstract state: "
+         f"{T(pg['radius'])} (docs/specifications.md, Lattice and plant).", "",
+         "| region | lo ≤ a·x ≤ hi | written | lattice (synthesis) | real plant |", "|---|---|---|---|---|"]
+    for name, rows in pg.get("regions", {}).items():
+        for row in rows:
+            L.append(f"| {T(name)} | a = ({T(', '.join(row['a']))}) | {_iv(row['written'])} | {_iv(row['lattice'])} "
+                     f"| {_iv(row['plant'])} |")
+    return L
+
+
+def _iv(pair) -> str:
+    lo, hi = pair
+    return md_text(f"[{'−∞' if lo is None else lo}, {'∞' if hi is None else hi}]")
 
 
 def _with_run_id(doc: dict, run_id) -> dict:
