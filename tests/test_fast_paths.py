@@ -309,3 +309,29 @@ def test_random_safety_games_on_the_vectorised_layers(seed):
         res = safety(fresh(S), safe)
         assert np.array_equal(res.winning, naive_safety(S, safe)), p_safe
         assert_same_result(res, generic_safety_result(fresh(S), safe))
+
+
+# --------------------------------------------------------------------- region masks
+class _Grid:
+    """The parts of a GridSystem that region_mask reads: the lattice and the modes."""
+
+    def __init__(self, lattice: Lattice, modes: tuple[str, ...]):
+        self.lattice, self.modes, self.ncells = lattice, modes, lattice.size
+
+
+def per_point_mask(grid, region: Region) -> np.ndarray:
+    """The reference: Region.contains on the exact lattice point of every state."""
+    return np.array([region.contains(m, grid.lattice.point(grid.lattice.k_of(c)))
+                     for m in grid.modes for c in range(grid.ncells)], dtype=bool)
+
+
+def test_region_mask_with_a_huge_bound_denominator_on_zero_values():
+    """The every-cell route with a · x̂ = 0 on every cell and a bound over 10²⁰: it used to
+    multiply the int64 zeros by the too-large denominator (OverflowError)."""
+    grid = _Grid(Lattice((F(1, 2), F(1, 3)), (-2, -1), (2, 3), "half-up"), ("m",))
+    for lo, hi, inside in ((F(1, 10 ** 20), None, False), (None, F(1, 10 ** 20), True),
+                           (-F(1, 10 ** 20), F(1, 10 ** 20), True)):
+        region = Region((LinearConstraint((F(0), F(0)), lo, hi),))
+        got = region_mask(grid, region)
+        assert np.array_equal(got, per_point_mask(grid, region)) and bool(got.all()) == inside
+        assert got.any() == inside

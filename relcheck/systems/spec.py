@@ -67,7 +67,7 @@ def _scaled(N: np.ndarray, q: int, p: int) -> np.ndarray:
     """``N · q`` exactly, in int64 when ``|N| q`` and ``|p|`` stay far from overflow."""
     if N.dtype != object:
         m = int(np.abs(N).max(initial=0))
-        if m * q < _INT64_SAFE and abs(p) < _INT64_SAFE:
+        if m * q < _INT64_SAFE and q < _INT64_SAFE and abs(p) < _INT64_SAFE:   # (q too: N may be 0)
             return N * q
         N = N.astype(object)
     return N * q
