@@ -10,6 +10,9 @@ results of straightforward references.
   set-based greatest fixed point, and the whole result (permissive controller, strategy,
   ranks, roles, dtypes) against the generic result builder ``_finish``, on the DC-DC
   abstraction and on random games large enough for the vectorised removal layers.
+* The region masks (relcheck.systems.spec.region_mask): the index intervals of the
+  constraints on one axis, broadcast, against Region.contains on every exact lattice point
+  of random lattices and regions, and against the every-cell route on the DC-DC lattice.
 """
 from __future__ import annotations
 
@@ -29,6 +32,7 @@ from relcheck.synthesis.game import nu_core
 from relcheck.systems import abstraction
 from relcheck.systems.abstraction import build_abstraction, successor_indices
 from relcheck.systems.finite import FiniteSystem
+from relcheck.systems import spec
 from relcheck.systems.spec import region_mask
 
 # SCOTS v0.2 examples/dcdc: the switch p ∈ {1, 2} selects the dynamics, τ = 1/2; the
@@ -323,6 +327,58 @@ def per_point_mask(grid, region: Region) -> np.ndarray:
     """The reference: Region.contains on the exact lattice point of every state."""
     return np.array([region.contains(m, grid.lattice.point(grid.lattice.k_of(c)))
                      for m in grid.modes for c in range(grid.ncells)], dtype=bool)
+
+
+def _random_constraint(rng: random.Random, lat: Lattice) -> LinearConstraint:
+    """A constraint on one axis (most), on several axes or on none, with bounds met with
+    equality at a lattice point, just beside one, far outside, or absent."""
+    kind = rng.choice(["axis", "axis", "axis", "general", "zero"])
+    a = [F(0)] * lat.n
+    if kind == "axis":
+        a[rng.randrange(lat.n)] = F(rng.choice([-3, -1, 1, 2, 5]), rng.choice([1, 3, 7]))
+    elif kind == "general":
+        a = [F(rng.randint(-4, 4), rng.choice([1, 2, 3])) for _ in range(lat.n)]
+    point = lat.point([rng.randint(lo, hi) for lo, hi in zip(lat.k_lo, lat.k_hi)])
+    v = sum((ai * xi for ai, xi in zip(a, point)), F(0))
+
+    def bound(sign: int):
+        return rng.choice([None, v, v + sign * F(1, 10 ** 20), v - sign * F(1, 10 ** 20),
+                           v + sign * F(rng.randint(0, 9), 4), F(sign * 10 ** 6)])
+    return LinearConstraint(tuple(a), bound(-1), bound(1))
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_region_mask_matches_the_exact_per_point_mask(seed):
+    """Random lattices (1–3 axes, negative indices, odd η) and random regions: boxes,
+    non-axis and constant constraints, empty intervals, equality ties, mode restrictions."""
+    rng = random.Random(seed)
+    for _ in range(12):
+        n = rng.randint(1, 3)
+        eta = tuple(F(rng.randint(1, 9), rng.choice([2, 10, 7, 300])) for _ in range(n))
+        k_lo = tuple(rng.randint(-6, 2) for _ in range(n))
+        k_hi = tuple(lo + rng.randint(0, 7) for lo in k_lo)
+        grid = _Grid(Lattice(eta, k_lo, k_hi, rng.choice(TIE_RULES)), ("a", "b", "c")[:rng.randint(1, 3)])
+        for _ in range(6):
+            constraints = tuple(_random_constraint(rng, grid.lattice) for _ in range(rng.randint(0, 4)))
+            modes = rng.choice([None, tuple(rng.sample(grid.modes, rng.randint(0, len(grid.modes))))])
+            region = Region(constraints, modes)
+            got, want = region_mask(grid, region), per_point_mask(grid, region)
+            assert got.dtype == bool and np.array_equal(got, want), (grid.lattice, region)
+
+
+def test_region_mask_on_the_dcdc_lattice_matches_every_cell_route(dcdc_grid):
+    """Boxes on the 641,601 cells of the DC-DC lattice (and one with a diagonal constraint)
+    against the route that evaluates every constraint on every cell."""
+    d, gs = dcdc_grid
+    rng = random.Random(7)
+    lat = gs.lattice
+    for _ in range(10):
+        constraints = [_random_constraint(rng, lat) for _ in range(rng.randint(1, 4))]
+        want = np.ones(gs.ncells, dtype=bool)
+        for c in constraints:
+            want &= spec._constraint_cells(gs, c)
+        got = region_mask(gs, Region(tuple(constraints)))
+        assert np.array_equal(got, np.tile(want, len(gs.modes)))
 
 
 def test_region_mask_with_a_huge_bound_denominator_on_zero_values():

@@ -5,7 +5,8 @@ belongs to a :class:`~relcheck.model.design.Region` iff its mode is allowed and 
 satisfies every linear constraint ``lo ≤ a · x̂ ≤ hi`` *exactly*.  Each constraint is
 scaled to integers once (``a_i · 2η_i``, ``lo`` and ``hi`` over one common denominator)
 and evaluated on the integer lattice indices with numpy integer arithmetic (Python big
-integers in object arrays when int64 could overflow).  No binary float is used.
+integers in object arrays when int64 could overflow); a constraint on one axis only is
+an interval of that axis's index, computed once and broadcast.  No binary float is used.
 """
 from __future__ import annotations
 
@@ -73,6 +74,44 @@ def _scaled(N: np.ndarray, q: int, p: int) -> np.ndarray:
     return N * q
 
 
+def _region_cells(grid: GridSystem, constraints) -> np.ndarray:
+    """Cells whose lattice point satisfies every constraint (exact).
+
+    A constraint with one nonzero coefficient, ``lo ≤ a_i · 2η_i k_i ≤ hi``, is an interval
+    of the index ``k_i`` with exact integer ends (ceil/floor of Fractions); the intervals of
+    each axis are intersected and the axis masks broadcast to the cells (row-major).  Every
+    other constraint is evaluated on every cell (:func:`_constraint_cells`)."""
+    lat = grid.lattice
+    k_lo, k_hi = list(lat.k_lo), list(lat.k_hi)        # the allowed index interval per axis
+    general = []
+    for c in constraints:
+        num, _ = _integer_form(grid, c.a)               # (checks the dimension)
+        axes = [i for i, n in enumerate(num) if n]
+        if len(axes) != 1:
+            general.append(c)
+            continue
+        i = axes[0]
+        coef = Fraction(c.a[i]) * 2 * lat.eta[i]        # a · x̂ = coef · k_i, coef ≠ 0
+        for bound, is_lo in ((c.lo, True), (c.hi, False)):
+            if bound is None:
+                continue
+            t = Fraction(bound) / coef
+            # lo ≤ coef·k ⇔ k ≥ lo/coef if coef > 0, k ≤ lo/coef if coef < 0 (hi: reversed)
+            if is_lo == (coef > 0):
+                k_lo[i] = max(k_lo[i], math.ceil(t))
+            else:
+                k_hi[i] = min(k_hi[i], math.floor(t))
+    cells = np.ones(1, dtype=bool)
+    for lo, hi, first, last in zip(lat.k_lo, lat.k_hi, k_lo, k_hi):
+        axis = np.zeros(hi - lo + 1, dtype=bool)
+        if first <= last:
+            axis[first - lo:last - lo + 1] = True
+        cells = (cells[:, None] & axis[None, :]).reshape(-1)
+    for c in general:
+        cells &= _constraint_cells(grid, c)
+    return cells
+
+
 def region_mask(grid: GridSystem, region: Region | None, path: str = "region") -> np.ndarray:
     """Boolean mask over the abstract states of ``grid``: ``(m, x̂)`` is in ``region`` iff
     ``m`` is one of ``region.modes`` (all modes when ``None``) and ``x̂`` satisfies every
@@ -80,9 +119,7 @@ def region_mask(grid: GridSystem, region: Region | None, path: str = "region") -
     nmodes, ncells = len(grid.modes), grid.ncells
     if region is None:
         return np.ones(nmodes * ncells, dtype=bool)
-    cells = np.ones(ncells, dtype=bool)
-    for c in region.constraints:
-        cells &= _constraint_cells(grid, c)
+    cells = _region_cells(grid, region.constraints)
     if region.modes is None:
         modes = np.ones(nmodes, dtype=bool)
     else:
