@@ -13,6 +13,8 @@ results of straightforward references.
 * The region masks (relcheck.systems.spec.region_mask): the index intervals of the
   constraints on one axis, broadcast, against Region.contains on every exact lattice point
   of random lattices and regions, and against the every-cell route on the DC-DC lattice.
+* The offset table of FiniteSystem (count per pair and running sum) against the binary
+  search it replaces, in and out of range, and each pair's slice on random systems.
 """
 from __future__ import annotations
 
@@ -29,7 +31,7 @@ from relcheck.model.lattice import Lattice, round_ratio
 from relcheck.synthesis import fixpoints
 from relcheck.synthesis.fixpoints import Game, safety, synthesize_spec
 from relcheck.synthesis.game import nu_core
-from relcheck.systems import abstraction
+from relcheck.systems import abstraction, finite
 from relcheck.systems.abstraction import build_abstraction, successor_indices
 from relcheck.systems.finite import FiniteSystem
 from relcheck.systems import spec
@@ -391,3 +393,38 @@ def test_region_mask_with_a_huge_bound_denominator_on_zero_values():
         got = region_mask(grid, region)
         assert np.array_equal(got, per_point_mask(grid, region)) and bool(got.all()) == inside
         assert got.any() == inside
+
+
+# --------------------------------------------------------------------- offset table
+def _search_offsets(key: np.ndarray, npairs: int) -> np.ndarray:
+    """The reference: binary search of every pair in the sorted keys."""
+    return np.searchsorted(key, np.arange(npairs + 1))
+
+
+_KEYS = [([], 0), ([], 5), ([0], 1), ([0, 0, 0], 4), ([3, 3], 4), ([1, 4, 4, 7], 8),
+         ([0, 1, 2, 3], 4), ([-1, 0, 2], 4), ([0, 2, 9], 4), ([5, 6], 4), ([-3, -2], 2)]
+
+
+@pytest.mark.parametrize("keys,npairs,dtype", [
+    (k, n, t) for k, n in _KEYS for t in (np.int64, np.int32, np.uint32, np.uint64)
+    if min(k, default=0) >= 0 or np.dtype(t).kind == "i"])
+def test_offsets_equal_the_binary_search(keys, npairs, dtype):
+    """In range (the count and running sum) and out of range (the binary search, which
+    clamps): the same values and dtype as np.searchsorted."""
+    key = np.array(keys, dtype=dtype)
+    got, want = finite._offsets(key, npairs), _search_offsets(key, npairs)
+    assert got.dtype == want.dtype and np.array_equal(got, want)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_finite_system_offsets_on_random_systems(seed):
+    """Random systems, given unsorted (the constructor sorts them): each pair's slice holds
+    exactly its transitions."""
+    rng = np.random.default_rng(seed)
+    n, U, m = int(rng.integers(1, 60)), int(rng.integers(1, 5)), int(rng.integers(0, 400))
+    src, inp, dst = (rng.integers(0, n, m), rng.integers(0, U, m), rng.integers(0, n, m))
+    S = FiniteSystem(n, U, np.array([0]), src, inp, dst)
+    assert np.array_equal(S.offsets, _search_offsets(S.src * U + S.inp, n * U))
+    for x, u in itertools.product(range(n), range(U)):
+        sel = (src == x) & (inp == u)
+        assert sorted(S.post(x, u).tolist()) == sorted(dst[sel].tolist())

@@ -36,7 +36,7 @@ class FiniteSystem:
             self.src, self.inp, self.dst = self.src[order], self.inp[order], self.dst[order]
             key = key[order]
         # offsets[x*U + u] .. offsets[x*U+u+1] is r(x, u)
-        self.offsets = np.searchsorted(key, np.arange(self.n_states * self.n_inputs + 1))
+        self.offsets = _offsets(key, self.n_states * self.n_inputs)
 
     @staticmethod
     def from_transitions(n_states: int, n_inputs: int, initial: Sequence[int],
@@ -79,3 +79,15 @@ class FiniteSystem:
                     seen[y] = True
                     stack.append(int(y))
         return seen
+
+
+def _offsets(key: np.ndarray, npairs: int) -> np.ndarray:
+    """``offsets[k]`` = the number of entries of the sorted ``key`` below ``k``, for
+    k = 0..npairs: a count per pair and its running sum, O(m + p).  A key outside
+    [0, npairs) takes the binary search (it clamps such keys to the ends)."""
+    if key.dtype.kind not in "iu" or (len(key) and not (key[0] >= 0 and key[-1] < npairs)):
+        return np.searchsorted(key, np.arange(npairs + 1))
+    offsets = np.zeros(npairs + 1, dtype=np.intp)
+    np.cumsum(np.bincount(key.astype(np.intp, copy=False), minlength=npairs), out=offsets[1:])
+    return offsets
+
