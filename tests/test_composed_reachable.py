@@ -60,3 +60,25 @@ def test_with_transitions_outside_r_hat(seed):
     t = np.concatenate([sc.transitions[~drop], extra])
     bent = ControllerAutomaton(sc.states, sc.initial, sc.inputs, t, labels=sc.labels)
     _compare(bent, g)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_reachable_mask_routes_agree(seed, monkeypatch):
+    """The small-graph search and scipy's breadth-first order give the same mask."""
+    from relcheck.systems import finite
+    rng = np.random.default_rng(seed)
+    n, m = int(rng.integers(1, 300)), int(rng.integers(0, 900))
+    src, dst = rng.integers(0, n, m), rng.integers(0, n, m)
+    init = rng.integers(0, n, int(rng.integers(1, 4)))
+    small = finite.reachable_mask(n, src, dst, init) if "scipy.sparse" not in __import__("sys").modules else \
+        finite._search(n, src.astype(np.int64), dst.astype(np.int64), np.unique(init), np.zeros(n, dtype=bool))
+    monkeypatch.setattr(finite, "_SCIPY_SEARCH_FROM", 0)
+    assert np.array_equal(finite.reachable_mask(n, src, dst, init), small)
+    seen, stack = set(init.tolist()), list(init.tolist())      # and a plain search
+    while stack:
+        x = stack.pop()
+        for y in dst[src == x].tolist():
+            if y not in seen:
+                seen.add(y)
+                stack.append(y)
+    assert set(np.flatnonzero(small).tolist()) == seen

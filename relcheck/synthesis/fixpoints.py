@@ -46,6 +46,7 @@ import numpy as np
 from ..model.errors import DesignError
 from .automaton import ControllerAutomaton, GridLabels, load_controller  # noqa: F401  (re-exported: the API of Ŝ_C)
 from .game import Attractor, Game, cpre, cpre_inputs, nu_core, row_any, row_argmin  # noqa: F401  (re-exported)
+from .game import _TWO  # the tables of two-bool rows (the safety strategy with |U| = 2)
 
 KINDS = ("safety", "reach", "reach-avoid", "reach-stay", "recurrence")
 
@@ -128,10 +129,50 @@ def safety(system, safe=None) -> SynthesisResult:
     Permissive: every u with r(x, u) ⊆ W (the maximally permissive safety controller)."""
     t0 = time.perf_counter()
     g = Game.of(system)
-    W, bad = nu_core(g, _all(g, safe), np.zeros(g.n, dtype=bool))
-    rho = np.where(bad, g.n + 2, 0)                # 0: r(x,u) ⊆ W
-    return _finish(g, "safety", W, np.zeros(g.n, dtype=np.int64),
-                   np.full(g.n, _RESET), rho, t0, 1)
+    safe = _all(g, safe)
+    W, bad = nu_core(g, safe, np.zeros(g.n, dtype=bool))
+    return _finish_safety(g, W, bad, t0, every_state_safe=bool(safe.all()))
+
+
+def _finish_safety(g: Game, W: np.ndarray, bad: np.ndarray, t0: float,
+                   every_state_safe: bool = False) -> SynthesisResult:
+    """:func:`_finish` for safety (rank 0 and role *reset* on W, ρ = 0 exactly on the
+    enabled pairs that stay in W), computed directly: permissive[x, u] = x ∈ W ∧ u ∈ U(x)
+    ∧ r(x, u) ⊆ W; the strategy is the lowest permitted input.  A state removed from Z has
+    every enabled pair bad, so the restriction to W only matters for the states that were
+    never safe (none when ``every_state_safe``)."""
+    perm = g.enabled & ~bad
+    if g.U == 2:
+        # a row of two bools read as one uint16 (numpy is slow on an inner axis of length 2)
+        rows = perm.view(np.uint16)
+        if not every_state_safe:
+            rows &= W.view(np.uint8).astype(np.uint16) * np.uint16(0x0101)
+        strategy = _TWO["lowest"][rows]
+    else:
+        if not every_state_safe:
+            perm &= np.repeat(W, g.U)
+        strategy = _lowest_permitted(perm.reshape(g.n, g.U))
+    permissive = perm.reshape(g.n, g.U)
+    initial = np.asarray(g.system.initial, dtype=np.int64)
+    losing = initial[~W[initial]]
+    rank = np.subtract(W, 1, dtype=np.int64)           # 0 on W, -1 off it
+    role = rank.copy() if _RESET == 0 else np.where(W, np.int64(_RESET), np.int64(-1))
+    return SynthesisResult("safety", W, permissive, strategy, losing, bool(losing.size == 0),
+                           time.perf_counter() - t0, rank=rank, role=role, iterations=1)
+
+
+def _lowest_permitted(permissive: np.ndarray) -> np.ndarray:
+    """Per row, the lowest column that is True (-1: none), as int64."""
+    n, U = permissive.shape
+    if U > 12:
+        return np.where(permissive.any(axis=1), permissive.argmax(axis=1), -1).astype(np.int64)
+    code = np.zeros(n, dtype=np.uint16)                # the row's bits, and a table
+    for j in range(U):
+        code |= permissive[:, j].view(np.uint8).astype(np.uint16) << j
+    lowest = np.full(1 << U, -1, dtype=np.int64)
+    for c in range(1, 1 << U):
+        lowest[c] = (c & -c).bit_length() - 1
+    return lowest[code]
 
 
 def _reach(system, kind, safe, target) -> SynthesisResult:

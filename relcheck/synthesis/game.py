@@ -49,7 +49,10 @@ class Game:
             self.pred_pair = pred.indices.astype(it, copy=False)
         elif m:
             # the same lists by a stable sort on the destination (pairs ascending within a state)
-            pair_of = np.repeat(np.arange(self.npairs, dtype=np.int64), self.count)
+            if m == self.starts.size:         # at most one successor per pair (functional)
+                pair_of = np.flatnonzero(self.enabled)
+            else:
+                pair_of = np.repeat(np.arange(self.npairs, dtype=np.int64), self.count)
             order = np.argsort(self.dst, kind="stable")
             self.pred_ptr = np.concatenate(([0], np.cumsum(np.bincount(self.dst, minlength=n)))).astype(np.int64)
             self.pred_pair = pair_of[order].astype(it, copy=False)
@@ -57,6 +60,16 @@ class Game:
             self.pred_ptr = np.zeros(n + 1, dtype=np.int64)
             self.pred_pair = np.zeros(0, dtype=it)
         self._scratch = np.zeros(max(n, self.npairs, 1), dtype=np.int64)
+        self._n_enabled = None
+        # at most one successor per pair: a pair occurs once in all predecessor lists
+        self.functional = m == self.starts.size
+
+    @property
+    def n_enabled(self) -> np.ndarray:
+        """|U(x)| per state (int64, computed once)."""
+        if self._n_enabled is None:
+            self._n_enabled = _row_count(self.enabled.reshape(self.n, self.U))
+        return self._n_enabled
 
     @staticmethod
     def of(system: "FiniteSystem | Game") -> "Game":
@@ -105,6 +118,9 @@ def _pairs_leaving(g: Game, Z: np.ndarray, among: np.ndarray | None = None) -> n
             return out
     if len(g.dst):
         leave = ~Z[g.dst]
+        if g.functional:               # one transition per enabled pair, in pair order
+            out[g.enabled] = leave
+            return out
         t = np.flatnonzero(leave)
         if t.size * 8 < leave.size:    # few: locate their pairs by binary search
             out[np.searchsorted(g.offsets, t, side="right") - 1] = True
@@ -114,9 +130,34 @@ def _pairs_leaving(g: Game, Z: np.ndarray, among: np.ndarray | None = None) -> n
 
 
 # Row reductions of (n × |U|) matrices: column loops are much faster than axis=1
-# reductions when |U| is small (the inner dimension defeats numpy's vectorisation).
+# reductions when |U| is small (the inner dimension defeats numpy's vectorisation).  With
+# two inputs a contiguous bool row is read as one uint16 and looked up in a table.
+def _two_bool_tables() -> dict[str, np.ndarray]:
+    """Tables indexed by the uint16 holding a row of two bools (native byte order: the
+    indices are built from the bytes themselves): the count of Trues and the lowest True
+    column (-1: none)."""
+    count, lowest = np.zeros(1 << 16, dtype=np.int64), np.full(1 << 16, -1, dtype=np.int64)
+    for first, second in ((0, 1), (1, 0), (1, 1)):
+        v = np.array([first, second], dtype=np.uint8).view(np.uint16)[0]
+        count[v], lowest[v] = first + second, 0 if first else 1
+    return {"count": count, "lowest": lowest}
+
+
+_TWO = _two_bool_tables()
+
+
+def _rows_of_two(M: np.ndarray) -> np.ndarray | None:
+    """The rows of a contiguous bool (n × 2) matrix as uint16 (a view), else None."""
+    if M.ndim == 2 and M.shape[1] == 2 and M.dtype == np.bool_ and M.flags.c_contiguous:
+        return M.reshape(-1).view(np.uint16)
+    return None
+
+
 def row_any(M: np.ndarray) -> np.ndarray:
     """Per row of a bool matrix: whether any entry is set (column loops for few columns)."""
+    rows = _rows_of_two(M)
+    if rows is not None:
+        return rows != 0
     if M.shape[1] > 16 or M.shape[1] == 0:
         return M.any(axis=1)
     acc = M[:, 0].copy()
@@ -126,6 +167,9 @@ def row_any(M: np.ndarray) -> np.ndarray:
 
 
 def _row_count(M: np.ndarray) -> np.ndarray:
+    rows = _rows_of_two(M)
+    if rows is not None:
+        return _TWO["count"][rows]
     if M.shape[1] > 16:
         return M.sum(axis=1)
     acc = np.zeros(M.shape[0], dtype=np.int64)
@@ -175,6 +219,8 @@ def cpre(system: "FiniteSystem | Game", Z: np.ndarray) -> np.ndarray:
 # memoryviews (a few µs) instead of a dozen numpy calls (~50 µs): deep, thin attractors
 # (long chains) would otherwise pay the numpy call overhead once per layer.
 _SMALL = 128
+_SMALL_NU = 32         # the same for the removal layers of nu_core (measured: a scalar entry
+                       # costs about 1.5 µs, a numpy layer about 40 µs)
 
 
 def _views(*arrays):
@@ -259,33 +305,56 @@ def nu_core(g: Game, cand: np.ndarray, anchor: np.ndarray) -> tuple[np.ndarray, 
     Returns (Z, bad) with ``bad`` exact on the pairs of the states of cand ∪ anchor."""
     inZ = np.ascontiguousarray(cand | anchor)
     anchor = np.ascontiguousarray(anchor, dtype=bool)
-    # ∃x' ∈ r(x,u): x' ∉ Z — only the pairs of states in Z matter (exact there)
-    bad = _pairs_leaving(g, inZ, among=inZ)
-    good = _row_count((g.enabled & ~bad).reshape(g.n, g.U))
-    ptr = g.pred_ptr
-    layer = np.flatnonzero(inZ & ~anchor & (good == 0))
-    inZ[layer] = False
-    while layer.size:
-        if layer.size <= _SMALL and int((ptr[layer + 1] - ptr[layer]).sum()) <= _SMALL:
-            layer = _nu_scalar(g, layer.tolist(), inZ, bad, good, anchor)
-            continue
-        P = g.preds(layer)
-        P = g.dedupe(P[~bad[P]])
+    if (g.n - np.count_nonzero(inZ)) * 8 < g.n:
+        # few states outside Z: the pairs leaving Z are their predecessors (exact everywhere)
+        bad = np.zeros(g.npairs, dtype=bool)
+        P = g.preds(np.flatnonzero(~inZ))
+        if not g.functional:
+            P = g.dedupe(P)
         bad[P] = True
-        xs = P // g.U
-        np.subtract.at(good, xs, 1)
-        xs = xs[(good[xs] == 0) & inZ[xs] & ~anchor[xs]]
-        layer = g.dedupe(xs)
-        inZ[layer] = False
+        good = g.n_enabled.copy()
+        np.subtract.at(good, P // g.U, 1)
+    else:
+        # ∃x' ∈ r(x,u): x' ∉ Z — only the pairs of states in Z matter (exact there)
+        bad = _pairs_leaving(g, inZ, among=inZ)
+        good = _row_count((g.enabled & ~bad).reshape(g.n, g.U))
+    # good[x] = |{u ∈ U(x) : r(x, u) ⊆ Z}| on the candidates; states that can never leave
+    # Z (anchor) or were never in it get a count that no decrement brings to 0
+    if not inZ.all() or anchor.any():
+        good[~inZ | anchor] = g.U + 1 + g.npairs
+    layer = np.flatnonzero(good == 0)
+    inZ[layer] = False
+    _nu_layers(g, layer, inZ, bad, good)
     return inZ, bad
 
 
-def _nu_scalar(g: Game, layer: list, inZ, bad, good, anchor) -> np.ndarray:
+def _nu_layers(g: Game, layer: np.ndarray, inZ, bad, good):
+    """The removal layers of :func:`nu_core` (``layer`` has just left Z)."""
+    ptr, U, functional = g.pred_ptr, g.U, g.functional
+    while layer.size:
+        if layer.size <= _SMALL_NU and int((ptr[layer + 1] - ptr[layer]).sum()) <= _SMALL_NU:
+            layer = _nu_scalar(g, layer.tolist(), inZ, bad, good)
+            continue
+        P = g.preds(layer)
+        P = P[~bad[P]]
+        if not functional:         # a pair with two successors in the layer: once
+            P = g.dedupe(P)
+        bad[P] = True              # (x, u) loses its last guarantee
+        xs = P // U
+        np.subtract.at(good, xs, 1)
+        layer = g.dedupe(xs[good[xs] == 0])
+        inZ[layer] = False
+
+
+def _nu_scalar(g: Game, layer: list, inZ, bad, good) -> np.ndarray:
     """Removal layers of :func:`nu_core`, scalar, while they stay small."""
-    vZ, vbad, vgood, vanc, ptr, pred = _views(inZ, bad, good, anchor, g.pred_ptr, g.pred_pair)
+    vZ, vbad, vgood, ptr, pred = _views(inZ, bad, good, g.pred_ptr, g.pred_pair)
     U = g.U
     while layer:
-        if sum(ptr[x + 1] - ptr[x] for x in layer) > _SMALL:
+        n_pred = 0
+        for x in layer:
+            n_pred += ptr[x + 1] - ptr[x]
+        if n_pred > _SMALL_NU:
             return np.array(layer, dtype=np.int64)
         nxt = []
         for x in layer:
@@ -295,7 +364,7 @@ def _nu_scalar(g: Game, layer: list, inZ, bad, good, anchor) -> np.ndarray:
                     y = p // U
                     c = vgood[y] - 1
                     vgood[y] = c
-                    if c == 0 and vZ[y] and not vanc[y]:
+                    if c == 0:
                         vZ[y] = False
                         nxt.append(y)
         layer = nxt

@@ -7,6 +7,7 @@ r(x, u) ≠ ∅}`` is :meth:`enabled`.  Labels map ids back to the design's term
 """
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
@@ -36,7 +37,7 @@ class FiniteSystem:
             self.src, self.inp, self.dst = self.src[order], self.inp[order], self.dst[order]
             key = key[order]
         # offsets[x*U + u] .. offsets[x*U+u+1] is r(x, u)
-        self.offsets = np.searchsorted(key, np.arange(self.n_states * self.n_inputs + 1))
+        self.offsets = _offsets(key, self.n_states * self.n_inputs)
 
     @staticmethod
     def from_transitions(n_states: int, n_inputs: int, initial: Sequence[int],
@@ -78,6 +79,9 @@ def reachable_mask(n: int, src, dst, initial) -> np.ndarray:
     seen = np.zeros(n, dtype=bool)
     if not len(initial):
         return seen
+    src, dst = np.asarray(src, dtype=np.int64), np.asarray(dst, dtype=np.int64)
+    if len(src) < _SCIPY_SEARCH_FROM and "scipy.sparse" not in sys.modules:
+        return _search(n, src, dst, initial, seen)      # small: no scipy import (≈ 0.2 s)
     from scipy.sparse import csr_matrix
     from scipy.sparse.csgraph import breadth_first_order
     rows = np.concatenate([np.asarray(src, dtype=np.int64), np.full(len(initial), n, dtype=np.int64)])
@@ -86,3 +90,34 @@ def reachable_mask(n: int, src, dst, initial) -> np.ndarray:
     order = breadth_first_order(g, n, directed=True, return_predecessors=False)
     seen[order[order < n]] = True
     return seen
+
+
+_SCIPY_SEARCH_FROM = 100_000
+
+
+def _search(n, src, dst, initial, seen) -> np.ndarray:
+    """Depth-first search over the successor lists (CSR by ``src``), in Python."""
+    order = np.argsort(src, kind="stable")
+    succ = dst[order].tolist()
+    start = np.concatenate([[0], np.cumsum(np.bincount(src, minlength=n))]).tolist()
+    stack = initial.tolist()
+    seen[stack] = True
+    while stack:
+        x = stack.pop()
+        for y in succ[start[x]:start[x + 1]]:
+            if not seen[y]:
+                seen[y] = True
+                stack.append(y)
+    return seen
+
+
+def _offsets(key: np.ndarray, npairs: int) -> np.ndarray:
+    """``offsets[k]`` = the number of entries of the sorted ``key`` below ``k``, for
+    k = 0..npairs: a count per pair and its running sum, O(m + p).  A key outside
+    [0, npairs) takes the binary search (it clamps such keys to the ends)."""
+    if key.dtype.kind not in "iu" or (len(key) and not (key[0] >= 0 and key[-1] < npairs)):
+        return np.searchsorted(key, np.arange(npairs + 1))
+    offsets = np.zeros(npairs + 1, dtype=np.intp)
+    np.cumsum(np.bincount(key.astype(np.intp, copy=False), minlength=npairs), out=offsets[1:])
+    return offsets
+
