@@ -28,7 +28,7 @@ import uuid
 from typing import Callable, Iterable
 
 from ..model.errors import UsageError
-from .executor import TaskFailed, _Base, default_jobs, failure, interrupts_redelivered, make_executor, usable_cores
+from .executor import Done, TaskFailed, _Base, default_jobs, failure, interrupts_redelivered, make_executor, usable_cores
 
 INSTALL = "install relcheck[dask] (pip install 'relcheck[dask]')"
 
@@ -60,6 +60,7 @@ class DaskExecutor(_Base):
     ``local_jobs``: the local fork pool of :meth:`run` (inherited-state work)."""
 
     kind = "dask"
+    remote = True
 
     def __init__(self, scheduler: str | None = None, workers: int | None = None, *, retries: int = 1,
                  connect_timeout_s: float = 10.0, wait_workers_s: float = 60.0, local_jobs: int | None = None):
@@ -70,7 +71,8 @@ class DaskExecutor(_Base):
         self.retries, self.local_tasks, self.tasks, self.jobs = retries, 0, 0, n
         self.cluster = self.client = self.scheduler = None
         self._local_cluster = scheduler is None
-        self._pending, self._closed = None, False
+        self._pending, self._closed = {}, False     # token -> futures in flight
+        self._starting = self._config = None        # a background start; its dask settings
         self._local = make_executor(local_jobs if local_jobs is not None else default_jobs())
         self._interrupts = interrupts_redelivered().__enter__()
         if scheduler is not None:
@@ -82,18 +84,29 @@ class DaskExecutor(_Base):
                 self.close()
                 raise
 
-    def start(self) -> None:
-        """Start the LocalCluster now (idempotent; a connected executor is started)."""
+    def start(self, wait: bool = True) -> None:
+        """Start the LocalCluster now (idempotent; a connected executor is started).
+        ``wait=False``: start it in a helper thread while this one goes on (the next task,
+        :meth:`describe` or :meth:`close` waits for it), where the workers can be forked
+        from a forkserver that ignores SIGINT (:func:`_background_start`); else now."""
         if self.client is not None:
             return
         if self._closed:
             raise RuntimeError("the Dask executor is closed")
-        dist = _distributed()
+        if self._starting is None and not wait:
+            self._starting = _background_start(self.jobs)
+        if not wait and self._starting is not None:
+            return
         try:
-            with _sigint_ignored_by_children():
-                self.cluster = dist.LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
-                                                 dashboard_address=":0", silence_logs=logging.CRITICAL)
-            self.client = dist.Client(self.cluster, set_as_default=False)
+            if self._starting is not None:
+                starting, self._starting = self._starting, None
+                self.cluster, self.client, self._config = starting.join()
+            else:
+                dist = _distributed()
+                with _sigint_ignored_by_children():
+                    self.cluster = dist.LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
+                                                     dashboard_address=":0", silence_logs=logging.CRITICAL)
+                self.client = dist.Client(self.cluster, set_as_default=False)
             self.scheduler = self.client.scheduler.address
             self.jobs = self._workers()
         except BaseException:
@@ -103,31 +116,23 @@ class DaskExecutor(_Base):
     def _workers(self) -> int:
         return len(self.client.scheduler_info(n_workers=-1).get("workers", {})) or 1
 
-    def map(self, fn: Callable, items: Iterable) -> list:
+    def submit(self, fn: Callable, items: Iterable) -> "_Pending":
+        """The tasks sent now; the handle's ``result()`` waits for them (``map`` in two
+        steps, so that the caller prepares the next tasks while these run)."""
         items = list(items)
         if not items:
-            return []
+            return Done([])
         self.start()
-        dist = _distributed()
         token = uuid.uuid4().hex[:10]
         name = getattr(fn, "__name__", "task")
         keys = [f"relcheck-{name}-{token}-{i}" for i in range(len(items))]
         futures = self.client.map(fn, items, key=keys, retries=self.retries, pure=False)
-        self._pending = futures
-        try:
-            with self.client.as_current():
-                _wait_all(dist, futures)
-            done = [f for f in futures if f.status == "finished"]
-            values = dict(zip((f.key for f in done), self.client.gather(done))) if done else {}
-            out = [values[f.key] if f.key in values else _failed(f) for f in futures]
-        except BaseException:                    # Ctrl-C, a lost scheduler: stop what is left
-            self.client.cancel(futures)
-            raise
-        finally:
-            self._pending = None                 # dropping the futures releases their results
+        self._pending[token] = futures
         self.tasks += len(items)
-        self.jobs = self._workers()
-        return out
+        return _Pending(self, token, futures)
+
+    def map(self, fn: Callable, items: Iterable) -> list:
+        return self.submit(fn, items).result()
 
     def run(self, fn: Callable, items: Iterable, state: dict):
         """Inherited-state work cannot travel: it runs in the local fork pool."""
@@ -137,6 +142,8 @@ class DaskExecutor(_Base):
         return out
 
     def describe(self) -> dict:
+        if self._starting is not None:
+            self.start()
         started = self.client is not None or self.scheduler is not None
         return {"kind": self.kind, "scheduler": self.scheduler, "workers": self.jobs if started else 0,
                 "tasks": self.tasks, "local_cluster": self._local_cluster, "local_tasks": self.local_tasks,
@@ -146,14 +153,118 @@ class DaskExecutor(_Base):
         if self._closed:
             return
         self._closed = True
-        for what, f in (("cancel", lambda: self._pending and self.client.cancel(self._pending)),
+        if self._starting is not None:          # closed before its first task: wait for the start
+            try:
+                self.cluster, self.client, self._config = self._starting.join()
+            except BaseException:
+                self.cluster, self.client, self._config = self._starting.parts()
+            self._starting = None
+        for what, f in (("cancel", lambda: self._pending and self.client.cancel(
+                             [f for fs in self._pending.values() for f in fs])),
                         ("client", lambda: self.client and self.client.close(timeout=10)),
                         ("cluster", lambda: self.cluster and self.cluster.close(timeout=10))):
             try:
                 f()
             except Exception:    # closing after a lost scheduler: nothing left to release
                 logging.getLogger(__name__).debug("closing the Dask %s failed", what, exc_info=True)
+        if self._config is not None:
+            self._config.__exit__(None, None, None)
         self._interrupts.__exit__()
+
+
+class _Pending:
+    """Submitted tasks (:meth:`DaskExecutor.submit`): ``result()`` waits for them, in
+    item order, a :class:`TaskFailed` marker per failed task; ``cancel()`` drops them."""
+
+    def __init__(self, ex: DaskExecutor, token: str, futures):
+        self.ex, self.token, self.futures = ex, token, futures
+
+    def result(self) -> list:
+        ex, futures = self.ex, self.futures
+        dist = _distributed()
+        try:
+            with ex.client.as_current():
+                _wait_all(dist, futures)
+            done = [f for f in futures if f.status == "finished"]
+            values = dict(zip((f.key for f in done), ex.client.gather(done))) if done else {}
+            out = [values[f.key] if f.key in values else _failed(f) for f in futures]
+        except BaseException:                    # Ctrl-C, a lost scheduler: stop what is left
+            ex.client.cancel(futures)
+            raise
+        finally:
+            ex._pending.pop(self.token, None)    # dropping the futures releases their results
+        ex.jobs = ex._workers()
+        return out
+
+    def cancel(self) -> None:
+        if self.ex._pending.pop(self.token, None) is not None:
+            self.ex.client.cancel(self.futures)
+
+
+FORKSERVER = {"distributed.worker.multiprocessing-method": "forkserver"}
+
+
+class _Starting:
+    """A LocalCluster starting in a helper thread: :meth:`join` waits for it (in short
+    slices, so that a Ctrl-C gets through) and returns ``(cluster, client, settings)``."""
+
+    def __init__(self, jobs, config):
+        self.config, self.box = config, {}
+        self.thread = threading.Thread(target=self._run, args=(jobs,), name="relcheck-dask-start", daemon=True)
+        self.thread.start()
+
+    def _run(self, jobs):
+        try:
+            dist = _distributed()
+            self.box["cluster"] = dist.LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
+                                                    dashboard_address=":0", silence_logs=logging.CRITICAL)
+            client = self.box["client"] = dist.Client(self.box["cluster"], set_as_default=False)
+            client.run(_warm)            # the workers import the solver before the first task
+        except BaseException as e:       # raised again by join()
+            self.box["error"] = e
+
+    def join(self) -> tuple:
+        while self.thread.is_alive():
+            self.thread.join(0.2)
+        if "error" in self.box:
+            raise self.box["error"]
+        return self.parts()
+
+    def parts(self) -> tuple:
+        return self.box.get("cluster"), self.box.get("client"), self.config
+
+
+def _warm():
+    import importlib
+    importlib.import_module("relcheck.smt.task")
+
+
+def _background_start(jobs):
+    """Start a LocalCluster in a helper thread, or None where that cannot be done safely.
+    Its workers must ignore SIGINT (a Ctrl-C is the client's), and a signal disposition
+    can only be set from the main thread, for the whole process: so the workers are forked
+    from a forkserver started here, from the main thread, with SIGINT ignored, which its
+    children inherit; the helper thread then starts the cluster (the forkserver preloads
+    distributed, so the workers start in a fraction of the time of fresh interpreters).
+    Not when the user chose another start method (a forkserver that already runs, for an
+    earlier executor, is used as it is)."""
+    import multiprocessing
+    import multiprocessing.forkserver as fs
+    dist = _distributed()
+    import dask
+    key = next(iter(FORKSERVER))
+    if threading.current_thread() is not threading.main_thread() or "forkserver" not in \
+            multiprocessing.get_all_start_methods() or dask.config.get(key, "spawn") not in ("spawn", "forkserver"):
+        return None
+    config = dask.config.set(FORKSERVER)
+    try:
+        dist.utils.get_mp_context()          # distributed's preload list for the forkserver
+        with _sigint_ignored_by_children():
+            fs.ensure_running()
+        return _Starting(jobs, config)
+    except BaseException:
+        config.__exit__(None, None, None)
+        raise
 
 
 @contextlib.contextmanager

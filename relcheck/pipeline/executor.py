@@ -11,11 +11,12 @@ marker into unknown for its obligation, never into holds.
 - :class:`relcheck.pipeline.dask_executor.DaskExecutor` runs on a Dask distributed
   cluster (a ``LocalCluster`` or a scheduler at an address), across machines.
 
-The older form ``run(fn, items, state)`` serves the work that still inherits large,
+The older form ``run(fn, items, state)`` serves the work that inherits large,
 unpicklable state (the built controller, the observer) through fork: ``fn`` reads it with
 :func:`shared`.  Only the serial and fork executors can do that; the Dask executor runs
-such work in a local fork pool (counted apart in :meth:`describe`) until the work is
-split into self-contained shards.
+such work in a local fork pool (counted apart in :meth:`describe`).  The obligations ask
+:func:`ships_tasks` and, on an executor whose tasks leave this process, send their
+queries as self-contained shards instead (:mod:`relcheck.smt.task`).
 """
 from __future__ import annotations
 
@@ -45,6 +46,11 @@ class Executor(Protocol):
     def map(self, fn: Callable, items: Iterable) -> list:
         """``[fn(i) for i in items]`` (or :class:`TaskFailed` per failed item), in item order."""
 
+    def submit(self, fn: Callable, items: Iterable):
+        """``map`` in two steps: a handle whose ``result()`` is ``map``'s list and whose
+        ``cancel()`` drops what is left.  The Dask executor sends the tasks at once (the
+        caller prepares more meanwhile); the others run them here, at the call."""
+
     def run(self, fn: Callable, items: Iterable, state: dict) -> list:
         """``map`` for functions that read inherited ``state`` with :func:`shared`
         (exceptions propagate)."""
@@ -52,8 +58,9 @@ class Executor(Protocol):
     def describe(self) -> dict:
         """For report.json (``extra.executor``): kind, scheduler, workers, tasks."""
 
-    def start(self) -> None:
-        """Have the workers ready now (else with the first task)."""
+    def start(self, wait: bool = True) -> None:
+        """Have the workers ready now (else with the first task); ``wait=False``: begin
+        starting them while the caller goes on."""
 
     def close(self) -> None:
         """Release the workers (a context manager does it on leaving)."""
@@ -73,11 +80,15 @@ class _Base:
     kind = "serial"
     jobs = 1
     tasks = 0
+    remote = False     # whether map's tasks run outside this process's memory (no fork)
 
     def describe(self) -> dict:
         return {"kind": self.kind, "scheduler": None, "workers": self.jobs, "tasks": self.tasks}
 
-    def start(self) -> None:
+    def submit(self, fn: Callable, items: Iterable) -> "Done":
+        return Done(self.map(fn, items))
+
+    def start(self, wait: bool = True) -> None:
         pass
 
     def close(self) -> None:
@@ -89,6 +100,26 @@ class _Base:
     def __exit__(self, *exc):
         self.close()
         return False
+
+
+class Done:
+    """A submitted map whose results are there already (:meth:`Executor.submit`)."""
+
+    def __init__(self, results: list):
+        self._results = results
+
+    def result(self) -> list:
+        return self._results
+
+    def cancel(self) -> None:
+        pass
+
+
+def ships_tasks(executor) -> bool:
+    """Whether ``executor``'s tasks run away from this process's memory (Dask): work that
+    reads inherited state must then be sent as self-contained shards, and no helper should
+    be forked beside its client."""
+    return bool(getattr(executor, "remote", False))
 
 
 def guarded(fn: Callable, item):

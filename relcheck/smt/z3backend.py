@@ -143,14 +143,16 @@ def _rational_part(expr) -> Fraction:
     raise ValueError(str(expr))
 
 
-def solve_script(script: str, read=(), timeout_ms: int = 60_000, logic: str | None = None):
+def solve_script(script: str, read=(), timeout_ms: int = 60_000, logic: str | None = None, context=None):
     """Decide a self-contained SMT-LIB2 script (declarations and assertions; a
     ``(check-sat)`` in it is ignored) in a fresh context: ``(status, values, reason)`` with
     ``values`` the exact model values of the constants named in ``read`` (rationals as
     ``"p/q"`` strings, only when sat; an irrational algebraic value is reported as
     unknown) and ``reason`` the solver's reason for unknown.  Pure: it can run in any
-    process or on any machine (the executor's shards)."""
-    ctx = z3.Context()
+    process or on any machine (the executor's shards).  ``context``: a session's context
+    (:attr:`Session.ctx`) to decide in instead (creating one costs milliseconds); a model
+    then depends on what that context saw before."""
+    ctx = z3.Context() if context is None else context
     s = z3.SolverFor(logic, ctx=ctx) if logic else z3.Solver(ctx=ctx)
     s.set("timeout", int(timeout_ms))
     try:
