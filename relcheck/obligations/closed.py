@@ -11,16 +11,26 @@ queries are SMT-LIB2 text in linear real arithmetic:
   disturbance variables and their bounds inside its disjunct, so that several edges can
   be asked in one query (:func:`solve_edges`);
 * a model is replayed exactly, edge by edge, outside the solver.
+
+Locally (the serial and fork executors) a chunk of states is decided in one solver session
+(:func:`solve_edges`, T0 in a scope).  On an executor whose tasks leave this process
+(Dask), every query is a self-contained script, T0 and the edges' failures, sent as a
+shard (:class:`Site`, :func:`solve_sites`); the client replays each model exactly as it
+replays a local one, and keeps the state order for the first counterexample.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 from fractions import Fraction
+from itertools import islice
+from typing import Callable
 
 from ..encode.output import level_terms, measures
 from ..encode.plant import successor
 from ..model.errors import InternalError
 from ..model.numbers import fmt
 from ..smt import query as smt
+from ..smt.task import SmtScopes, SmtTask, auto_batch, solve_tasks, submit_tasks, var_name
 from ..smt.text import Script, Term, and_, comment, not_, or_
 from .result import HOLDS, UNKNOWN, VIOLATED, Result
 
@@ -129,5 +139,152 @@ def script_text(name, T0: Script, T: Script, status: str) -> str:
 
 def session(name, timeout_ms) -> smt.Query:
     """The solver of one chunk of closed-loop queries: reals only (QF_LRA)."""
-    return smt.Query(name, timeout_ms=timeout_ms, logic="QF_LRA")
+    return smt.Query(name, timeout_ms=timeout_ms, logic=LOGIC)
 
+
+
+def names(*groups) -> tuple[str, ...]:
+    """The names of the variable terms in ``groups`` (lists of terms; None or empty skipped)."""
+    return tuple(var_name(t) for g in groups if g for t in g)
+
+
+# ------------------------------------------------------------------ as shards
+@dataclass
+class Site:
+    """One (state, mode, input) of a closed-loop obligation as shards: T0 and the items
+    (plant edges) whose failures are asked on top of it.  ``build(T, item)`` writes an
+    item's failure into T (as for :func:`solve_edges`); ``replay(model, item)`` rebuilds
+    a counterexample exactly from a model (a :class:`relcheck.smt.task.Model`) or returns
+    None; ``read(items)`` names the variables the replays of ``items`` read; ``name(items)``
+    the query's name.  ``merge``: the items in one query (each alone on unknown, as
+    :func:`solve_edges`), else one query per item."""
+
+    T0: Script
+    items: list
+    build: Callable
+    replay: Callable
+    read: Callable
+    name: Callable
+    merge: bool = False
+
+
+class _Query:
+    """One query of a site: its items and their failure script T (on top of T0)."""
+
+    __slots__ = ("site", "items", "T", "name")
+
+    def __init__(self, site: Site, items):
+        self.site, self.items = site, items
+        T = Script()
+        T.add(or_(*[site.build(T, it) for it in items]))
+        self.T, self.name = T, site.name(items)
+
+    def scope(self) -> tuple:
+        """The query as a scope of its site's :class:`relcheck.smt.task.SmtScopes`."""
+        return self.name, tuple(self.T.decls.items()), tuple(self.T.asserts)
+
+    def alone(self, timeout_ms) -> SmtTask:
+        """The query as a stand-alone task that reads the replay's variables."""
+        T0, T = self.site.T0, self.T
+        S = Script({**T0.decls, **T.decls}, T0.asserts + T.asserts)
+        return SmtTask(self.name, S.text(), self.site.read(self.items), timeout_ms, LOGIC)
+
+
+LOGIC = "QF_LRA"     # as :func:`session`
+FIRST_WAVE = 16      # sites per worker in the first wave; each further wave is WAVE_GROWTH times
+WAVE_GROWTH = 2      # larger, up to LAST_WAVE per worker
+LAST_WAVE = 256
+
+
+def solve_sites(executor, sites, timeout_ms, keep) -> tuple:
+    """Decide the ``sites`` (an iterable in state order) as shards on ``executor``: one
+    :class:`relcheck.smt.task.SmtScopes` per site, T0 and its queries, decided in one
+    solver as :func:`solve_edges` decides them locally.  The part ``(queries, unknown,
+    counterexample, scripts)`` is that of :func:`solve_edges` over the sites in order: the
+    first counterexample in state order and the unknown reasons before it (a failed task
+    is unknown with its reason); every query sent is counted and, with ``keep``, written.
+    The sites go in waves of growing size, so that a counterexample near the start stops
+    the run early, as a local chunk stops; the next wave is built and sent while the
+    workers decide the current one."""
+    it = iter(sites)
+    queries, unknown, scripts = 0, [], []
+    per = max(1, executor.jobs)
+    size = FIRST_WAVE * per
+    nxt = _send(executor, list(islice(it, size)), timeout_ms)
+    try:
+        while nxt is not None:
+            cur = nxt
+            size = min(size * WAVE_GROWTH, LAST_WAVE * per)
+            wave = list(islice(it, size))
+            nxt = _send(executor, wave, timeout_ms) if wave else None
+            n, cex = _wave(executor, cur, timeout_ms, keep, unknown, scripts)
+            queries += n
+            if cex is not None:
+                return queries, unknown, cex, scripts
+        return queries, unknown, None, scripts
+    finally:
+        if nxt is not None:            # a counterexample, an error: the wave in flight is not needed
+            nxt[1].cancel()
+
+
+def _send(executor, sites, timeout_ms):
+    """A wave's queries (per site) and their tasks, sent; None for no sites."""
+    if not sites:
+        return None
+    groups = [[_Query(site, its) for its in ([site.items] if site.merge else [[it] for it in site.items])]
+              for site in sites]
+    return groups, _submit(executor, groups, timeout_ms)
+
+
+def _wave(executor, sent, timeout_ms, keep, unknown, scripts) -> tuple:
+    """One wave's answers; then, for a merged query that was unknown before the first
+    satisfiable one, its items one by one in a second round.  Returns (queries sent, the
+    first counterexample in order or None)."""
+    groups, pending = sent
+    order = [(q, a) for qs, ans in zip(groups, pending.answers()) for q, a in zip(qs, ans)]
+    stop = next((k for k, (_, a) in enumerate(order) if a.status == smt.SAT), len(order))
+    retry = {k: [_Query(q.site, [it]) for it in q.items]
+             for k, (q, a) in enumerate(order[:stop]) if a.status == smt.UNKNOWN and len(q.items) > 1}
+    a2 = dict(zip(sorted(retry), _submit(executor, [retry[k] for k in sorted(retry)], timeout_ms).answers()))
+    cex = None
+    for k, (q, a) in enumerate(order):
+        again = list(zip(retry[k], a2[k])) if k in retry else []
+        if keep:
+            scripts += [_kept(r, ra) for r, ra in [(q, a)] + again]
+        if cex is not None or k > stop:
+            continue
+        for r, ra in again or [(q, a)]:
+            if ra.status == smt.SAT:
+                cex, why = _replayed(executor, r, timeout_ms)
+                if cex is not None:
+                    break
+                unknown.append(f"{r.name}: {why}")
+            elif ra.status == smt.UNKNOWN:
+                unknown.append(f"{r.name}: {ra.why(timeout_ms)}")
+    return len(order) + sum(map(len, retry.values())), cex
+
+
+def _submit(executor, groups, timeout_ms):
+    """One task per group of queries of one site, sent."""
+    tasks = [SmtScopes(qs[0].name, tuple(qs[0].site.T0.decls.items()), tuple(qs[0].site.T0.asserts),
+                       tuple(q.scope() for q in qs), timeout_ms, LOGIC) for qs in groups]
+    return submit_tasks(executor, tasks, batch=auto_batch(len(tasks), executor.jobs))
+
+
+def _replayed(executor, q: _Query, timeout_ms) -> tuple:
+    """The counterexample of a satisfiable query: its model asked for (a stand-alone task,
+    decided in a fresh context) and replayed item by item, ``(counterexample, "")``;
+    ``(None, why)`` when that solve gives no model (a timeout, a failed task): unknown,
+    and the next query is looked at."""
+    a = solve_tasks(executor, [q.alone(timeout_ms)])[0]
+    if a.status != smt.SAT:
+        return None, f"satisfiable, but asked again for its model: {a.status} ({a.why(timeout_ms)})"
+    m = a.model()
+    cex = next((c for c in (q.site.replay(m, it) for it in q.items) if c is not None), None)
+    if cex is None:
+        raise InternalError(f"{q.name}: the solver's model does not replay")
+    return cex, ""
+
+
+def _kept(q: _Query, a) -> str:
+    return script_text(q.name, q.site.T0, q.T, a.status)

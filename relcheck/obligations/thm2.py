@@ -14,31 +14,36 @@ from __future__ import annotations
 from ..encode.norms import dmap_term
 from ..encode.plant import input_box, input_matched
 from ..model.numbers import fmt
-from ..pipeline.executor import SerialExecutor, chunks, shared
+from ..pipeline.executor import SerialExecutor, chunks, shared, ships_tasks
 from ..smt.text import Script, Term, and_, or_
 from ..systems.outputs import plant_output
 from . import bounds
-from .closed import EdgeTerms, measured_failure, merged, pt, session, solve_edges
+from .closed import EdgeTerms, Site, measured_failure, merged, names, pt, session, solve_edges, solve_sites
 from .result import Counterexample, Result, Timer
 
 OID, REF = "thm2.observer", "Thm. 2 (eq. def_R'(epsilon))"
 
 
-def thm2_observer(ctx, obs, *, band=True, executor=None) -> Result:
+def thm2_observer(ctx, obs, *, band=True, executor=None, shards=None) -> Result:
     """thm2 on every state of the observer ``obs`` (closed under every o-input first)."""
     with Timer() as tm:
         obs.close()      # every successor computed here, before any fork
-        parts = thm2_parts(ctx, obs, range(len(obs.beliefs)), band=band, executor=executor)
+        parts = thm2_parts(ctx, obs, range(len(obs.beliefs)), band=band, executor=executor, shards=shards)
     return thm2_result(parts, tm.seconds, band)
 
 
-def thm2_parts(ctx, obs, bids, *, band=True, executor=None) -> list:
+def thm2_parts(ctx, obs, bids, *, band=True, executor=None, shards=None) -> list:
     """thm2's queries for the observer states ``bids`` (their successors computed: see
     :meth:`relcheck.systems.observer.Observer.close`), in the executor's workers: a list of
     parts for :func:`thm2_result`.  Parts of disjoint state ranges, concatenated in state
-    order, make the result of the union."""
+    order, make the result of the union.  ``shards`` (default: whether the executor's
+    tasks leave this process, Dask): every query a self-contained script sent to the
+    executor, the models replayed here (:func:`relcheck.obligations.closed.solve_sites`);
+    else chunks of states in one solver session each, inherited through fork."""
     ex = executor or SerialExecutor()
     bids = list(bids)
+    if ships_tasks(ex) if shards is None else shards:
+        return [_shards(ctx, obs, bids, band, ex)]
     return ex.run(_states, [[bids[i] for i in r] for r in chunks(len(bids), ex.jobs)], {"thm2": (ctx, obs, band)})
 
 
@@ -118,14 +123,30 @@ class _Encoder:
             cases.append(and_(eq, *far))
         return and_(*s.bounds, measured_failure(cases, known))
 
+    def replay(self, m, site, item):
+        """A model ``m`` (a query or a shard's model) of the query at ``site`` replayed
+        along edge ``item`` (:func:`_replay`)."""
+        b, j, u, mode, xs, u_terms = site
+        ei, e = item
+        s, _, _ = self.edges.successor(mode, ei, e, u_terms, self.xi)
+        uv = tuple(u) if u is not None else tuple(m.values(u_terms))
+        return _replay(self.obs, b, j, mode, e, xs, m.values(self.xi), m.value(self.eps), uv,
+                       m.values(s.w) if s.w else None, self.band, m.values(s.d) if s.d else None)
 
-def _states(bids):
-    """thm2's queries for the observer states ``bids`` (one executor chunk)."""
-    ctx, obs, band = shared("thm2")
-    enc = _Encoder(ctx, obs, band)
-    plant, grid = enc.plant, enc.grid
-    queries, unknown, scripts = 0, [], []
-    q = session(OID, ctx.options.timeout_ms)
+    def read(self, site, items) -> tuple:
+        """The variables :meth:`replay` reads along ``items``."""
+        b, j, u, mode, xs, u_terms = site
+        out = names(self.xi, [self.eps], u_terms if u is None else None)
+        for ei, e in items:
+            s, _, _ = self.edges.successor(mode, ei, e, u_terms, self.xi)
+            out += names(s.w, s.d)
+        return out
+
+
+def _sites(enc, bids):
+    """thm2's query sites in state order: (b, j, u, mode, the candidates of b in the mode,
+    the observer's successors of (b, j))."""
+    obs, plant, grid = enc.obs, enc.plant, enc.grid
     for b in bids:
         for j in range(len(grid.inputs)):
             succ = obs.successors(b, j)
@@ -133,28 +154,50 @@ def _states(bids):
             for u in (us if us is not None else [None]):
                 for mode in plant.modes:
                     xs = enc.in_mode(b, mode)
-                    if not xs:
-                        continue
-                    T0, u_terms = enc.common(xs, j, u)
+                    if xs:
+                        yield b, j, u, mode, xs, succ
 
-                    def replay(item, b=b, j=j, mode=mode, xs=xs, u=u, u_terms=u_terms):
-                        ei, e = item
-                        s, _, _ = enc.edges.successor(mode, ei, e, u_terms, enc.xi)
-                        uv = tuple(u) if u is not None else tuple(q.values(u_terms))
-                        return _replay(obs, b, j, mode, e, xs, q.values(enc.xi), q.value(enc.eps), uv,
-                                       q.values(s.w) if s.w else None, band, q.values(s.d) if s.d else None)
-                    q.push()
-                    q.add_script(T0)
-                    edges = list(enumerate(plant.edges_from(mode, u)))
-                    nq, cex = solve_edges(ctx.options.timeout_ms, ctx.options.keep_smt2, q, T0, edges,
-                                          lambda T, it, mode=mode, j=j, ut=u_terms, succ=succ: enc.failure(T, it, mode, j, ut, succ),
-                                          replay, lambda its, b=b, j=j, mode=mode: f"{OID}:b{b}:j{j}:{mode}:" +
-                                          "+".join(f"e{ei}" for ei, _ in its), scripts, unknown)
-                    queries += nq
-                    q.pop()
-                    if cex:
-                        return queries, unknown, cex, scripts
+
+def _name(b, j, mode, items) -> str:
+    return f"{OID}:b{b}:j{j}:{mode}:" + "+".join(f"e{ei}" for ei, _ in items)
+
+
+def _states(bids):
+    """thm2's queries for the observer states ``bids`` (one executor chunk)."""
+    ctx, obs, band = shared("thm2")
+    enc = _Encoder(ctx, obs, band)
+    queries, unknown, scripts = 0, [], []
+    q = session(OID, ctx.options.timeout_ms)
+    for b, j, u, mode, xs, succ in _sites(enc, bids):
+        T0, u_terms = enc.common(xs, j, u)
+        q.push()
+        q.add_script(T0)
+        edges = list(enumerate(enc.plant.edges_from(mode, u)))
+        nq, cex = solve_edges(ctx.options.timeout_ms, ctx.options.keep_smt2, q, T0, edges,
+                              lambda T, it, mode=mode, j=j, ut=u_terms, succ=succ: enc.failure(T, it, mode, j, ut, succ),
+                              lambda it, site=(b, j, u, mode, xs, u_terms): enc.replay(q, site, it),
+                              lambda its, b=b, j=j, mode=mode: _name(b, j, mode, its), scripts, unknown)
+        queries += nq
+        q.pop()
+        if cex:
+            return queries, unknown, cex, scripts
     return queries, unknown, None, scripts
+
+
+def _shards(ctx, obs, bids, band, executor) -> tuple:
+    """thm2's queries for the observer states ``bids`` as shards on ``executor``: one
+    part (every state's queries, one merged query per site as in :func:`_states`)."""
+    enc = _Encoder(ctx, obs, band)
+
+    def sites():                  # built as the waves need them
+        for b, j, u, mode, xs, succ in _sites(enc, bids):
+            T0, u_terms = enc.common(xs, j, u)
+            site = (b, j, u, mode, xs, u_terms)
+            yield Site(T0, list(enumerate(enc.plant.edges_from(mode, u))),
+                       lambda T, it, mode=mode, j=j, ut=u_terms, succ=succ: enc.failure(T, it, mode, j, ut, succ),
+                       lambda m, it, site=site: enc.replay(m, site, it), lambda its, site=site: enc.read(site, its),
+                       lambda its, b=b, j=j, mode=mode: _name(b, j, mode, its), merge=True)
+    return solve_sites(executor, sites(), ctx.options.timeout_ms, ctx.options.keep_smt2)
 
 
 def _replay(obs, b, j, mode, e, xs, xi, eps, u, w, band, d=None):

@@ -17,20 +17,23 @@ from __future__ import annotations
 from ..encode.output import levels
 from ..model.errors import InternalError, LimitExceeded
 from ..model.numbers import fmt
-from ..pipeline.executor import SerialExecutor, chunks, shared
+from ..pipeline.executor import SerialExecutor, chunks, shared, ships_tasks
 from ..smt import query as smt
 from ..smt.text import Script, Term, and_, not_, or_
 from ..systems.outputs import plant_output
 from . import bounds
-from .closed import EdgeTerms, measured_failure, merged, pt, session, solve_edges
+from .closed import EdgeTerms, Site, measured_failure, merged, names, pt, session, solve_edges, solve_sites
 from .result import UNKNOWN, VIOLATED, Counterexample, Result, Timer
 
 OID, REF = "thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))"
 
 
-def thm4_closed_loop(ctx, K, *, band=True, executor=None, oid: str = OID) -> Result:
+def thm4_closed_loop(ctx, K, *, band=True, executor=None, oid: str = OID, shards=None) -> Result:
     """thm4 on the reachable controller ``K``: the initial condition exactly, then the
-    step condition in the executor's workers."""
+    step condition in the executor's workers.  ``shards`` (default: whether the
+    executor's tasks leave this process, Dask): every query a self-contained script sent
+    to the executor, the models replayed here; else chunks of states in one solver
+    session each, inherited through fork."""
     if "2" in (K.c.rel.norm, K.o.rel.norm):
         return Result(oid, REF, "", UNKNOWN, 0, 0, "symbolic", "",
                       reason="thm4 is encoded for the ∞ and 1 norms; a 2-norm relation is not supported here")
@@ -39,7 +42,10 @@ def thm4_closed_loop(ctx, K, *, band=True, executor=None, oid: str = OID) -> Res
         return Result(oid, REF, "", VIOLATED, 0, 0, "exact", "initial condition (Def. 3, cond. 1)", init_cex)
     ex = executor or SerialExecutor()
     with Timer() as tm:
-        parts = ex.run(_states, chunks(len(K.states), ex.jobs), {"thm4": (ctx, K, band)})
+        if ships_tasks(ex) if shards is None else shards:
+            parts = [_shards(ctx, K, band, ex)]
+        else:
+            parts = ex.run(_states, chunks(len(K.states), ex.jobs), {"thm4": (ctx, K, band)})
     res = merged(OID, REF, parts, tm.seconds,
                  "SMT per (controller state, mode, edge)" + (", ε1, ε2 in the band" if band else ", every ε ≥ κ+κ'"))
     res.id = oid
@@ -129,19 +135,36 @@ class _Encoder:
             cases.append(and_(eq, *bad))
         return and_(*s.bounds, measured_failure(cases, known))
 
+    def replay(self, m, site, item):
+        """A model ``m`` (a query or a shard's model) of the query at ``site`` replayed
+        along edge ``item`` (:func:`_replay`)."""
+        qid, mode, xh, xc, u, dterm = site
+        ei, e = item
+        s, _, _ = self.edges.successor(mode, ei, e, u, self.xi)
+        return _replay(self.K, qid, mode, e, xh, xc, u, dterm, self.band, xi=m.values(self.xi), e1=m.value(self.e1),
+                       e2=m.value(self.e2), w=m.values(s.w) if s.w else None, d=m.values(s.d) if s.d else None)
+
+    def read(self, site, items) -> tuple:
+        """The variables :meth:`replay` reads along ``items``."""
+        qid, mode, xh, xc, u, dterm = site
+        out = names(self.xi, [self.e1, self.e2])
+        for ei, e in items:
+            s, _, _ = self.edges.successor(mode, ei, e, u, self.xi)
+            out += names(s.w, s.d)
+        return out
+
 
 def _in_mode(g, sids, mode) -> tuple:
     return tuple(x for x in sids if g.state_of(x)[0] == mode)
 
 
-def _states(qids):
-    """thm4's queries for the controller states ``qids`` (one executor chunk)."""
-    ctx, K, band = shared("thm4")
-    enc = _Encoder(ctx, K, band)
-    c, o, plant = K.c, K.o, K.c.plant
-    dbar = ctx.design.controller.dbar
-    queries, unknown, scripts = 0, [], []
-    q = session(OID, ctx.options.timeout_ms)
+def _sites(enc, qids):
+    """thm4's query sites in state order: (qid, mode, the controller's and the observer's
+    candidates in the mode, u, the bound's d̄ term, the edges still to ask, T0).  States
+    that agree on a mode's candidates, the input and the successors along an edge pose the
+    same query: it is asked once (the first time, in state order)."""
+    K, c, o, plant = enc.K, enc.c, enc.o, enc.plant
+    dbar = enc.ctx.design.controller.dbar
     decided: set = set()
     for qid in qids:
         cands, b = K.states[qid]
@@ -158,8 +181,6 @@ def _states(qids):
                 continue
             todo = []
             for ei, e in enumerate(plant.edges_from(mode, u)):
-                # states that agree on this mode's candidates, the input and the successors
-                # along e pose the same query: it is decided once
                 key = (mode, ei, u, j, jo, tuple(xh), tuple(xc),
                        tuple((y, _in_mode(c.grid, [K.sc.states[i] for i in sorted(K.states[q2][0])], e.target),
                               _in_mode(o.grid, sorted(K.observer.beliefs[K.states[q2][1]]), e.target))
@@ -170,27 +191,49 @@ def _states(qids):
             if not todo:
                 continue
             T0 = enc.common(xh, xc)
-            if T0 is None:
-                continue
+            if T0 is not None:
+                yield (qid, mode, xh, xc, u, dterm), todo, T0
 
-            def replay(item, qid=qid, mode=mode, xh=xh, xc=xc, u=u, dterm=dterm):
-                ei, e = item
-                s, _, _ = enc.edges.successor(mode, ei, e, u, enc.xi)
-                return _replay(K, qid, mode, e, xh, xc, u, dterm, band, xi=q.values(enc.xi), e1=q.value(enc.e1),
-                               e2=q.value(enc.e2), w=q.values(s.w) if s.w else None, d=q.values(s.d) if s.d else None)
-            q.push()
-            q.add_script(T0)
-            for item in todo:             # one query per edge (measured faster than merged here)
-                nq, cex = solve_edges(ctx.options.timeout_ms, ctx.options.keep_smt2, q, T0, [item],
-                                      lambda T, it, qid=qid, mode=mode, u=u, dterm=dterm: enc.failure(T, it, qid, mode, u, dterm),
-                                      replay, lambda its, qid=qid, mode=mode: f"{OID}:q{qid}:{mode}:" +
-                                      "+".join(f"e{ei}" for ei, _ in its), scripts, unknown)
-                queries += nq
-                if cex:
-                    q.pop()
-                    return queries, unknown, cex, scripts
-            q.pop()
+
+def _name(qid, mode, items) -> str:
+    return f"{OID}:q{qid}:{mode}:" + "+".join(f"e{ei}" for ei, _ in items)
+
+
+def _states(qids):
+    """thm4's queries for the controller states ``qids`` (one executor chunk)."""
+    ctx, K, band = shared("thm4")
+    enc = _Encoder(ctx, K, band)
+    queries, unknown, scripts = 0, [], []
+    q = session(OID, ctx.options.timeout_ms)
+    for site, todo, T0 in _sites(enc, qids):
+        qid, mode, _, _, u, dterm = site
+        q.push()
+        q.add_script(T0)
+        for item in todo:             # one query per edge (measured faster than merged here)
+            nq, cex = solve_edges(ctx.options.timeout_ms, ctx.options.keep_smt2, q, T0, [item],
+                                  lambda T, it, qid=qid, mode=mode, u=u, dterm=dterm: enc.failure(T, it, qid, mode, u, dterm),
+                                  lambda it, site=site: enc.replay(q, site, it),
+                                  lambda its, qid=qid, mode=mode: _name(qid, mode, its), scripts, unknown)
+            queries += nq
+            if cex:
+                q.pop()
+                return queries, unknown, cex, scripts
+        q.pop()
     return queries, unknown, None, scripts
+
+
+def _shards(ctx, K, band, executor) -> tuple:
+    """thm4's queries as shards on ``executor``: one part (one query per (site, edge), as
+    in :func:`_states`; the deduplication is the client's)."""
+    enc = _Encoder(ctx, K, band)
+
+    def sites():                  # built as the waves need them
+        for site, todo, T0 in _sites(enc, range(len(K.states))):
+            qid, mode, _, _, u, dterm = site
+            yield Site(T0, todo, lambda T, it, qid=qid, mode=mode, u=u, dterm=dterm: enc.failure(T, it, qid, mode, u, dterm),
+                       lambda m, it, site=site: enc.replay(m, site, it), lambda its, site=site: enc.read(site, its),
+                       lambda its, qid=qid, mode=mode: _name(qid, mode, its))
+    return solve_sites(executor, sites(), ctx.options.timeout_ms, ctx.options.keep_smt2)
 
 
 def _replay(K, qid, mode, e, xh, xc, u, dterm, band, xi, e1, e2, w, d=None):
