@@ -110,7 +110,7 @@ def _family(rm, mode, ui, u, kappa, eps_max, optimise, split) -> Family:
 
 
 def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
-              oid: str = "o.acsr.step", sup_kappa: list | None = None) -> Result:
+              oid: str = "o.acsr.step", sup_kappa: list | None = None, executor=None) -> Result:
     """Def. 2, cond. 2, for Ř(ε) from S to Š:
 
     ∀ε ≥ κ' ∀(x, x̌) ∈ Ř_X(ε) ∀u ∈ U(x) ∃ǔ ∈ Ǔ(x̌): (x, x̌, u, ǔ) ∈ Ř(ε) ∧
@@ -131,7 +131,7 @@ def acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
             suprema(run, families, "kappa", sup_kappa)
             cex = None
         else:
-            cex = decide(run, families, None)
+            cex = decide(run, families, None, executor=executor)
     return run.result(oid, "Def. 2, cond. 2", cex, tm.seconds, route=ROUTE)
 
 

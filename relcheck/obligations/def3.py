@@ -100,7 +100,7 @@ def _family(ctx, rm, mode, j, uhat, kappa, eps_max, optimise, split) -> Family:
 
 
 def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
-               oid: str = "c.acasr.step", sup_kappa: list | None = None) -> Result:
+               oid: str = "c.acasr.step", sup_kappa: list | None = None, executor=None) -> Result:
     """Def. 3, cond. 2, for R(ε) from Ŝ to S:
 
     ∀ε ≥ κ ∀(x̂, x) ∈ R_X(ε) ∀û ∈ Û(x̂) ∃u ∈ U(x): (x̂, x, û, u) ∈ R(ε) ∧
@@ -120,7 +120,7 @@ def acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
             suprema(run, families, "kappa", sup_kappa)
             cex = None
         else:
-            cex = decide(run, families, rm.grid.lattice)
+            cex = decide(run, families, rm.grid.lattice, executor=executor)
     return run.result(oid, "Def. 3, cond. 2", cex, tm.seconds, route=ROUTE)
 
 

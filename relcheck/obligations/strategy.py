@@ -15,6 +15,9 @@ pairs each reduction with one).  The strategy decides *how*:
   nothing and is forgotten); pass 2 asks the deferred pieces with the full timeout.
   Sound either way: *violated* rests on one replayed model, *holds* on every piece being
   unsat, anything else is *unknown*.
+* on an executor whose tasks leave this process (Dask), :func:`decide` sends every piece
+  as a self-contained script (:func:`decide_shards`): pass 1 and pass 2 as
+  rounds of tasks, without the window pass, with the same verdict rule;
 * :func:`suprema`: every piece in an optimiser, collecting the supremum of the violating κ
   (the tightest-κ search).
 """
@@ -24,7 +27,9 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from ..model.errors import InternalError
+from ..pipeline.executor import ships_tasks
 from ..smt import query as smt
+from ..smt.task import SmtTask, auto_batch, declared, solve_tasks
 from .result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result
 
 FIRST_PASS_MS = 50
@@ -111,10 +116,15 @@ def _windows(lattice) -> list[tuple]:
     return [tuple(zip(*lo))]
 
 
-def decide(run: Run, families: list[Family], lattice=None, *, short_first: bool = True) -> Counterexample | None:
+def decide(run: Run, families: list[Family], lattice=None, *, short_first: bool = True,
+           executor=None) -> Counterexample | None:
     """The first replayed counterexample of the families' pieces, or None (then the verdict
     is holds unless ``run.unknown`` names an undecided piece).  ``lattice``: the cells'
-    lattice, for the window pass; ``short_first=False``: one pass with the full timeout."""
+    lattice, for the window pass; ``short_first=False``: one pass with the full timeout.
+    ``executor`` whose tasks leave this process (Dask): the pieces as shards
+    (:func:`decide_shards`, no window pass)."""
+    if executor is not None and ships_tasks(executor):
+        return decide_shards(run, families, executor, short_first=short_first)
     short = min(run.timeout_ms, FIRST_PASS_MS)
     passes = (1, 2) if short_first and short < run.timeout_ms else (2,)
     windows = _windows(lattice) if lattice is not None and lattice.size > WINDOW_CELLS else []
@@ -189,3 +199,80 @@ def suprema(run: Run, families: list[Family], kappa_name: str, out: list) -> Non
                 opt = q.objective_value()
                 out.append((q.name, None, False) if opt is None else (q.name, opt[0], not opt[1]))
             q.pop()
+
+
+# ------------------------------------------------------------------ as shards
+class _Rendered:
+    """One (family, piece) as a stand-alone script: the family opened in a query of its
+    own that is never solved here (a script builder), the piece's failure on top."""
+
+    def __init__(self, run: Run, fam: Family, index: int):
+        q = smt.Query(f"{run.oid}:{fam.label}", timeout_ms=run.timeout_ms, expect=smt.UNSAT)
+        opened = fam.open(q)
+        self.count = len(opened)            # the family's pieces
+        self.query, self.piece, self.text = q, None, ""
+        if index < len(opened):
+            piece = self.piece = opened[index]
+            q.name = f"{run.oid}:{fam.label}:{piece.label}"
+            q.comments = [f"{fam.comment}, piece {piece.label}"]
+            q.add(piece.failure(q))
+            self.text = q.to_smt2()
+
+    def task(self, timeout_ms, read=()) -> SmtTask:
+        return SmtTask(self.query.name, self.text, read, timeout_ms)
+
+    def kept(self, status) -> str:
+        self.query.last = status
+        return self.query.to_smt2()
+
+
+def decide_shards(run: Run, families: list[Family], executor, *, short_first: bool = True) -> Counterexample | None:
+    """:func:`decide` with every (family, piece) a shard on ``executor``: pass 1 asks every
+    piece with the short budget in one round, pass 2 the undecided ones with the full
+    timeout; the first satisfiable piece in (family, piece) order is asked again for its
+    model (a stand-alone task that reads every constant), which is replayed exactly.
+    Violated only with a replayed model, holds only if every piece is unsat; a failed
+    task is unknown with its reason."""
+    pieces = []
+    for fam in families:
+        first = _Rendered(run, fam, 0)
+        pieces += [first] * (first.count > 0) + [_Rendered(run, fam, i) for i in range(1, first.count)]
+    short = min(run.timeout_ms, FIRST_PASS_MS)
+    budgets = (short, run.timeout_ms) if short_first and short < run.timeout_ms else (run.timeout_ms,)
+    todo = pieces
+    for n, budget in enumerate(budgets):
+        last = n == len(budgets) - 1
+        answers = solve_tasks(executor, [p.task(budget) for p in todo], batch=auto_batch(len(todo), executor.jobs))
+        run.queries += len(todo)
+        deferred = []
+        for p, a in zip(todo, answers):
+            if a.status == smt.UNKNOWN and not last:
+                deferred.append(p)
+                continue
+            if run.keep_smt2:
+                run.smt2.append(p.kept(a.status))
+            if a.status == smt.UNKNOWN:
+                run.unknown.append(f"{p.query.name}: {a.why(budget)}")
+        for p, a in zip(todo, answers):
+            if a.status == smt.SAT:
+                cex = _model_replayed(run, p, executor)
+                if cex is not None:
+                    return cex
+        if not deferred:
+            return None
+        todo = deferred
+    return None
+
+
+def _model_replayed(run: Run, p: _Rendered, executor) -> Counterexample | None:
+    """A satisfiable piece's model (asked again, reading every constant) replayed; None
+    with an unknown reason when that solve gives no model."""
+    a = solve_tasks(executor, [p.task(run.timeout_ms, declared(p.text))])[0]
+    if a.status != smt.SAT:
+        run.unknown.append(f"{p.query.name}: satisfiable, but asked again for its model: {a.status} "
+                           f"({a.why(run.timeout_ms)})")
+        return None
+    cex = p.piece.replay(a.model())
+    if cex is None:
+        raise InternalError(f"{run.oid}: the solver's model for {p.query.name} does not replay exactly")
+    return cex

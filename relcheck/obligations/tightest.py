@@ -20,6 +20,7 @@ plant's maps (the growth of the ε-ball in one step).
 from __future__ import annotations
 
 from fractions import Fraction
+from functools import partial
 
 from ..model.numbers import fmt, to_json_number
 from . import relation_checks as rc
@@ -87,7 +88,7 @@ def _init_kappa(ctx, role) -> Fraction:
     return best
 
 
-def tightest_kappa(ctx: CheckContext, role: str) -> dict:
+def tightest_kappa(ctx: CheckContext, role: str, executor=None) -> dict:
     """The tightest κ of the role's relation for its claimed β (module docstring): the
     exact route of the explicit engine for the ∞- and 1-norms, the bisection for the
     2-norm, the optimiser as the last resort."""
@@ -107,10 +108,10 @@ def tightest_kappa(ctx: CheckContext, role: str) -> dict:
     why = "the c-abstraction is too large for the explicit engine" if role == "c" else \
         "the o-abstraction is too large for the explicit engine"
     if explicit_fits(ctx, role):
-        got, why = _exact(ctx, role, step, init_k)
+        got, why = _exact(ctx, role, step, init_k, executor)
         if got is not None:
             return {**out, **got}
-    return {**out, **_optimise(ctx, role, step, init_k, why)}
+    return {**out, **_optimise(ctx, role, step, init_k, why, executor)}
 
 
 def _below(kstar: Fraction) -> Fraction:
@@ -119,7 +120,7 @@ def _below(kstar: Fraction) -> Fraction:
     return kstar - min(Fraction(1, 10 ** 12), kstar / 2)
 
 
-def _exact(ctx, role, step, init_k):
+def _exact(ctx, role, step, init_k, executor=None):
     """The explicit engine's exact answer, confirmed by the symbolic engine; ``(None,
     why)`` when it has none (the caller falls back to the optimiser)."""
     rm = ctx.relation(role)
@@ -142,7 +143,7 @@ def _exact(ctx, role, step, init_k):
     exp = explicit_acasr_step if rm.rel.kind == "acASR" else explicit_acsr_step
     seen = {}
     for name, (k, want) in checks.items():
-        for engine, fn in (("symbolic", step), ("explicit", exp)):
+        for engine, fn in (("symbolic", partial(step, executor=executor)), ("explicit", exp)):
             r = fn(ctx, role, kappa=k)
             seen[f"{name}:{engine}"] = r.verdict
             if r.verdict in (HOLDS, VIOLATED) and r.verdict != want:
@@ -160,7 +161,7 @@ def _exact(ctx, role, step, init_k):
     return got, ""
 
 
-def _optimise(ctx, role, step, init_k, why) -> dict:
+def _optimise(ctx, role, step, init_k, why, executor=None) -> dict:
     """The last resort: z3's optimiser over the symbolic engine's decomposed queries."""
     rm = ctx.relation(role)
     sups: list = []
@@ -179,7 +180,7 @@ def _optimise(ctx, role, step, init_k, why) -> dict:
             attained = False
     if init_k > kstar:
         kstar, attained = init_k, True
-    confirm = step(ctx, role, kappa=kstar)
+    confirm = step(ctx, role, kappa=kstar, executor=executor)
     text = fmt(kstar) if attained else f"{fmt(kstar)} (not attained: every κ > {fmt(kstar)} holds)"
     return {"tightest_kappa": to_json_number(kstar), "attained": attained and confirm.verdict == HOLDS,
             "tightest_kappa_text": text, "confirmation": confirm.verdict,
@@ -211,5 +212,7 @@ def _bisect(ctx, role, step, lo_init, iters=24) -> dict:
             "route": "exact rational bisection (2-norm)"}
 
 
-def tightest_parameters(ctx: CheckContext) -> dict:
-    return {role: tightest_kappa(ctx, role) for role in ("c", "o")}
+def tightest_parameters(ctx: CheckContext, executor=None) -> dict:
+    """The tightest κ of both relations; ``executor``: where the symbolic confirmations'
+    queries go (one whose tasks leave this process sends them as shards)."""
+    return {role: tightest_kappa(ctx, role, executor) for role in ("c", "o")}
