@@ -82,23 +82,25 @@ def _relations_job(key):
     """The relation obligations (the catalogue) and, when asked, the tightest κ."""
     from .executor import shared
     from ..obligations.tightest import tightest_parameters
-    ctx, tightest, progress = shared(key)
+    ctx, tightest, progress, executor = shared(key)
     results = run_obligations(ctx, progress=progress)
-    return results, (tightest_parameters(ctx) if tightest else {})
+    return results, (tightest_parameters(ctx, executor) if tightest else {})
 
 
 class _Relations:
     """The relation obligations and the tightest κ: nothing later in the pipeline needs
     them until thm1 (the synthesis, the observer and the controller do not), so with
     workers they run in a forked child meanwhile (:class:`relcheck.pipeline.executor.Background`)
-    and :meth:`join` puts their results first in ``cert.results``."""
+    and :meth:`join` puts their results first in ``cert.results``.  With an executor whose
+    tasks leave this process (Dask) they run here instead, at :meth:`join`, and the
+    tightest κ's symbolic confirmations go to the executor as shards."""
 
-    def __init__(self, cert, tightest, jobs, say):
+    def __init__(self, cert, tightest, jobs, say, executor=None):
         from .executor import Background
         self.cert, self.done = cert, False
         # in a child too: its lines (stage "obligations", the same clock) interleave with ours
         progress = (lambda i: say(i, stage="obligations"))
-        self.bg = Background(_relations_job, "relations", (cert.ctx, tightest, progress), jobs)
+        self.bg = Background(_relations_job, "relations", (cert.ctx, tightest, progress, executor), jobs)
         if jobs > 1:
             say("relation obligations and tightest κ (in the background)", stage="obligations")
 
@@ -139,8 +141,11 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     from ..obligations.finite import check_restrictive_rc, check_spec_asr
     from ..obligations.thm1 import composed_reachable, thm1_state_feedback
     from ..synthesis.fixpoints import build_sc, load_controller, synthesize_spec
-    from .executor import make_executor
+    from .executor import make_executor, ships_tasks
     ex = executor or make_executor(jobs)       # executor: relcheck.pipeline.executor.Executor (--executor)
+    shards = ships_tasks(ex)                   # Dask: the sharded work goes there, nothing forks beside its client
+    if shards:
+        ex.start(wait=False)                   # a LocalCluster starts while the abstractions are built
     t0 = time.perf_counter()
     say = progress or (lambda *a, **k: None)
     ctx = CheckContext(design, options or Options())
@@ -151,9 +156,9 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     say("relation obligations", stage="obligations")
     # o.acsr.init decides whether the observer has an initial state: needed now
     init_o = run_obligations(ctx, only=["o.acsr.init"])[0]
-    rel = _Relations(cert, tightest, jobs, say)
+    rel = _Relations(cert, tightest, 1 if shards else jobs, say, ex if shards else None)
     pending_out.append(rel)
-    if jobs <= 1:
+    if jobs <= 1 or shards:
         rel.join()
     say("Ŝ_C", stage="synthesis")
     spec = design.controller.specification

@@ -16,7 +16,9 @@ With workers, independent work overlaps:
    may add observer states that step 3 then covers): thm4.deployed and
    ctrl.nonblocking.deployed (docs/deployment.md).
 
-With one job the same steps run one after the other.
+With one job the same steps run one after the other.  On an executor whose tasks leave
+this process (Dask) nothing is forked: thm2 runs once over every observer state after
+step 3, and thm2's and thm4's queries go to the executor as shards.
 """
 from __future__ import annotations
 
@@ -42,7 +44,7 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, exe
     ``on_controller(K)`` is called as soon as the controller is built.  Returns
     ``(controller, {obligation id: Result})`` in the order of :data:`ORDER`."""
     from ..systems.controller import build_controller, make_observer
-    from .executor import Background, make_executor
+    from .executor import Background, make_executor, ships_tasks
     from ..obligations import thm2, thm4
     from ..obligations import nonblocking, thm3
     say = say or (lambda *a, **k: None)
@@ -52,9 +54,10 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, exe
         obs.initial_beliefs()
         obs.close()
     first = range(len(obs.beliefs))
-    bg = Background(_thm2_job, "thm2-first", (ctx, obs, first), jobs)
+    shards = ships_tasks(ex)
+    bg = None if shards else Background(_thm2_job, "thm2-first", (ctx, obs, first), jobs)
     try:
-        if jobs > 1:
+        if bg is not None and jobs > 1:
             say(f"thm2.observer on {len(first)} observer states (in the background)", stage="closed loop")
         K = build_controller(ctx, sc, observer=obs)
         _deploy(ctx, K, say)       # before the observer is closed again: it may add observer states
@@ -68,8 +71,8 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, exe
         with Timer() as t_rest:
             obs.close()            # the states the controller's refinements added; a few are
             # checked here at once (a worker pool would cost more than they do)
-            added = range(len(first), len(obs.beliefs))
-            rest = thm2.thm2_parts(ctx, obs, added, executor=ex if len(added) > FEW else None)
+            added = range(len(obs.beliefs)) if shards else range(len(first), len(obs.beliefs))
+            rest = thm2.thm2_parts(ctx, obs, added, executor=ex if shards or len(added) > FEW else None)
         # thm4 does not wait for the child: its workers share the cores with it
         say("thm4.closed-loop", stage="closed loop")
         out["thm4.closed-loop"] = thm4.thm4_closed_loop(ctx, K, executor=ex)
@@ -80,9 +83,10 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, exe
             out["thm4.deployed"].details["deploy"] = K.deploy_stats
             out["ctrl.nonblocking.deployed"] = dep.ctrl_nonblocking_deployed(ctx, K.det, K.deployed)
         say("thm2.observer", stage="closed loop")
-        parts, t_first = bg.result()
+        parts, t_first = bg.result() if bg is not None else ([], 0.0)
     except BaseException:
-        bg.cancel()
+        if bg is not None:
+            bg.cancel()
         raise
     out["thm2.observer"] = thm2.thm2_result(parts + rest, t_close.seconds + t_first + t_rest.seconds)
     return K, {k: out[k] for k in ORDER if k in out}
