@@ -289,6 +289,54 @@ def test_a_task_that_raises_is_unknown_with_the_reason(which, shards, request):
     assert isinstance(raw[0], TaskFailed) and raw[0].error == "RuntimeError"
 
 
+class Sabotaged:
+    """A Dask executor whose workers' solve step raises on the executor task that holds
+    the query named ``target`` (an injected bug on the worker, for an obligation's shards)."""
+
+    remote = True
+
+    def __init__(self, ex, target):
+        self.ex, self.target = ex, target
+        self.kind, self.jobs = ex.kind, ex.jobs
+
+    def submit(self, fn, items):
+        return self.ex.submit(FailOn(fn, self.target), items)
+
+    def map(self, fn, items):
+        return self.submit(fn, items).result()
+
+
+class FailOn:
+    def __init__(self, fn, target):
+        self.fn, self.target = fn, target
+
+    def __call__(self, item):
+        names = [n for t in (item if isinstance(item, list) else [item])
+                 for n in (getattr(t, "names", None) or [t.name])]
+        if self.target in names:
+            raise RuntimeError(f"injected failure on {self.target}")
+        return self.fn(item)
+
+
+@pytest.fixture(scope="module")
+def small_cert():
+    from relcheck.pipeline.certify import certify
+    return certify(load_design(CASES / "certify-small.toml"), tightest=False, jobs=1)
+
+
+def test_a_worker_that_raises_makes_a_sharded_thm4_unknown(local_dask, small_cert):
+    """thm4 (holds on certify-small) as shards on a LocalCluster whose worker raises on the
+    task of one query: unknown, the reason names the query and the exception."""
+    from relcheck.obligations.thm4 import thm4_closed_loop
+    K = small_cert.controller
+    fine = thm4_closed_loop(small_cert.ctx, K, executor=local_dask)
+    assert fine.verdict == "holds" and fine.queries > 1
+    target = "thm4.closed-loop:q0:on:e0"
+    bad = thm4_closed_loop(small_cert.ctx, K, executor=Sabotaged(local_dask, target))
+    assert bad.verdict == "unknown" and bad.counterexample is None
+    assert bad.reason.startswith(f"{target}: task failed: RuntimeError: injected failure on {target}")
+
+
 def _lying(task):
     """A broken solve step: sat without the values the task reads, under another name."""
     from relcheck.smt.task import SmtAnswer
@@ -385,10 +433,11 @@ def test_certify_on_a_local_cluster_records_the_executor(tmp_path, small_certify
     schema = json.loads((Path(__file__).parent.parent / "relcheck" / "schemas" / "report.schema.json").read_text())
     jsonschema.validate(doc, schema)
     ex = doc["extra"]["executor"]
-    # the closed-loop chunks still inherit the controller through fork (local_tasks); no
-    # pure task, so the LocalCluster was never started
-    assert ex == {"kind": "dask", "scheduler": None, "workers": 0, "tasks": 0, "local_cluster": True,
-                  "local_tasks": ex["local_tasks"], "retries": 1} and ex["local_tasks"] > 0
+    # the sharded work went to the LocalCluster (thm2, thm4, the tightest-κ confirmations):
+    # nothing ran in the local fork pool
+    assert ex["scheduler"].startswith("tcp://127.0.0.1:") and ex["tasks"] > 0
+    assert ex == {"kind": "dask", "scheduler": ex["scheduler"], "workers": 2, "tasks": ex["tasks"], "local_cluster": True,
+                  "local_tasks": 0, "retries": 1}
     assert [(o["id"], o["verdict"]) for o in doc["obligations"]] == small_certify_verdicts
 
 
