@@ -191,9 +191,9 @@ class _Query:
 
 
 LOGIC = "QF_LRA"     # as :func:`session`
-FIRST_WAVE = 16      # sites per worker in the first wave; each further wave is WAVE_GROWTH times
-WAVE_GROWTH = 2      # larger, up to LAST_WAVE per worker
-LAST_WAVE = 256
+FIRST_WAVE = 32      # sites in the first wave; each further wave is WAVE_GROWTH times larger, up to
+WAVE_GROWTH = 2      # LAST_WAVE (the same on every executor: the same queries are sent and decided)
+LAST_WAVE = 1024
 
 
 def solve_sites(executor, sites, timeout_ms, keep) -> tuple:
@@ -208,13 +208,12 @@ def solve_sites(executor, sites, timeout_ms, keep) -> tuple:
     workers decide the current one."""
     it = iter(sites)
     queries, unknown, scripts = 0, [], []
-    per = max(1, executor.jobs)
-    size = FIRST_WAVE * per
+    size = FIRST_WAVE
     nxt = _send(executor, list(islice(it, size)), timeout_ms)
     try:
         while nxt is not None:
             cur = nxt
-            size = min(size * WAVE_GROWTH, LAST_WAVE * per)
+            size = min(size * WAVE_GROWTH, LAST_WAVE)
             wave = list(islice(it, size))
             nxt = _send(executor, wave, timeout_ms) if wave else None
             n, cex = _wave(executor, cur, timeout_ms, keep, unknown, scripts)
@@ -237,31 +236,44 @@ def _send(executor, sites, timeout_ms):
 
 
 def _wave(executor, sent, timeout_ms, keep, unknown, scripts) -> tuple:
-    """One wave's answers; then, for a merged query that was unknown before the first
-    satisfiable one, its items one by one in a second round.  Returns (queries sent, the
-    first counterexample in order or None)."""
+    """One wave's answers, looked at in order up to the first counterexample: a merged
+    query that was unknown is asked again edge by edge (a second round for those before
+    the next satisfiable query), a satisfiable one is asked again for its model and
+    replayed.  Returns (queries sent, the first counterexample or None)."""
     groups, pending = sent
     order = [(q, a) for qs, ans in zip(groups, pending.answers()) for q, a in zip(qs, ans)]
-    stop = next((k for k, (_, a) in enumerate(order) if a.status == smt.SAT), len(order))
-    retry = {k: [_Query(q.site, [it]) for it in q.items]
-             for k, (q, a) in enumerate(order[:stop]) if a.status == smt.UNKNOWN and len(q.items) > 1}
-    a2 = dict(zip(sorted(retry), _submit(executor, [retry[k] for k in sorted(retry)], timeout_ms).answers()))
-    cex = None
-    for k, (q, a) in enumerate(order):
-        again = list(zip(retry[k], a2[k])) if k in retry else []
-        if keep:
-            scripts += [_kept(r, ra) for r, ra in [(q, a)] + again]
-        if cex is not None or k > stop:
-            continue
-        for r, ra in again or [(q, a)]:
-            if ra.status == smt.SAT:
-                cex, why = _replayed(executor, r, timeout_ms)
-                if cex is not None:
-                    break
-                unknown.append(f"{r.name}: {why}")
-            elif ra.status == smt.UNKNOWN:
-                unknown.append(f"{r.name}: {ra.why(timeout_ms)}")
-    return len(order) + sum(map(len, retry.values())), cex
+    again: dict = {}                  # position -> [(query, answer)] of the second round
+    cex, pos, sent_n = None, 0, len(order)
+    while cex is None and pos < len(order):
+        stop = next((k for k in range(pos, len(order)) if order[k][1].status == smt.SAT), len(order))
+        retry = [k for k in range(pos, stop) if order[k][1].status == smt.UNKNOWN and len(order[k][0].items) > 1]
+        qs = [[_Query(order[k][0].site, [it]) for it in order[k][0].items] for k in retry]
+        for k, group, ans in zip(retry, qs, _submit(executor, qs, timeout_ms).answers() if qs else []):
+            again[k] = list(zip(group, ans))
+        sent_n += sum(map(len, qs))
+        for k in range(pos, min(stop + 1, len(order))):
+            cex = _first(executor, again.get(k) or [order[k]], timeout_ms, unknown)
+            if cex is not None:
+                break
+        pos = stop + 1
+    if keep:
+        for k, (q, a) in enumerate(order):
+            scripts += [_kept(r, ra) for r, ra in [(q, a)] + again.get(k, [])]
+    return sent_n, cex
+
+
+def _first(executor, answered, timeout_ms, unknown):
+    """The counterexample of the first satisfiable query among ``answered`` (query,
+    answer) pairs, or None; the unknown ones before it give their reasons."""
+    for r, ra in answered:
+        if ra.status == smt.SAT:
+            cex, why = _replayed(executor, r, timeout_ms)
+            if cex is not None:
+                return cex
+            unknown.append(f"{r.name}: {why}")
+        elif ra.status == smt.UNKNOWN:
+            unknown.append(f"{r.name}: {ra.why(timeout_ms)}")
+    return None
 
 
 def _submit(executor, groups, timeout_ms):
