@@ -20,6 +20,7 @@ replays a local one, and keeps the state order for the first counterexample.
 """
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 from fractions import Fraction
 from itertools import islice
@@ -204,26 +205,35 @@ def solve_sites(executor, sites, timeout_ms, keep) -> tuple:
     first counterexample in state order and the unknown reasons before it (a failed task
     is unknown with its reason); every query sent is counted and, with ``keep``, written.
     The sites go in waves of growing size, so that a counterexample near the start stops
-    the run early, as a local chunk stops; the next wave is built and sent while the
-    workers decide the current one."""
+    the run early, as a local chunk stops; from the second wave on, the next wave is built
+    and sent while the workers decide the current one."""
     it = iter(sites)
     queries, unknown, scripts = 0, [], []
+    pending: deque = deque()             # waves sent, in order
     size = FIRST_WAVE
-    nxt = _send(executor, list(islice(it, size)), timeout_ms)
-    try:
-        while nxt is not None:
-            cur = nxt
-            size = min(size * WAVE_GROWTH, LAST_WAVE)
+
+    def fill(depth):
+        nonlocal size
+        while len(pending) < depth:
             wave = list(islice(it, size))
-            nxt = _send(executor, wave, timeout_ms) if wave else None
-            n, cex = _wave(executor, cur, timeout_ms, keep, unknown, scripts)
+            if not wave:
+                return
+            pending.append(_send(executor, wave, timeout_ms))
+            size = min(size * WAVE_GROWTH, LAST_WAVE)
+    try:
+        depth = 1                        # the first wave alone: a counterexample there costs no second
+        while True:
+            fill(depth)                  # from the second on, the next wave is built while one is decided
+            if not pending:
+                return queries, unknown, None, scripts
+            n, cex = _wave(executor, pending.popleft(), timeout_ms, keep, unknown, scripts)
             queries += n
             if cex is not None:
                 return queries, unknown, cex, scripts
-        return queries, unknown, None, scripts
+            depth = 2
     finally:
-        if nxt is not None:            # a counterexample, an error: the wave in flight is not needed
-            nxt[1].cancel()
+        for sent in pending:             # a counterexample, an error: the waves in flight are not needed
+            sent[1].cancel()
 
 
 def _send(executor, sites, timeout_ms):

@@ -218,8 +218,7 @@ class _Starting:
             dist = _distributed()
             self.box["cluster"] = dist.LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
                                                     dashboard_address=":0", silence_logs=logging.CRITICAL)
-            client = self.box["client"] = dist.Client(self.box["cluster"], set_as_default=False)
-            client.run(_warm)            # the workers import the solver before the first task
+            self.box["client"] = dist.Client(self.box["cluster"], set_as_default=False)
         except BaseException as e:       # raised again by join()
             self.box["error"] = e
 
@@ -234,9 +233,7 @@ class _Starting:
         return self.box.get("cluster"), self.box.get("client"), self.config
 
 
-def _warm():
-    import importlib
-    importlib.import_module("relcheck.smt.task")
+PRELOAD = ["distributed", "relcheck.smt.task"]      # what a forked worker has imported already
 
 
 def _background_start(jobs):
@@ -244,21 +241,23 @@ def _background_start(jobs):
     Its workers must ignore SIGINT (a Ctrl-C is the client's), and a signal disposition
     can only be set from the main thread, for the whole process: so the workers are forked
     from a forkserver started here, from the main thread, with SIGINT ignored, which its
-    children inherit; the helper thread then starts the cluster (the forkserver preloads
-    distributed, so the workers start in a fraction of the time of fresh interpreters).
-    Not when the user chose another start method (a forkserver that already runs, for an
-    earlier executor, is used as it is)."""
+    children inherit; the helper thread then starts the cluster.  The forkserver preloads
+    distributed and the solver (:data:`PRELOAD`), so a worker starts in a fraction of a
+    fresh interpreter's time.  Not when the user chose another start method (a forkserver
+    that already runs, for an earlier executor, is used as it is)."""
     import multiprocessing
     import multiprocessing.forkserver as fs
-    dist = _distributed()
+    if threading.current_thread() is not threading.main_thread() or "forkserver" not in \
+            multiprocessing.get_all_start_methods():
+        return None
+    _require_distributed()
     import dask
     key = next(iter(FORKSERVER))
-    if threading.current_thread() is not threading.main_thread() or "forkserver" not in \
-            multiprocessing.get_all_start_methods() or dask.config.get(key, "spawn") not in ("spawn", "forkserver"):
+    if dask.config.get(key, None) not in (None, "spawn", "forkserver"):
         return None
-    config = dask.config.set(FORKSERVER)
+    config = dask.config.set(FORKSERVER)        # before distributed is imported: it keeps the setting
     try:
-        dist.utils.get_mp_context()          # distributed's preload list for the forkserver
+        multiprocessing.get_context("forkserver").set_forkserver_preload(PRELOAD)
         with _sigint_ignored_by_children():
             fs.ensure_running()
         return _Starting(jobs, config)
