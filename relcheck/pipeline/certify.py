@@ -92,8 +92,8 @@ class _Relations:
     them until thm1 (the synthesis, the observer and the controller do not), so with
     workers they run in a forked child meanwhile (:class:`relcheck.pipeline.executor.Background`)
     and :meth:`join` puts their results first in ``cert.results``.  With an executor whose
-    tasks leave this process (Dask) they run here instead, at :meth:`join`, and the
-    tightest κ's symbolic confirmations go to the executor as shards."""
+    tasks leave this process (Dask) they run here instead, at :meth:`join` (when thm1
+    needs them), and the tightest κ's symbolic confirmations go to the executor as shards."""
 
     def __init__(self, cert, tightest, jobs, say, executor=None):
         from .executor import Background
@@ -136,7 +136,6 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
 
 
 def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir=None, executor=None) -> Certification:
-    from ..obligations import thm2, thm4
     from .output_feedback import output_feedback
     from ..obligations.finite import check_restrictive_rc, check_spec_asr
     from ..obligations.thm1 import composed_reachable, thm1_state_feedback
@@ -156,9 +155,10 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     say("relation obligations", stage="obligations")
     # o.acsr.init decides whether the observer has an initial state: needed now
     init_o = run_obligations(ctx, only=["o.acsr.init"])[0]
+    # on Dask they run here when thm1 needs them, the cluster starting meanwhile
     rel = _Relations(cert, tightest, 1 if shards else jobs, say, ex if shards else None)
     pending_out.append(rel)
-    if jobs <= 1 or shards:
+    if jobs <= 1:
         rel.join()
     say("Ŝ_C", stage="synthesis")
     spec = design.controller.specification
@@ -216,13 +216,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     t4 = closed["thm4.closed-loop"]
     if t4.verdict == HOLDS:
         say("thm4 for every ε", stage="closed loop")
-        t4all = thm4.thm4_closed_loop(ctx, K, band=False, executor=ex)
-        cert.extra["thm4_every_epsilon"] = {"verdict": t4all.verdict,
-                                            "counterexample": t4all.counterexample.to_json() if t4all.counterexample else None,
-                                            "reason": t4all.reason}
-        t2all = thm2.thm2_observer(ctx, K.observer, band=False, executor=ex)
-        cert.extra["thm2_every_epsilon"] = {"verdict": t2all.verdict,
-                                            "counterexample": t2all.counterexample.to_json() if t2all.counterexample else None}
+        _every_epsilon(cert, K, ex, shards)
     nb = cert.result("ctrl.nonblocking")
     _fill_statements(cert)
     _verdict(cert, K, t4, nb)
@@ -231,6 +225,25 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         cert.extra["deployed"] = K.deploy_stats
     cert.seconds = time.perf_counter() - t0
     return cert
+
+
+def _every_epsilon(cert, K, ex, shards):
+    """thm4 and thm2 without the band (report.json's extra.thm4_every_epsilon and
+    extra.thm2_every_epsilon); on Dask thm2's shards are sent from a thread meanwhile."""
+    from ..obligations import thm2, thm4
+    from .executor import Threaded
+    ctx = cert.ctx
+    t2bg = None
+    if shards:
+        K.observer.close()         # (closed already) nothing changes it while thm2 runs beside thm4
+        t2bg = Threaded(lambda: thm2.thm2_observer(ctx, K.observer, band=False, executor=ex))
+    t4all = thm4.thm4_closed_loop(ctx, K, band=False, executor=ex)
+    cert.extra["thm4_every_epsilon"] = {"verdict": t4all.verdict,
+                                        "counterexample": t4all.counterexample.to_json() if t4all.counterexample else None,
+                                        "reason": t4all.reason}
+    t2all = t2bg.result() if t2bg is not None else thm2.thm2_observer(ctx, K.observer, band=False, executor=ex)
+    cert.extra["thm2_every_epsilon"] = {"verdict": t2all.verdict,
+                                        "counterexample": t2all.counterexample.to_json() if t2all.counterexample else None}
 
 
 def _sizes(cert, K, cg, composed_reachable) -> dict:

@@ -73,6 +73,7 @@ class DaskExecutor(_Base):
         self._local_cluster = scheduler is None
         self._pending, self._closed = {}, False     # token -> futures in flight
         self._starting = self._config = None        # a background start; its dask settings
+        self._lock = threading.Lock()
         self._local = make_executor(local_jobs if local_jobs is not None else default_jobs())
         self._interrupts = interrupts_redelivered().__enter__()
         if scheduler is not None:
@@ -127,8 +128,9 @@ class DaskExecutor(_Base):
         name = getattr(fn, "__name__", "task")
         keys = [f"relcheck-{name}-{token}-{i}" for i in range(len(items))]
         futures = self.client.map(fn, items, key=keys, retries=self.retries, pure=False)
-        self._pending[token] = futures
-        self.tasks += len(items)
+        with self._lock:                          # submit may be called from two threads (certify's thm2)
+            self._pending[token] = futures
+            self.tasks += len(items)
         return _Pending(self, token, futures)
 
     def map(self, fn: Callable, items: Iterable) -> list:

@@ -390,6 +390,36 @@ class Background:
             _SHARED.pop(self.key, None)
 
 
+class Threaded:
+    """One call ``fn()`` run in a helper thread of this process while the caller goes on
+    (for work that mostly waits on an executor whose tasks leave this process: its
+    client-side Python shares the interpreter lock); :meth:`result` waits for it in short
+    slices (a Ctrl-C gets through) and raises its exception.  Nothing is forked."""
+
+    def __init__(self, fn: Callable):
+        import threading
+        self._box: dict = {}
+        self._thread = threading.Thread(target=self._run, args=(fn,), name="relcheck-threaded", daemon=True)
+        self._thread.start()
+
+    def _run(self, fn):
+        try:
+            self._box["value"] = fn()
+        except BaseException as e:     # raised again by result(); never printed by the thread
+            self._box["error"] = e
+
+    def result(self):
+        while self._thread.is_alive():
+            self._thread.join(0.2)
+        if "error" in self._box:
+            raise self._box["error"]
+        return self._box["value"]
+
+    def cancel(self):
+        """Abandon the call: the caller closes the executor, which cancels its tasks; the
+        thread then ends with an error nobody reads."""
+
+
 def _wait_readable(fd):
     """Wait for ``fd`` in short slices: a Ctrl-C handled by another thread (z3 keeps timer
     threads) still reaches this one between slices, instead of after the child is done."""

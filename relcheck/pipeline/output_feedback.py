@@ -18,7 +18,8 @@ With workers, independent work overlaps:
 
 With one job the same steps run one after the other.  On an executor whose tasks leave
 this process (Dask) nothing is forked: thm2 runs once over every observer state after
-step 3, and thm2's and thm4's queries go to the executor as shards.
+step 3, in a helper thread that sends its shards while this one sends thm4's (the client
+mostly waits on the cluster; the obligations only read the built observer and controller).
 """
 from __future__ import annotations
 
@@ -27,10 +28,14 @@ from ..obligations.result import Timer
 
 def _thm2_job(key):
     from .executor import shared
-    from ..obligations.thm2 import thm2_parts
     ctx, obs, bids = shared(key)
+    return _thm2_timed(ctx, obs, bids)
+
+
+def _thm2_timed(ctx, obs, bids, executor=None):
+    from ..obligations.thm2 import thm2_parts
     with Timer() as tm:
-        parts = thm2_parts(ctx, obs, bids)
+        parts = thm2_parts(ctx, obs, bids, executor=executor)
     return parts, tm.seconds
 
 
@@ -44,7 +49,7 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, exe
     ``on_controller(K)`` is called as soon as the controller is built.  Returns
     ``(controller, {obligation id: Result})`` in the order of :data:`ORDER`."""
     from ..systems.controller import build_controller, make_observer
-    from .executor import Background, make_executor, ships_tasks
+    from .executor import Background, Threaded, make_executor, ships_tasks
     from ..obligations import thm2, thm4
     from ..obligations import nonblocking, thm3
     say = say or (lambda *a, **k: None)
@@ -71,8 +76,10 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, exe
         with Timer() as t_rest:
             obs.close()            # the states the controller's refinements added; a few are
             # checked here at once (a worker pool would cost more than they do)
-            added = range(len(obs.beliefs)) if shards else range(len(first), len(obs.beliefs))
-            rest = thm2.thm2_parts(ctx, obs, added, executor=ex if shards or len(added) > FEW else None)
+            added = range(len(first), len(obs.beliefs))
+            rest = [] if shards else thm2.thm2_parts(ctx, obs, added, executor=ex if len(added) > FEW else None)
+        if shards:                 # every state's shards, sent from a thread while thm4's are built here
+            bg = Threaded(lambda: _thm2_timed(ctx, obs, range(len(obs.beliefs)), ex))
         # thm4 does not wait for the child: its workers share the cores with it
         say("thm4.closed-loop", stage="closed loop")
         out["thm4.closed-loop"] = thm4.thm4_closed_loop(ctx, K, executor=ex)
@@ -83,7 +90,7 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, exe
             out["thm4.deployed"].details["deploy"] = K.deploy_stats
             out["ctrl.nonblocking.deployed"] = dep.ctrl_nonblocking_deployed(ctx, K.det, K.deployed)
         say("thm2.observer", stage="closed loop")
-        parts, t_first = bg.result() if bg is not None else ([], 0.0)
+        parts, t_first = bg.result()
     except BaseException:
         if bg is not None:
             bg.cancel()
