@@ -44,8 +44,11 @@ def dask_targets(R, h) -> list[dict]:
                 "figure": f"{c['ratio']:.2f}× ({h.fmt_s(c['dask']['median_s'])} vs {h.fmt_s(c['fork']['median_s'])})"
                 if c.get("status") == "ok" else h.fig(c),
                 "met": (c["ratio"] <= 1.5) if c.get("status") == "ok" else None,
-                "detail": "the closed-loop shards still run in the local fork pool (extra.executor.local_tasks) "
-                          "until thm2/thm4 are sharded"})
+                "detail": (f"{c['dask']['executor']['tasks']} executor tasks (thm2, thm4, the tightest-κ confirmations), "
+                           f"{c['dask']['executor']['local_tasks']} in the local pool; the LocalCluster's start included; "
+                           f"load average {min(c['fork']['loads'] + c['dask']['loads']):.1f}–"
+                           f"{max(c['fork']['loads'] + c['dask']['loads']):.1f}")
+                if c.get("status") == "ok" and c["dask"].get("executor") else ""})
     out.append({"id": "dask.sweep", "target": "sweep of 8 η'×κ' combinations on 2 workers ≤ 0.6× one after another",
                 "figure": f"{s['ratio']:.2f}× ({h.fmt_s(s['dask_s'])} vs {h.fmt_s(s['serial_s'])})"
                 if s.get("status") == "ok" else h.fig(s),

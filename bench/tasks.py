@@ -408,26 +408,30 @@ def dask_sweep(emit, workers=2, cap_s=900):
 
 def dask_certify(emit, workers=2, name="mizoguchi-ushio-2016", repeat=3):
     """``relcheck certify`` (cold, a fresh process) with the fork executor and with
-    ``--executor dask`` on a LocalCluster of ``workers`` (its start included)."""
+    ``--executor dask`` on a LocalCluster of ``workers`` (its start included), the two
+    interleaved run by run so that both see the same load (the machine is shared)."""
+    import json
     import statistics
     import subprocess
     import sys
     import tempfile
-    out = {}
-    for kind, extra in (("fork", ["--jobs", str(workers)]), ("dask", ["--executor", "dask", "--jobs", str(workers)])):
-        walls = []
-        for _ in range(repeat):
+    from .machine import load
+    out = {kind: {"walls_s": [], "loads": []} for kind in ("fork", "dask")}
+    for _ in range(repeat):
+        for kind, extra in (("fork", ["--jobs", str(workers)]), ("dask", ["--executor", "dask", "--jobs", str(workers)])):
             with tempfile.TemporaryDirectory() as d:
+                out[kind]["loads"].append(load()[0])
                 t0 = time.perf_counter()
                 p = subprocess.run([sys.executable, "-m", "relcheck.cli", "certify", name, "--quiet", "--out",
                                     f"{d}/o", *extra], capture_output=True, text=True, timeout=600)
-                walls.append(time.perf_counter() - t0)
+                out[kind]["walls_s"].append(time.perf_counter() - t0)
                 if p.returncode not in (0, 1, 3):
                     raise RuntimeError(p.stderr[-2000:])
-                import json
-                rep = json.loads(open(f"{d}/o/report.json").read())
-        out[kind] = {"median_s": statistics.median(walls), "walls_s": walls, "verdict": rep["verdict"],
-                     "executor": rep["extra"].get("executor")}
+                with open(f"{d}/o/report.json") as f:
+                    rep = json.load(f)
+            out[kind].update(verdict=rep["verdict"], executor=rep["extra"].get("executor"))
+    for kind in out:
+        out[kind]["median_s"] = statistics.median(out[kind]["walls_s"])
     out["ratio"] = out["dask"]["median_s"] / out["fork"]["median_s"]
     emit({**out, "median_s": out["dask"]["median_s"], "n": repeat})
 
