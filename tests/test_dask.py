@@ -519,3 +519,34 @@ def test_ctrl_c_stops_a_sweep_and_closes_its_local_cluster(tmp_path):
     assert not (out / "sweep.md").exists()
     _wait_for(lambda: not subprocess.run(["pgrep", "-g", str(p.pid)], capture_output=True, text=True).stdout.split(),
               30, "every process of the interrupted sweep to exit")
+
+
+@pytest.mark.skipif(not shutil.which("pgrep"), reason="needs pgrep")
+def test_ctrl_c_stops_certify_on_a_local_cluster(tmp_path):
+    """Ctrl-C (SIGINT to the process group) while certify (the paper's design) sends thm4's shards to a
+    LocalCluster started in the background (workers forked from a forkserver that ignores
+    SIGINT): exit 130, no traceback, nothing written, every process of the group gone."""
+    out = tmp_path / "out"
+    p = subprocess.Popen([sys.executable, "-m", "relcheck.cli", "certify", "mizoguchi-ushio-2016",
+                          "--executor", "dask", "--jobs", "2", "--out", str(out)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    try:
+        seen = []
+        for line in p.stderr:            # the event: thm4's shards are being sent
+            seen.append(line)
+            if "closed loop: thm4.closed-loop" in line:
+                break
+        else:
+            pytest.fail("certify ended early: " + "".join(seen)[-2000:])
+        os.killpg(p.pid, signal.SIGINT)
+        _, err = p.communicate(timeout=60)
+    finally:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait(timeout=30)
+    assert p.returncode == 130, err[-3000:]
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err[-3000:]
+    assert "relcheck: interrupted" in err and not (out / "report.json").exists()
+    _wait_for(lambda: not subprocess.run(["pgrep", "-g", str(p.pid)], capture_output=True, text=True).stdout.split(),
+              30, "every process of the interrupted certify to exit")

@@ -388,3 +388,10 @@ def test_a_failed_step_shard_is_unknown_never_holds(kappa):
     r = def3.acasr_step(ctx, "c", kappa=k, executor=Broken())
     assert r.verdict == "unknown" and r.counterexample is None
     assert "task failed: RuntimeError: injected failure" in r.reason
+
+
+def test_threaded_returns_or_raises_in_the_caller():
+    from relcheck.pipeline.executor import Threaded
+    assert Threaded(lambda: 6 * 7).result() == 42
+    with pytest.raises(ZeroDivisionError):
+        Threaded(lambda: 1 / 0).result()
