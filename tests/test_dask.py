@@ -523,9 +523,10 @@ def test_ctrl_c_stops_a_sweep_and_closes_its_local_cluster(tmp_path):
 
 @pytest.mark.skipif(not shutil.which("pgrep"), reason="needs pgrep")
 def test_ctrl_c_stops_certify_on_a_local_cluster(tmp_path):
-    """Ctrl-C (SIGINT to the process group) while certify (the paper's design) sends thm4's shards to a
-    LocalCluster started in the background (workers forked from a forkserver that ignores
-    SIGINT): exit 130, no traceback, nothing written, every process of the group gone."""
+    """Ctrl-C (SIGINT to the process group) while certify (the paper's design) sends thm4's
+    shards to a LocalCluster started in the background (workers forked from a forkserver
+    that ignores SIGINT): exit 130, no traceback, nothing written, every process of the
+    group gone."""
     out = tmp_path / "out"
     p = subprocess.Popen([sys.executable, "-m", "relcheck.cli", "certify", "mizoguchi-ushio-2016",
                           "--executor", "dask", "--jobs", "2", "--out", str(out)],
