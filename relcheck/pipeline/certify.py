@@ -143,8 +143,6 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     from .executor import make_executor, ships_tasks
     ex = executor or make_executor(jobs)       # executor: relcheck.pipeline.executor.Executor (--executor)
     shards = ships_tasks(ex)                   # Dask: the sharded work goes there, nothing forks beside its client
-    if shards:
-        ex.start(wait=False)                   # a LocalCluster starts while the abstractions are built
     t0 = time.perf_counter()
     say = progress or (lambda *a, **k: None)
     ctx = CheckContext(design, options or Options())
@@ -183,7 +181,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     def thm1():                    # after the relation obligations are in (it uses c.acasr.*)
         tw = time.perf_counter()
         rel.join()
-        if time.perf_counter() - tw > 0.2:
+        if time.perf_counter() - tw > 0.2 and not shards:
             say(f"relation obligations: waited {time.perf_counter() - tw:.1f} s for the background worker",
                 stage="obligations")
         i = next(k for k, r in enumerate(cert.results) if r.id == "side.restrictive-rc")
@@ -205,6 +203,8 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         from ..io.report_figures import FigureWorker
         cert.figure_worker = FigureWorker(cert, figures_dir)
         pending_out.append(cert.figure_worker)
+    if shards:      # after the last fork: a LocalCluster starts in a helper thread while the controller is built
+        ex.start(wait=False)
 
     def built(K):                  # the figure worker gets the relation results with K
         cert.controller = K
