@@ -26,6 +26,7 @@ import time
 from dataclasses import dataclass, field
 from fractions import Fraction
 
+from ..model.errors import InternalError
 from .query import DEFAULT_TIMEOUT_MS, SAT, UNKNOWN, UNSAT, Query, solve_script, solver_name
 
 STATUSES = (SAT, UNSAT, UNKNOWN)
@@ -163,21 +164,35 @@ def solve_task(task: SmtTask) -> SmtAnswer:
 
 
 def solve_scopes(task: SmtScopes) -> list[SmtAnswer]:
-    """Decide every query of ``task`` in one solver (in this thread's reused context), in
-    order: one status-only answer per query."""
-    q = Query(task.name, timeout_ms=task.timeout_ms, logic=task.logic, share=_root())
-    q.add_text(dict(task.decls), list(task.asserts))
+    """Decide every query of ``task`` in order, in this thread's reused solver: the common
+    part in a scope, each query in a scope on top (the statuses do not depend on what the
+    solver decided before; no model is read).  One status-only answer per query."""
+    try:
+        return _scopes_in(_scoped(task.logic), task)
+    except InternalError:        # a name declared with another sort by an earlier task
+        _LOCAL.scoped.pop(task.logic, None)
+        return _scopes_in(Query(task.name, logic=task.logic, share=_root()), task)
+
+
+def _scopes_in(q: Query, task: SmtScopes) -> list[SmtAnswer]:
+    q.name = task.name
+    q.set_timeout(task.timeout_ms)
     out = []
-    for name, decls, asserts in task.queries:
-        t0 = time.perf_counter()
-        q.push()
-        q.add_text(dict(decls), list(asserts))
-        status = q.check()
-        reason = q.session.reason
+    q.push()
+    try:
+        q.add_text(dict(task.decls), list(task.asserts))
+        for name, decls, asserts in task.queries:
+            t0 = time.perf_counter()
+            q.push()
+            q.add_text(dict(decls), list(asserts))
+            status = q.check()
+            reason = q.session.reason
+            q.pop()
+            if status == UNKNOWN and reason == INTERRUPTED:
+                raise KeyboardInterrupt
+            out.append(SmtAnswer(name, status, {}, reason, time.perf_counter() - t0, solver_name()))
+    finally:
         q.pop()
-        if status == UNKNOWN and reason == INTERRUPTED:
-            raise KeyboardInterrupt
-        out.append(SmtAnswer(name, status, {}, reason, time.perf_counter() - t0, solver_name()))
     return out
 
 
@@ -192,12 +207,22 @@ REUSE = 500          # tasks per reused context (what a context caches stays bou
 
 def _root() -> Query:
     """This thread's reused solver context (a query whose session's context the tasks
-    share; each task still has a solver of its own), renewed every :data:`REUSE` tasks."""
+    share), renewed every :data:`REUSE` tasks with the reused solvers of :func:`_scoped`."""
     n = getattr(_LOCAL, "n", REUSE)
     if n >= REUSE:
-        _LOCAL.root, n = Query("relcheck-shards"), 0
+        _LOCAL.root, _LOCAL.scoped, n = Query("relcheck-shards"), {}, 0
     _LOCAL.n = n + 1
     return _LOCAL.root
+
+
+def _scoped(logic) -> Query:
+    """This thread's reused solver for :class:`SmtScopes` of ``logic`` (a new solver costs
+    more than the small queries it decides)."""
+    root = _root()
+    q = _LOCAL.scoped.get(logic)
+    if q is None:
+        q = _LOCAL.scoped[logic] = Query("relcheck-scopes", logic=logic, share=root)
+    return q
 
 
 def solve_batch(tasks: list) -> list:
