@@ -48,6 +48,8 @@ LAYER_EXCEPTIONS = {
         "below obligations/ (to move with pipeline/executor.py: issue 15, remaining)",
     ("relcheck.obligations.thm2", "relcheck.pipeline.executor"):
         "thm2's queries run in chunks through the executor (same move as above)",
+    ("relcheck.obligations.strategy", "relcheck.pipeline.executor"):
+        "the tightest-κ confirmations run through the executor (same move as above)",
     ("relcheck.obligations.thm4", "relcheck.pipeline.executor"):
         "thm4's queries run in chunks through the executor (same move as above)",
     ("relcheck.io.report_figures", "relcheck.pipeline.executor"):

@@ -289,6 +289,54 @@ def test_a_task_that_raises_is_unknown_with_the_reason(which, shards, request):
     assert isinstance(raw[0], TaskFailed) and raw[0].error == "RuntimeError"
 
 
+class Sabotaged:
+    """A Dask executor whose workers' solve step raises on the executor task that holds
+    the query named ``target`` (an injected bug on the worker, for an obligation's shards)."""
+
+    remote = True
+
+    def __init__(self, ex, target):
+        self.ex, self.target = ex, target
+        self.kind, self.jobs = ex.kind, ex.jobs
+
+    def submit(self, fn, items):
+        return self.ex.submit(FailOn(fn, self.target), items)
+
+    def map(self, fn, items):
+        return self.submit(fn, items).result()
+
+
+class FailOn:
+    def __init__(self, fn, target):
+        self.fn, self.target = fn, target
+
+    def __call__(self, item):
+        names = [n for t in (item if isinstance(item, list) else [item])
+                 for n in (getattr(t, "names", None) or [t.name])]
+        if self.target in names:
+            raise RuntimeError(f"injected failure on {self.target}")
+        return self.fn(item)
+
+
+@pytest.fixture(scope="module")
+def small_cert():
+    from relcheck.pipeline.certify import certify
+    return certify(load_design(CASES / "certify-small.toml"), tightest=False, jobs=1)
+
+
+def test_a_worker_that_raises_makes_a_sharded_thm4_unknown(local_dask, small_cert):
+    """thm4 (holds on certify-small) as shards on a LocalCluster whose worker raises on the
+    task of one query: unknown, the reason names the query and the exception."""
+    from relcheck.obligations.thm4 import thm4_closed_loop
+    K = small_cert.controller
+    fine = thm4_closed_loop(small_cert.ctx, K, executor=local_dask)
+    assert fine.verdict == "holds" and fine.queries > 1
+    target = "thm4.closed-loop:q0:on:e0"
+    bad = thm4_closed_loop(small_cert.ctx, K, executor=Sabotaged(local_dask, target))
+    assert bad.verdict == "unknown" and bad.counterexample is None
+    assert bad.reason.startswith(f"{target}: task failed: RuntimeError: injected failure on {target}")
+
+
 def _lying(task):
     """A broken solve step: sat without the values the task reads, under another name."""
     from relcheck.smt.task import SmtAnswer
@@ -385,10 +433,11 @@ def test_certify_on_a_local_cluster_records_the_executor(tmp_path, small_certify
     schema = json.loads((Path(__file__).parent.parent / "relcheck" / "schemas" / "report.schema.json").read_text())
     jsonschema.validate(doc, schema)
     ex = doc["extra"]["executor"]
-    # the closed-loop chunks still inherit the controller through fork (local_tasks); no
-    # pure task, so the LocalCluster was never started
-    assert ex == {"kind": "dask", "scheduler": None, "workers": 0, "tasks": 0, "local_cluster": True,
-                  "local_tasks": ex["local_tasks"], "retries": 1} and ex["local_tasks"] > 0
+    # the sharded work went to the LocalCluster (thm2, thm4, the tightest-κ confirmations):
+    # nothing ran in the local fork pool
+    assert ex["scheduler"].startswith("tcp://127.0.0.1:") and ex["tasks"] > 0
+    assert ex == {"kind": "dask", "scheduler": ex["scheduler"], "workers": 2, "tasks": ex["tasks"], "local_cluster": True,
+                  "local_tasks": 0, "retries": 1}
     assert [(o["id"], o["verdict"]) for o in doc["obligations"]] == small_certify_verdicts
 
 
@@ -470,3 +519,35 @@ def test_ctrl_c_stops_a_sweep_and_closes_its_local_cluster(tmp_path):
     assert not (out / "sweep.md").exists()
     _wait_for(lambda: not subprocess.run(["pgrep", "-g", str(p.pid)], capture_output=True, text=True).stdout.split(),
               30, "every process of the interrupted sweep to exit")
+
+
+@pytest.mark.skipif(not shutil.which("pgrep"), reason="needs pgrep")
+def test_ctrl_c_stops_certify_on_a_local_cluster(tmp_path):
+    """Ctrl-C (SIGINT to the process group) while certify (the paper's design) sends thm4's
+    shards to a LocalCluster started in the background (workers forked from a forkserver
+    that ignores SIGINT): exit 130, no traceback, nothing written, every process of the
+    group gone."""
+    out = tmp_path / "out"
+    p = subprocess.Popen([sys.executable, "-m", "relcheck.cli", "certify", "mizoguchi-ushio-2016",
+                          "--executor", "dask", "--jobs", "2", "--out", str(out)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         start_new_session=True, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    try:
+        seen = []
+        for line in p.stderr:            # the event: thm4's shards are being sent
+            seen.append(line)
+            if "closed loop: thm4.closed-loop" in line:
+                break
+        else:
+            pytest.fail("certify ended early: " + "".join(seen)[-2000:])
+        os.killpg(p.pid, signal.SIGINT)
+        _, err = p.communicate(timeout=60)
+    finally:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait(timeout=30)
+    assert p.returncode == 130, err[-3000:]
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err[-3000:]
+    assert "relcheck: interrupted" in err and not (out / "report.json").exists()
+    _wait_for(lambda: not subprocess.run(["pgrep", "-g", str(p.pid)], capture_output=True, text=True).stdout.split(),
+              30, "every process of the interrupted certify to exit")

@@ -105,7 +105,9 @@ def format_summary(s: dict) -> str:
                      f" (disabled under block: {a['pairs_disabled_under_block']}, under drop: {a['pairs_disabled_under_drop']})")
     for name, r in s["relations"].items():
         lines.append(f"  relation {L(name)}: ({r['kappa']}, {r['beta']}, {r['lambda']})-{r['kind']} on abstraction "
-                     f"{L(r['abstraction'])}, {r['norm']}-norm, inputs {r['inputs']}")
+                     f"{L(r['abstraction'])}, "
+                     + (f"polyhedral ∞-norm ({len(r['directions'])} directions)" if "directions" in r else f"{r['norm']}-norm")
+                     + f", inputs {r['inputs']}")
     for name, m in s.get("sampled_maps", {}).items():
         w = Fraction(m["width"])
         lines.append(f"  map {L(name)}: sampled over τ = {m['tau']} (zero-order hold), validated enclosure, widest radius "

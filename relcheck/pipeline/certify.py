@@ -89,23 +89,25 @@ def _relations_job(key):
     """The relation obligations (the catalogue) and, when asked, the tightest κ."""
     from .executor import shared
     from ..obligations.tightest import tightest_parameters
-    ctx, tightest, progress = shared(key)
+    ctx, tightest, progress, executor = shared(key)
     results = run_obligations(ctx, progress=progress)
-    return results, (tightest_parameters(ctx) if tightest else {})
+    return results, (tightest_parameters(ctx, executor) if tightest else {})
 
 
 class _Relations:
     """The relation obligations and the tightest κ: nothing later in the pipeline needs
     them until thm1 (the synthesis, the observer and the controller do not), so with
     workers they run in a forked child meanwhile (:class:`relcheck.pipeline.executor.Background`)
-    and :meth:`join` puts their results first in ``cert.results``."""
+    and :meth:`join` puts their results first in ``cert.results``.  With an executor whose
+    tasks leave this process (Dask) they run here instead, at :meth:`join` (when thm1
+    needs them), and the tightest κ's symbolic confirmations go to the executor as shards."""
 
-    def __init__(self, cert, tightest, jobs, say):
+    def __init__(self, cert, tightest, jobs, say, executor=None):
         from .executor import Background
         self.cert, self.done = cert, False
         # in a child too: its lines (stage "obligations", the same clock) interleave with ours
         progress = (lambda i: say(i, stage="obligations"))
-        self.bg = Background(_relations_job, "relations", (cert.ctx, tightest, progress), jobs)
+        self.bg = Background(_relations_job, "relations", (cert.ctx, tightest, progress, executor), jobs)
         if jobs > 1:
             say("relation obligations and tightest κ (in the background)", stage="obligations")
 
@@ -143,12 +145,12 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
 
 
 def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir=None, executor=None) -> Certification:
-    from ..obligations import thm2, thm4
     from .output_feedback import output_feedback
     from ..obligations.finite import check_restrictive_rc, check_spec_asr
     from ..obligations.thm1 import composed_reachable, thm1_state_feedback
-    from .executor import make_executor
+    from .executor import make_executor, ships_tasks
     ex = executor or make_executor(jobs)       # executor: relcheck.pipeline.executor.Executor (--executor)
+    shards = ships_tasks(ex)                   # Dask: the sharded work goes there, nothing forks beside its client
     t0 = time.perf_counter()
     say = progress or (lambda *a, **k: None)
     ctx = CheckContext(design, options or Options())
@@ -163,7 +165,8 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     state_feedback = "o" not in ctx.roles         # no measurement channel: Thm. 1 is the conclusion
     # o.acsr.init decides whether the observer has an initial state: needed now
     init_o = None if state_feedback else run_obligations(ctx, only=["o.acsr.init"])[0]
-    rel = _Relations(cert, tightest, jobs, say)
+    # on Dask they run here when thm1 needs them, the cluster starting meanwhile
+    rel = _Relations(cert, tightest, 1 if shards else jobs, say, ex if shards else None)
     pending_out.append(rel)
     if jobs <= 1:
         rel.join()
@@ -184,7 +187,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     def thm1():                    # after the relation obligations are in (it uses c.acasr.*)
         tw = time.perf_counter()
         rel.join()
-        if time.perf_counter() - tw > 0.2:
+        if time.perf_counter() - tw > 0.2 and not shards:
             say(f"relation obligations: waited {time.perf_counter() - tw:.1f} s for the background worker",
                 stage="obligations")
         i = next(k for k, r in enumerate(cert.results) if r.id == "side.restrictive-rc")
@@ -213,6 +216,8 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         from ..io.report_figures import FigureWorker
         cert.figure_worker = FigureWorker(cert, figures_dir)
         pending_out.append(cert.figure_worker)
+    if shards:      # after the last fork: a LocalCluster starts in a helper thread while the controller is built
+        ex.start(wait=False)
 
     def built(K):                  # the figure worker gets the relation results with K
         cert.controller = K
@@ -224,13 +229,7 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     t4 = closed["thm4.closed-loop"]
     if t4.verdict == HOLDS:
         say("thm4 for every ε", stage="closed loop")
-        t4all = thm4.thm4_closed_loop(ctx, K, band=False, executor=ex)
-        cert.extra["thm4_every_epsilon"] = {"verdict": t4all.verdict,
-                                            "counterexample": t4all.counterexample.to_json() if t4all.counterexample else None,
-                                            "reason": t4all.reason}
-        t2all = thm2.thm2_observer(ctx, K.observer, band=False, executor=ex)
-        cert.extra["thm2_every_epsilon"] = {"verdict": t2all.verdict,
-                                            "counterexample": t2all.counterexample.to_json() if t2all.counterexample else None}
+        _every_epsilon(cert, K, ex, shards)
     nb = cert.result("ctrl.nonblocking")
     _plant_level(cert, ctx, spec, say)
     _fill_statements(cert)
@@ -318,6 +317,25 @@ def _state_feedback(cert, cg, composed_reachable):
         "composed_states": composed_reachable(cert.sc, cg)[2],
         "winning_states": cert.synthesis.n_winning if cert.synthesis is not None else None,
     }
+
+
+def _every_epsilon(cert, K, ex, shards):
+    """thm4 and thm2 without the band (report.json's extra.thm4_every_epsilon and
+    extra.thm2_every_epsilon); on Dask thm2's shards are sent from a thread meanwhile."""
+    from ..obligations import thm2, thm4
+    from .executor import Threaded
+    ctx = cert.ctx
+    t2bg = None
+    if shards:
+        K.observer.close()         # (closed already) nothing changes it while thm2 runs beside thm4
+        t2bg = Threaded(lambda: thm2.thm2_observer(ctx, K.observer, band=False, executor=ex))
+    t4all = thm4.thm4_closed_loop(ctx, K, band=False, executor=ex)
+    cert.extra["thm4_every_epsilon"] = {"verdict": t4all.verdict,
+                                        "counterexample": t4all.counterexample.to_json() if t4all.counterexample else None,
+                                        "reason": t4all.reason}
+    t2all = t2bg.result() if t2bg is not None else thm2.thm2_observer(ctx, K.observer, band=False, executor=ex)
+    cert.extra["thm2_every_epsilon"] = {"verdict": t2all.verdict,
+                                        "counterexample": t2all.counterexample.to_json() if t2all.counterexample else None}
 
 
 def _sizes(cert, K, cg, composed_reachable) -> dict:
