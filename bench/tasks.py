@@ -256,7 +256,7 @@ def observer(emit, o_eta, repeat=1, budget=60.0):
             break
     if repeat > 1:
         # with the CLI's default workers: thm2 overlaps the controller build, thm4 in workers
-        from relcheck.pipeline.executor import default_jobs
+        from relcheck.runtime.executor import default_jobs
         jobs = default_jobs()
         par = sorted((once(jobs)[3] for _ in range(3)), key=lambda r: r["total"])
         emit({"parallel_jobs": jobs, "parallel_total_s": par[1]["total"],      # the median run
@@ -350,7 +350,7 @@ def dask_overhead(emit, workers=2, n_empty=200, repeat=5, budget=20.0):
     transfer only), one-task round trips, and small SMT tasks against the same tasks solved
     in this process; the fork executor (a pool per map) for comparison."""
     import statistics
-    from relcheck.pipeline.executor import ForkExecutor, make_executor
+    from relcheck.runtime.executor import ForkExecutor, make_executor
     from relcheck.smt.task import solve_tasks
     smt = _small_smt_tasks()
     sizes = sorted(len(t.script) for t in smt)
@@ -386,7 +386,7 @@ def dask_overhead(emit, workers=2, n_empty=200, repeat=5, budget=20.0):
 def dask_sweep(emit, workers=2, cap_s=900):
     """A sweep of 8 combinations of the paper's η' (abstractions.o.eta) and κ'
     (relations.o.kappa), one after another (serial) and on a LocalCluster of ``workers``."""
-    from relcheck.pipeline.executor import SerialExecutor, make_executor
+    from relcheck.runtime.executor import SerialExecutor, make_executor
     from relcheck.pipeline.sweep import execute, parse_set, plan
     settings = [parse_set("abstractions.o.eta=0.05,0.04"), parse_set("relations.o.kappa=0.05,0.06,0.08,0.1")]
     source, jobs = plan(None, settings)

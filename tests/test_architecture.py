@@ -24,17 +24,18 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 PKG = ROOT / "relcheck"
 
-LAYERS = ("model", "smt", "encode", "systems", "synthesis", "obligations", "io", "pipeline", "cli")
+LAYERS = ("model", "runtime", "smt", "encode", "systems", "synthesis", "obligations", "io", "pipeline", "cli")
 MAY_IMPORT = {
     "model": set(),
-    "smt": {"model"},
+    "runtime": {"model"},
+    "smt": {"model", "runtime"},
     "encode": {"model", "smt"},
     "systems": {"model", "smt", "encode", "io.input"},
     "synthesis": {"model", "systems", "io.input"},
-    "obligations": {"model", "smt", "encode", "systems", "synthesis"},
-    "io": {"model", "smt", "systems"},
-    "pipeline": {"model", "smt", "encode", "systems", "synthesis", "obligations", "io"},
-    "cli": {"model", "smt", "encode", "systems", "synthesis", "obligations", "io", "pipeline"},
+    "obligations": {"model", "runtime", "smt", "encode", "systems", "synthesis"},
+    "io": {"model", "runtime", "smt", "systems"},
+    "pipeline": {"model", "runtime", "smt", "encode", "systems", "synthesis", "obligations", "io"},
+    "cli": {"model", "runtime", "smt", "encode", "systems", "synthesis", "obligations", "io", "pipeline"},
 }
 # io/'s input side: reading untrusted files and validating what they hold (model/ only)
 IO_INPUT = {"relcheck.io.inputfile", "relcheck.io.validate", "relcheck.io.toml_values", "relcheck.io.safe_text"}
@@ -43,17 +44,6 @@ ENTRY = {"relcheck", "relcheck.__main__", "relcheck.proofs"}
 
 # (importing module, imported module): why the edge is there
 LAYER_EXCEPTIONS = {
-    ("relcheck.smt.task", "relcheck.pipeline.executor"):
-        "an SMT shard maps through SerialExecutor/TaskFailed; the executor is infrastructure that belongs "
-        "below obligations/ (to move with pipeline/executor.py: issue 15, remaining)",
-    ("relcheck.obligations.thm2", "relcheck.pipeline.executor"):
-        "thm2's queries run in chunks through the executor (same move as above)",
-    ("relcheck.obligations.strategy", "relcheck.pipeline.executor"):
-        "the tightest-κ confirmations run through the executor (same move as above)",
-    ("relcheck.obligations.thm4", "relcheck.pipeline.executor"):
-        "thm4's queries run in chunks through the executor (same move as above)",
-    ("relcheck.io.report_figures", "relcheck.pipeline.executor"):
-        "the figure worker is forked with the executor's child helpers (fork_helper, child_setup, kill_child)",
     ("relcheck.systems.deployed", "relcheck.io.loader"):
         "sha256_of hashes the embedded design's text (loader.EMBEDDED); the text belongs in model/ or io/'s input side",
 }
@@ -61,8 +51,8 @@ LAYER_EXCEPTIONS = {
 ONLY_IN = {
     "z3": {"relcheck.smt.z3backend"},
     "cvc5": {"relcheck.pipeline.crosscheck"},
-    "dask": {"relcheck.pipeline.dask_executor"},
-    "distributed": {"relcheck.pipeline.dask_executor"},
+    "dask": {"relcheck.runtime.dask_executor"},
+    "distributed": {"relcheck.runtime.dask_executor"},
     "matplotlib": {"relcheck.io.plots", "relcheck.io.report_figures", "relcheck.pipeline.sweep_table"},
 }
 
@@ -212,9 +202,9 @@ def test_size_limits():
 def test_the_checks_can_fail():
     """The parser sees what it must: a relative import deep inside a function, a
     ``from package import module``, a nested function's size; and the rules refuse."""
-    src = "def f():\n    if True:\n        from ..pipeline import executor\n    from ..io import loader\n"
+    src = "def f():\n    if True:\n        from ..runtime import executor\n    from ..io import loader\n"
     got = sorted(_imports_in("relcheck.systems.x", src))
-    assert got == [("relcheck.io.loader", 4), ("relcheck.pipeline.executor", 3)]
+    assert got == [("relcheck.io.loader", 4), ("relcheck.runtime.executor", 3)]
     src = "class A:\n    def m(self):\n        def g():\n            pass\n"
     assert sorted(q for q, _ in _functions(ast.parse(src))) == ["A.m", "A.m.g"]
     assert _layer("relcheck.io.validate") == "io.input" and _layer("relcheck.io.report") == "io"

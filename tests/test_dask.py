@@ -1,4 +1,4 @@
-"""The executor interface on Dask distributed (relcheck.pipeline.dask_executor) and the
+"""The executor interface on Dask distributed (relcheck.runtime.dask_executor) and the
 SMT shards (relcheck.smt.task): the same answers on serial, fork and Dask executors; a
 LocalCluster; a scheduler and two workers started as separate processes with the
 ``dask scheduler`` / ``dask worker`` commands; a worker killed mid-run; a task that raises.
@@ -26,7 +26,7 @@ import psutil  # noqa: E402  (a dependency of distributed)
 
 from relcheck.io.loader import load_design  # noqa: E402
 from relcheck.obligations.context import Options  # noqa: E402
-from relcheck.pipeline.executor import ForkExecutor, SerialExecutor, TaskFailed, make_executor  # noqa: E402
+from relcheck.runtime.executor import ForkExecutor, SerialExecutor, TaskFailed, make_executor  # noqa: E402
 from relcheck.smt.task import SmtTask, solve_task, solve_tasks  # noqa: E402
 
 
@@ -480,7 +480,7 @@ def test_scheduler_without_dask_executor_is_a_usage_error():
 
 def test_an_unreachable_scheduler_is_a_usage_error():
     from relcheck.model.errors import UsageError
-    from relcheck.pipeline.dask_executor import DaskExecutor
+    from relcheck.runtime.dask_executor import DaskExecutor
     s = socket.socket()
     s.bind(("127.0.0.1", 0))
     port = s.getsockname()[1]

@@ -227,7 +227,7 @@ def test_readme_command_table_options_exist():
 # so the list cannot go stale.
 DOCSTRINGS_PENDING = {
     "relcheck/obligations/closed.py", "relcheck/obligations/strategy.py", "relcheck/obligations/thm2.py",
-    "relcheck/pipeline/executor.py", "relcheck/pipeline/dask_executor.py",
+    "relcheck/runtime/executor.py", "relcheck/runtime/dask_executor.py",
     "relcheck/smt/task.py",
 }
 

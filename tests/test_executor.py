@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from relcheck.model.errors import LimitExceeded
-from relcheck.pipeline.executor import Background, default_jobs, shared
+from relcheck.runtime.executor import Background, default_jobs, shared
 
 needs_fork = pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
 

@@ -423,7 +423,7 @@ def test_simulate_refuses_steps_and_seeds_out_of_range():
 
 def test_jobs_is_clamped_to_the_usable_cores():
     from relcheck.cli.main import build_parser
-    from relcheck.pipeline.executor import default_jobs
+    from relcheck.runtime.executor import default_jobs
     args = build_parser().parse_args(["certify", "--jobs", "100000"])
     assert 1 <= args.jobs == default_jobs(cap=64)
     assert build_parser().parse_args(["certify", "--jobs", "1"]).jobs == 1

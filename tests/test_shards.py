@@ -28,7 +28,7 @@ from relcheck.io.loader import load_design
 from relcheck.obligations import closed, thm2, thm4
 from relcheck.obligations.context import CheckContext, Options
 from relcheck.obligations.result import Counterexample
-from relcheck.pipeline.executor import ForkExecutor, SerialExecutor, TaskFailed, make_executor, ships_tasks
+from relcheck.runtime.executor import ForkExecutor, SerialExecutor, TaskFailed, make_executor, ships_tasks
 from relcheck.smt.task import SmtAnswer, SmtScopes, SmtTask
 from relcheck.smt.text import Script
 
@@ -391,7 +391,7 @@ def test_a_failed_step_shard_is_unknown_never_holds(kappa):
 
 
 def test_threaded_returns_or_raises_in_the_caller():
-    from relcheck.pipeline.executor import Threaded
+    from relcheck.runtime.executor import Threaded
     assert Threaded(lambda: 6 * 7).result() == 42
     with pytest.raises(ZeroDivisionError):
         Threaded(lambda: 1 / 0).result()

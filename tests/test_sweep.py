@@ -14,7 +14,7 @@ import pytest
 from relcheck.io.loader import EMBEDDED, _embedded_text, load_design, parse_design
 from relcheck.model.errors import DesignError, UsageError
 from relcheck.model.numbers import toml_float
-from relcheck.pipeline.executor import SerialExecutor, TaskFailed
+from relcheck.runtime.executor import SerialExecutor, TaskFailed
 from relcheck.pipeline.sweep import execute, parse_set, plan, to_toml
 from relcheck.pipeline.sweep_table import coarsest, csv_text, markdown, ranked
 

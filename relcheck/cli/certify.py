@@ -14,7 +14,7 @@ from ..io.report import write_certification, results_table
 from ..io.safe_text import one_line
 from ..obligations.context import Options
 from ..pipeline.certify import certify
-from ..pipeline.executor import make_executor
+from ..runtime.executor import make_executor
 
 
 WAY_OUT = ("Coarsen η of that abstraction (halving η on one axis halves its cells); "
@@ -29,7 +29,7 @@ def run(args) -> int:
     prog = Progress(not args.quiet)
     workers = args.jobs                       # --executor dask: the LocalCluster's size (None: the usable cores)
     if args.jobs is None:
-        from ..pipeline.executor import default_jobs
+        from ..runtime.executor import default_jobs
         args.jobs = default_jobs()
     if args.jobs < 1:                      # the parser refuses it; here for callers of run()
         raise UsageError(f"--jobs must be ≥ 1 (got {args.jobs})")

@@ -69,7 +69,7 @@ def _jobs(s):
     """``--jobs N``: N ≥ 1; more than the usable cores is clamped to them (the result is
     the same for every N; only the speed depends on it, and a script written on a large
     machine keeps working on a small one)."""
-    from ..pipeline.executor import default_jobs
+    from ..runtime.executor import default_jobs
     n = _int_in(1, 10 ** 9, "--jobs")(s)
     return min(n, default_jobs(cap=MAX_JOBS))
 

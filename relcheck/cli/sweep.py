@@ -30,7 +30,7 @@ def add_parser(sub, design_arg, positive, executor_args):
 
 def run(args) -> int:
     """``relcheck sweep``: validate every combination, run them on the executor, write the table."""
-    from ..pipeline.executor import default_jobs, make_executor
+    from ..runtime.executor import default_jobs, make_executor
     from ..pipeline.sweep import exit_verdict, execute, parse_set, plan
     from ..pipeline.sweep_table import markdown, write_sweep
     settings = [parse_set(s) for s in args.set]

@@ -130,13 +130,13 @@ class FigureWorker:
         self.outdir = make_dir(outdir, parents=True)     # the caller's staging directory (relcheck.io.outdir)
         sizes_r, sizes_w = os.pipe()        # parent → child: the belief sizes
         paths_r, paths_w = os.pipe()        # child → parent: the result
-        from ..pipeline.executor import fork_helper
+        from ..runtime.executor import fork_helper
         pid = fork_helper()                 # SIGINT blocked across the fork: a Ctrl-C is the parent's
         if pid == 0:                        # the child never returns into the caller's code
             code = 1
             try:
                 import pickle
-                from ..pipeline.executor import child_setup
+                from ..runtime.executor import child_setup
                 child_setup()               # Ctrl-C is the parent's (it kills us); die with it
                 os.close(sizes_w)
                 os.close(paths_r)
@@ -179,7 +179,7 @@ class FigureWorker:
     def cancel(self):
         """Stop the child (after an interruption); :meth:`result` then reports no figures."""
         import os
-        from ..pipeline.executor import kill_child
+        from ..runtime.executor import kill_child
         if self._pid is not None:
             kill_child(self._pid)
             self._pid = None
@@ -199,7 +199,7 @@ class FigureWorker:
         if self._pid is None:
             return self._done
         self.send_beliefs(None)
-        from ..pipeline.executor import _wait_readable
+        from ..runtime.executor import _wait_readable
         _wait_readable(self._recv)
         fd, self._recv = self._recv, None
         with os.fdopen(fd, "rb") as f:

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from ..model.errors import InternalError
-from ..pipeline.executor import ships_tasks
+from ..runtime.executor import ships_tasks
 from ..smt import query as smt
 from ..smt.task import SmtTask, auto_batch, declared, solve_tasks
 from .result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result

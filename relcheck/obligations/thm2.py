@@ -14,7 +14,7 @@ from __future__ import annotations
 from ..encode.norms import dmap_term
 from ..encode.plant import input_box, input_matched
 from ..model.numbers import fmt
-from ..pipeline.executor import SerialExecutor, chunks, shared, ships_tasks
+from ..runtime.executor import SerialExecutor, chunks, shared, ships_tasks
 from ..smt.text import Script, Term, and_, or_
 from ..systems.outputs import plant_output
 from . import bounds

@@ -17,7 +17,7 @@ from __future__ import annotations
 from ..encode.output import levels
 from ..model.errors import InternalError, LimitExceeded
 from ..model.numbers import fmt
-from ..pipeline.executor import SerialExecutor, chunks, shared, ships_tasks
+from ..runtime.executor import SerialExecutor, chunks, shared, ships_tasks
 from ..smt import query as smt
 from ..smt.text import Script, Term, and_, not_, or_
 from ..systems.outputs import plant_output

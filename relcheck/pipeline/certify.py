@@ -87,7 +87,7 @@ def _fill_statements(cert):
 
 def _relations_job(key):
     """The relation obligations (the catalogue) and, when asked, the tightest κ."""
-    from .executor import shared
+    from ..runtime.executor import shared
     from ..obligations.tightest import tightest_parameters
     ctx, tightest, progress, executor = shared(key)
     results = run_obligations(ctx, progress=progress)
@@ -97,13 +97,13 @@ def _relations_job(key):
 class _Relations:
     """The relation obligations and the tightest κ: nothing later in the pipeline needs
     them until thm1 (the synthesis, the observer and the controller do not), so with
-    workers they run in a forked child meanwhile (:class:`relcheck.pipeline.executor.Background`)
+    workers they run in a forked child meanwhile (:class:`relcheck.runtime.executor.Background`)
     and :meth:`join` puts their results first in ``cert.results``.  With an executor whose
     tasks leave this process (Dask) they run here instead, at :meth:`join` (when thm1
     needs them), and the tightest κ's symbolic confirmations go to the executor as shards."""
 
     def __init__(self, cert, tightest, jobs, say, executor=None):
-        from .executor import Background
+        from ..runtime.executor import Background
         self.cert, self.done = cert, False
         # in a child too: its lines (stage "obligations", the same clock) interleave with ours
         progress = (lambda i: say(i, stage="obligations"))
@@ -148,8 +148,8 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     from .output_feedback import output_feedback
     from ..obligations.finite import check_restrictive_rc, check_spec_asr
     from ..obligations.thm1 import composed_reachable, thm1_state_feedback
-    from .executor import make_executor, ships_tasks
-    ex = executor or make_executor(jobs)       # executor: relcheck.pipeline.executor.Executor (--executor)
+    from ..runtime.executor import make_executor, ships_tasks
+    ex = executor or make_executor(jobs)       # executor: relcheck.runtime.executor.Executor (--executor)
     shards = ships_tasks(ex)                   # Dask: the sharded work goes there, nothing forks beside its client
     t0 = time.perf_counter()
     say = progress or (lambda *a, **k: None)
@@ -323,7 +323,7 @@ def _every_epsilon(cert, K, ex, shards):
     """thm4 and thm2 without the band (report.json's extra.thm4_every_epsilon and
     extra.thm2_every_epsilon); on Dask thm2's shards are sent from a thread meanwhile."""
     from ..obligations import thm2, thm4
-    from .executor import Threaded
+    from ..runtime.executor import Threaded
     ctx = cert.ctx
     t2bg = None
     if shards:

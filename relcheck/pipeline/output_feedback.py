@@ -6,7 +6,7 @@ With workers, independent work overlaps:
 
 1. the observer is closed from its initial states (every o-input);
 2. thm2 on those observer states runs in a forked child
-   (:class:`relcheck.pipeline.executor.Background`) while this process builds the controller;
+   (:class:`relcheck.runtime.executor.Background`) while this process builds the controller;
 3. the controller's refinements (Def. 4) can add observer states: the observer is closed
    again and thm2 checks the new states here; the two parts merge in state order, so the
    verdict and the first counterexample are those of one run over every state;
@@ -27,7 +27,7 @@ from ..obligations.result import Timer
 
 
 def _thm2_job(key):
-    from .executor import shared
+    from ..runtime.executor import shared
     ctx, obs, bids = shared(key)
     return _thm2_timed(ctx, obs, bids)
 
@@ -49,7 +49,7 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, exe
     ``on_controller(K)`` is called as soon as the controller is built.  Returns
     ``(controller, {obligation id: Result})`` in the order of :data:`ORDER`."""
     from ..systems.controller import build_controller, make_observer
-    from .executor import Background, Threaded, make_executor, ships_tasks
+    from ..runtime.executor import Background, Threaded, make_executor, ships_tasks
     from ..obligations import thm2, thm4
     from ..obligations import nonblocking, thm3
     say = say or (lambda *a, **k: None)

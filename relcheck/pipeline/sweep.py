@@ -268,7 +268,7 @@ def _number(q: Fraction) -> str:
 def execute(source: str, jobs: list[SweepJob], executor, settings: list[Setting]) -> Sweep:
     """Every job on ``executor`` (results in combination order; a failed task is a row
     with verdict unknown and the reason)."""
-    from .executor import TaskFailed
+    from ..runtime.executor import TaskFailed
     t0 = time.perf_counter()
     results = executor.map(sweep_job, jobs)
     rows = [failed_row(j, r) if isinstance(r, TaskFailed) else r for j, r in zip(jobs, results)]

@@ -2,7 +2,7 @@
 
 A :class:`SmtTask` carries everything its query needs (the script declares and asserts
 all of it), so any executor can decide it in any process or on any machine
-(:mod:`relcheck.pipeline.executor`); :func:`solve_task` is the pure step, built on
+(:mod:`relcheck.runtime.executor`); :func:`solve_task` is the pure step, built on
 :func:`relcheck.smt.query.solve_script`.  The client then replays a ``sat`` answer's model
 exactly in the plant's own data, as for a query solved in the process: a shard never
 decides a verdict by itself.
@@ -231,7 +231,7 @@ def solve_batch(tasks: list) -> list:
 
 
 def solve_tasks(executor, tasks, *, batch: int = 1, solve=solve_any) -> list:
-    """Every task decided on ``executor`` (:class:`relcheck.pipeline.executor.Executor`;
+    """Every task decided on ``executor`` (:class:`relcheck.runtime.executor.Executor`;
     None: in this process), answers in task order (an :class:`SmtAnswer` per
     :class:`SmtTask`, a list of them per :class:`SmtScopes`); ``batch`` tasks per executor
     task.  A failed executor task gives ``unknown`` answers with the failure as the
@@ -247,7 +247,7 @@ class Submitted:
         self.tasks, self.groups, self.batch, self.pending = tasks, groups, batch, pending
 
     def answers(self) -> list:
-        from ..pipeline.executor import TaskFailed
+        from ..runtime.executor import TaskFailed
         out = []
         for group, res in zip(self.groups, self.pending.result()):
             members = group if self.batch > 1 else [group]
@@ -264,7 +264,7 @@ class Submitted:
 def submit_tasks(executor, tasks, *, batch: int = 1, solve=solve_any) -> Submitted:
     """:func:`solve_tasks` in two steps: the tasks sent now (on the Dask executor they run
     while the caller prepares more), the answers from :meth:`Submitted.answers`."""
-    from ..pipeline.executor import SerialExecutor
+    from ..runtime.executor import SerialExecutor
     tasks = list(tasks)
     ex = executor if executor is not None else SerialExecutor()
     if batch <= 1:

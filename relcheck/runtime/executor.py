@@ -8,7 +8,7 @@ marker into unknown for its obligation, never into holds.
 
 - :class:`SerialExecutor` runs in this process;
 - :class:`ForkExecutor` runs in N worker processes forked from this one;
-- :class:`relcheck.pipeline.dask_executor.DaskExecutor` runs on a Dask distributed
+- :class:`relcheck.runtime.dask_executor.DaskExecutor` runs on a Dask distributed
   cluster (a ``LocalCluster`` or a scheduler at an address), across machines.
 
 The older form ``run(fn, items, state)`` serves the work that inherits large,
@@ -455,7 +455,7 @@ def default_jobs(cap: int = 4) -> int:
 def make_executor(jobs: int | None, kind: str | None = None, scheduler: str | None = None, **dask_options):
     """The executor for ``--jobs`` / ``--executor`` / ``--scheduler``.  ``kind`` None:
     fork with ``jobs`` > 1 where fork exists, else serial.  ``"dask"``: a
-    :class:`relcheck.pipeline.dask_executor.DaskExecutor` on ``scheduler`` (an address such
+    :class:`relcheck.runtime.dask_executor.DaskExecutor` on ``scheduler`` (an address such
     as ``tcp://10.0.0.5:8786``), or on a ``LocalCluster`` of ``jobs`` workers (default: the
     usable cores) that it closes on :meth:`Executor.close`."""
     from ..model.errors import UsageError

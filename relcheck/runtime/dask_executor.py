@@ -11,7 +11,7 @@ cluster and gathers the results in item order:
 - a worker lost mid-run: the scheduler reschedules its tasks on the other workers (Dask's
   default; the tasks are pure, so running one twice gives the same answer).  A task whose
   workers keep dying (``distributed.scheduler.allowed-failures``) comes back as a
-  :class:`relcheck.pipeline.executor.TaskFailed` marker;
+  :class:`relcheck.runtime.executor.TaskFailed` marker;
 - a task that raises is retried ``retries`` times (a transient failure of a machine) and
   then comes back as a ``TaskFailed`` marker with the exception's text: the caller makes
   its obligation unknown with that reason, never holds.
