@@ -311,7 +311,7 @@ def simulate(design, controller, steps: int = 60, seed: int = 0, dropout_rate: f
 
     label = getattr(K, "label", lambda q_: q_)     # the deployed state of a DeployedRun's member
     yc_row = _output_row(plant)
-    weights = {}                 # per mode: the channel's edge probabilities (computed once)
+    weights = {}                 # per edge set (mode, and u when guarded): the edge probabilities, computed once
 
     def record(t, **kw):
         cands, b = K.states[q]
@@ -345,9 +345,10 @@ def simulate(design, controller, steps: int = 60, seed: int = 0, dropout_rate: f
         edges = plant.edges_from(mode, u)
         if not edges:
             fail(t, f"the plant has no edge from mode {mode}")
-        ws = weights.get(mode)
+        key = (mode, tuple(u)) if plant.switched else mode   # a switched plant's edges depend on u
+        ws = weights.get(key)
         if ws is None:
-            ws = weights[mode] = edge_weights(plant, edges, dropout_rate)
+            ws = weights[key] = edge_weights(plant, edges, dropout_rate)
         e = edges[int(rng.choice(len(edges), p=ws))]
         amap = plant.maps[e.map]
         xi = amap.apply(xi, u, _draw_w(rng, amap))
