@@ -56,6 +56,8 @@ def feasible_integer(rows: list, nvars: int) -> bool | None:
     """:func:`feasible` of rows already scaled by :func:`integer_rows`."""
     cur = _tighten(rows)
     for v in range(nvars - 1, -1, -1):
+        if v <= 1:
+            return _last_two(cur) if v == 1 else _Bounds().fold_all(cur)
         pos, neg, new = [], [], []
         for r in cur:
             c = r[0][v]
@@ -82,6 +84,66 @@ def feasible_integer(rows: list, nvars: int) -> bool | None:
         if len(cur) > MAX_ROWS:
             return None
     return True
+
+
+class _Bounds:
+    """The bounds on x_0 of rows in x_0 alone, kept as integer fractions (num, den > 0)
+    with their strictness; rows 0 ≤ b are checked as they come."""
+
+    def __init__(self):
+        self.lo = self.hi = None          # (num, den, strict)
+        self.ok = True
+
+    def fold(self, c: int, b: int, s: bool) -> None:
+        """Add the row c·x ≤ b (c·x < b when s)."""
+        if c == 0:
+            if (s and not 0 < b) or (not s and not 0 <= b):
+                self.ok = False
+        elif c > 0:                                   # x ≤ b/c
+            h = self.hi
+            if h is None or b * h[1] < h[0] * c or (b * h[1] == h[0] * c and s):
+                self.hi = (b, c, s)
+        else:                                         # x ≥ b/c = (−b)/(−c)
+            lo = self.lo
+            if lo is None or -b * lo[1] > lo[0] * -c or (-b * lo[1] == lo[0] * -c and s):
+                self.lo = (-b, -c, s)
+
+    def feasible(self) -> bool:
+        if not self.ok:
+            return False
+        if self.lo is None or self.hi is None:
+            return True
+        (ln, ld, ls), (hn, hd, hs) = self.lo, self.hi
+        return ln * hd < hn * ld or (ln * hd == hn * ld and not ls and not hs)
+
+    def fold_all(self, rows) -> bool:
+        for a, b, s in rows:
+            self.fold(a[0], b, s)
+        return self.feasible()
+
+
+def _last_two(rows) -> bool:
+    """Feasibility of rows in (x_0, x_1): eliminate x_1 pairwise and fold each combined row
+    straight into the bounds of x_0, exactly (no row is stored; the pairwise elimination
+    of x_0 as well would be quadratic in the combined rows)."""
+    acc = _Bounds()
+    pos, neg = [], []
+    for a, b, s in rows:
+        c1 = a[1]
+        if c1 > 0:
+            pos.append((a[0], c1, b, s))
+        elif c1 < 0:
+            neg.append((a[0], -c1, b, s))
+        else:
+            acc.fold(a[0], b, s)
+            if not acc.ok:
+                return False
+    for a0p, cp, bp, sp in pos:
+        for a0n, cn, bn, sn in neg:
+            acc.fold(cn * a0p + cp * a0n, cn * bp + cp * bn, sp or sn)
+        if not acc.ok:
+            return False
+    return acc.feasible()
 
 
 def box_rows(coef_rows, const, lo, hi) -> list[Row]:
