@@ -43,14 +43,13 @@ def clamp_ws(plant, mode, ws, u_of):
 
 
 def unsupported(eng: Engine) -> str | None:
-    """Why the explicit engine cannot decide this relation (None when it can): its closed
-    forms are for exact maps; an enclosed (sampled) map's term d is the symbolic engine's."""
-    if not eng.rm.norm.diagonal:
-        return "the explicit engine's closed forms are for weighted norms; a polyhedral norm is the symbolic engine's"
+    """Why the explicit engine cannot decide this relation (None when it can): enclosed
+    (sampled) maps are decided for ∞-type norms only (weighted or polyhedral,
+    :mod:`.closed_poly`); with the 1- and 2-norms their term d is the symbolic engine's."""
     enclosed = sorted(name for name, amap in eng.plant.maps.items() if amap.radius is not None)
-    if enclosed:
-        return ("the explicit engine has no closed form for enclosed (sampled) maps "
-                f"({', '.join(enclosed)}); the symbolic engine decides them")
+    if enclosed and eng.norm != "inf":
+        return (f"the explicit engine decides enclosed (sampled) maps ({', '.join(enclosed)}) for ∞-type norms only; "
+                f"with the {eng.norm}-norm the symbolic engine decides them")
     return None
 
 
@@ -137,10 +136,12 @@ def explicit_acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_m
                 continue
             cu = [c.u for c in cands]
 
-            def replay(k, xi, eps, ws, _mode=mode, _j=j, _cu=cu):
-                return replay_acasr_step(eng.rm, _mode, _j, list(k), list(xi), eps,
-                                         clamp_ws(eng.plant, _mode, ws, _cu.__getitem__), _cu, eng.kappa)
-            cex = eng.witness(v, replay)
+            def clamp(ws, _mode=mode, _cu=cu):
+                return clamp_ws(eng.plant, _mode, ws, _cu.__getitem__)
+
+            def replay(k, xi, eps, ws, ds, _mode=mode, _j=j, _cu=cu, _clamp=clamp):
+                return replay_acasr_step(eng.rm, _mode, _j, list(k), list(xi), eps, _clamp(ws), _cu, eng.kappa, ds)
+            cex = eng.witness(v, replay, clamp)
             if cex is not None:
                 break
     return _result(eng, oid, "Def. 3, cond. 2", cex, tm.seconds, groups)
@@ -172,10 +173,12 @@ def explicit_acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_ma
             if v is None:
                 continue
 
-            def replay(k, xi, eps, ws, _mode=mode, _u=u):
-                return replay_acsr_step(eng.rm, _mode, _u, list(k), list(xi), eps,
-                                        clamp_ws(eng.plant, _mode, ws, lambda _ci: _u), eng.kappa)
-            cex = eng.witness(v, replay)
+            def clamp(ws, _mode=mode, _u=u):
+                return clamp_ws(eng.plant, _mode, ws, lambda _ci: _u)
+
+            def replay(k, xi, eps, ws, ds, _mode=mode, _u=u, _clamp=clamp):
+                return replay_acsr_step(eng.rm, _mode, _u, list(k), list(xi), eps, _clamp(ws), eng.kappa, ds)
+            cex = eng.witness(v, replay, clamp)
             if cex is not None:
                 break
     return _result(eng, oid, "Def. 2, cond. 2", cex, tm.seconds, groups)

@@ -28,8 +28,8 @@ import numpy as np
 from ...model.errors import InternalError
 from ...smt import query as smt
 from ..context import CheckContext
-from . import closed_inf, closed_one, closed_two, joint
-from .expanding import expanding
+from . import closed_inf, closed_one, closed_poly, closed_two, joint
+from .expanding import expanding, expanding_poly
 from .errors import ExplicitUnsupported
 from .records import FAIL, PASS, UNK, Cand, Violation
 from .tables import residual_ints, unique_rows, w_any
@@ -56,6 +56,11 @@ class Engine:
         self.single_cache: dict = {}
         self.joint_cache: dict = {}
         self.slope_cache: dict = {}
+        self.row_cache: dict = {}
+        # an ∞-type norm that is not weighted, or an enclosed map: the closed form of
+        # :mod:`.closed_poly` (weighted norms of exact maps keep :mod:`.closed_inf`)
+        self.generic = self.norm == "inf" and (not self.rm.norm.diagonal or any(
+            m.radius is not None for m in self.plant.maps.values()))
         self.smt2: list[str] = []
         self.lo, self.hi, self.empty = self._eps_range()
 
@@ -125,10 +130,9 @@ class Engine:
         # along the expanding direction, whatever the matched input and its successors
         if self.hi is None:
             for ei, e in enumerate(edges):
-                u = expanding(self, e.map, self.plant.maps[e.map])
-                if isinstance(u, list):
-                    ws = {(c.idx, ei): w_any(self.plant.maps[e.map]) for c in cands}
-                    return Violation(int(np.flatnonzero(cells)[0]), self.zero(), self.lo, ws, direction=u)
+                v = self._expanding(cells, cands, ei, e)
+                if v is not None:
+                    return v
         trivial, trivial_ws = self.trivial_failures(cells, cands, tgt)
         all_trivial = cells & np.logical_and.reduce(trivial)
         if all_trivial.any():
@@ -140,6 +144,26 @@ class Engine:
         if len(cands) == 1:
             return self._rest_one(mi, cells, cands[0], trivial[0], edges, tgt)
         return self._rest_joint(mi, cells, cands, trivial, trivial_ws, covered, edges, tgt)
+
+    def _expanding(self, cells, cands, ei, e) -> Violation | None:
+        """A violation along the expanding direction of edge ``e``'s map (ε unbounded), or
+        None.  Under the enclosure's relaxation alone (the exact map does not expand) the
+        group is undecided: :class:`ExplicitUnsupported`."""
+        amap = self.plant.maps[e.map]
+        ws = {(c.idx, ei): w_any(amap) for c in cands}
+        cell = int(np.flatnonzero(cells)[0])
+        if not self.generic:
+            u = expanding(self, e.map, amap)
+            return Violation(cell, self.zero(), self.lo, ws, direction=u) if isinstance(u, list) else None
+        got = expanding_poly(self, e.map, amap)
+        if got == "relaxed":
+            raise ExplicitUnsupported(f"the map {e.map} expands only under the enclosure's linear relaxation "
+                                      "(its exact growth is ≤ β < the relaxed one): undecided")
+        if got is None:
+            return None
+        direction, sig = got
+        dsign = {(c.idx, ei): (sig, e.map, c.u) for c in cands} if amap.radius is not None else {}
+        return Violation(cell, self.zero(), self.lo, ws, direction=direction, dsign=dsign)
 
     def trivial_failures(self, cells, cands, tgt):
         """Failures that do not depend on ξ, per candidate: a bool (N,) mask (a disabled
@@ -183,7 +207,7 @@ class Engine:
                 if len(cands) == 1:
                     bad = np.flatnonzero((status == FAIL) & (cnt == 1))
                     if len(bad):
-                        return witness(int(bad[0])), covered
+                        return witness(witness.best(bad) if hasattr(witness, "best") else int(bad[0])), covered
                 ok = np.zeros(N, dtype=bool)
                 ok[pc[status == PASS]] = True
                 cov &= ok
@@ -198,7 +222,10 @@ class Engine:
         for ei, e in enumerate(edges):
             t = tgt[ei]
             cnt = c.succ.count(t, N)
-            todo = np.flatnonzero(live & (cnt >= 2) & ~self._edge_covered(c, ei, e, t, live))
+            several = live & (cnt >= 2)
+            if not several.any():
+                continue
+            todo = np.flatnonzero(several & ~self._edge_covered(c, ei, e, t, live))
             if len(todo) == 0:
                 continue
             groups: dict = {}
@@ -206,7 +233,7 @@ class Engine:
                 res = self.residual_set(mi, int(cell), c, e, t)
                 groups.setdefault(res, int(cell))
             for res, cell in groups.items():
-                v = joint.joint(self, ((c.idx, self.kappa + c.lamd, ((ei, e.map, res),)),), cell, {})
+                v = joint.joint(self, ((c.idx, self.kappa + c.lamd, (self.opt(ei, e, res, c),)),), cell, {})
                 if v is not None:
                     return v
         return None
@@ -224,7 +251,7 @@ class Engine:
                     if tw[cell] >= 0:
                         ws0[(c.idx, int(tw[cell]))] = w_any(self.plant.maps[edges[int(tw[cell])].map])
                     continue
-                opts = tuple((ei, e.map, self.residual_set(mi, cell, c, e, tgt[ei])) for ei, e in enumerate(edges))
+                opts = tuple(self.opt(ei, e, self.residual_set(mi, cell, c, e, tgt[ei]), c) for ei, e in enumerate(edges))
                 clauses.append((c.idx, self.kappa + c.lamd, opts))
             groups.setdefault(tuple(clauses), (cell, ws0))
         for key, (cell, ws0) in groups.items():
@@ -241,6 +268,12 @@ class Engine:
         ok = np.zeros(N, dtype=bool)
         ok[pc[keep][status == PASS]] = True
         return ok
+
+    def opt(self, ei, e, res, c) -> tuple:
+        """One edge of a signature's clause: (edge index, map name, residuals, the plant
+        input for an enclosed map's term d, else None: exact maps keep sharing signatures
+        across inputs)."""
+        return ei, e.map, res, (c.u if self.plant.maps[e.map].radius is not None else None)
 
     def residual_set(self, mi, cell, c, e, t):
         """The exact residuals of the abstract successors of ``cell`` in target mode ``t``."""
@@ -262,6 +295,8 @@ class Engine:
             return np.zeros(0, dtype=np.int64), None
         k = [kg[pc] for kg in self.kgrid]
         kp = self.kp_of(ps)
+        if self.generic:
+            return closed_poly.pairs_poly(self, c, ei, e.map, amap, pc, k, kp)
         if self.norm == "inf":
             return closed_inf.pairs_inf(self, c, ei, amap, pc, k, kp)
         cols = [residual_ints(self.lat, amap, c.u, k, kp, i) for i in range(self.lat.n)]
@@ -303,7 +338,7 @@ class Engine:
             # tell the slope)  ε free: the query decides the single-successor problem exactly
             if self.norm == "1":
                 return closed_one.one_norm_far(self, amap, bc, r)
-            got = joint.query(self, ((0, bc, ((0, mname, (r,)),)),))
+            got = joint.query(self, ((0, bc, ((0, mname, (r,), None),)),))
             if got is None or got == "unknown":
                 return got
             return got.delta, got.eps, got.ws[(0, 0)], got.exact
@@ -317,15 +352,28 @@ class Engine:
         return None
 
     # ------------------------------------------------------------- witnesses
-    def witness(self, v: Violation, replay):
+    def _ds(self, v: Violation, xi, clamp):
+        """The enclosure terms of the witness at ξ: the model's values, and d_k = σ_k·(the
+        exact bound at ξ, u, w) for the closed forms' sign vectors."""
+        ds = {key: list(d) for key, d in v.ds.items()}
+        ws = clamp(v.ws)
+        for key, (sig, mname, u) in v.dsign.items():
+            b = self.plant.maps[mname].radius.bound(xi, u, ws.get(key) or None)
+            ds[key] = [s * x for s, x in zip(sig, b)]
+        return ds
+
+    def witness(self, v: Violation, replay, clamp=lambda ws: ws):
         """Replay the violation exactly; algebraic models are moved to nearby rationals
-        (δ scaled inward, ε clamped to its range, w clamped to W by the caller)."""
+        (δ scaled inward, ε clamped to its range, w clamped to W by ``clamp``).  A witness
+        of the enclosure's relaxation that does not replay is undecided (an unknown
+        reason), never an internal error."""
         xh = self.point(v.cell)
         if v.direction is not None:
             eps = max(self.lo, Fraction(1))
             for _ in range(400):
                 xi = tuple(a + self.rho(eps) * b for a, b in zip(xh, v.direction))
-                ce = replay(self.lat.k_of(v.cell), xi, eps, {key: list(w) for key, w in v.ws.items()})
+                ce = replay(self.lat.k_of(v.cell), xi, eps, {key: list(w) for key, w in v.ws.items()},
+                            self._ds(v, xi, clamp))
                 if ce is not None:
                     return ce
                 eps *= 2
@@ -340,9 +388,15 @@ class Engine:
         for t in tries:
             delta = [x * (1 - t) for x in v.delta]
             xi = tuple(a + b for a, b in zip(xh, delta))
-            ce = replay(self.lat.k_of(v.cell), xi, eps, {key: list(w) for key, w in v.ws.items()})
+            ce = replay(self.lat.k_of(v.cell), xi, eps, {key: list(w) for key, w in v.ws.items()},
+                        self._ds(v, xi, clamp))
             if ce is not None:
                 return ce
+        if v.relaxed:
+            self.unknown.append(f"{self.oid}: cell {self.lat.k_of(v.cell)} fails only within the enclosure's linear "
+                                "relaxation (|ξ_j| ≤ M_j + e_j ρ(ε)), not for the exact sampled plant "
+                                "(docs/semantics.md §1.13): undecided")
+            return None
         if v.exact:
             raise InternalError(f"{self.oid}: explicit witness does not replay exactly: cell {self.lat.k_of(v.cell)} "
                                 f"δ={[str(x) for x in v.delta]} ε={v.eps} ws={v.ws}")

@@ -13,6 +13,7 @@ from __future__ import annotations
 from fractions import Fraction
 
 from ...smt import query as smt
+from .closed_poly import rows_of
 from .tables import sgn, sqrt_up
 
 
@@ -64,3 +65,46 @@ def _two_norm_direction(eng, mname, M, beta):
         if N > 0 and sum((x * x for x in Mvv), Fraction(0)) > beta * beta * N * N:
             return [vv[j] / (N * W[j]) for j in range(n)]
     return "unknown"
+
+
+def slopes_poly(eng, mname, amap):
+    """∞-type norm ‖v‖ = max_i |t_i·v|, map A with enclosure radii rA (none: 0): ``(exact,
+    relaxed, direction, row)``.  ``exact`` = max over the unit ball's vertices v and rows i
+    of |t_i A v| + Σ_k |t_ik| Σ_j rA_kj |v_j| (the exact enclosure's growth, attained at a
+    vertex: a convex function of v), with its maximiser ``direction`` (t_i A v ≥ 0) and
+    ``row``; ``relaxed`` = max_i a_i + Σ_k |t_ik| Σ_j rA_kj e_j, the growth under the
+    engines' relaxation |ξ_j| ≤ M_j + e_j ρ (≥ exact).  Cached per map."""
+    key = ("poly", mname)
+    if key in eng.slope_cache:
+        return eng.slope_cache[key]
+    norm, n = eng.rm.norm, eng.lat.n
+    rA = amap.radius.A if amap.radius is not None else [[Fraction(0)] * n for _ in range(n)]
+    verts = norm.vertices
+    best = None
+    for i, t in enumerate(norm.rows):
+        g = [sum((t[k] * amap.A[k][j] for k in range(n)), Fraction(0)) for j in range(n)]
+        spread = [sum((abs(t[k]) * rA[k][j] for k in range(n)), Fraction(0)) for j in range(n)]
+        for v in verts:
+            gv = sum((x * y for x, y in zip(g, v)), Fraction(0))
+            val = abs(gv) + sum((s * abs(y) for s, y in zip(spread, v)), Fraction(0))
+            if best is None or val > best[0]:
+                best = (val, list(v) if gv >= 0 else [-y for y in v], i)
+    relaxed = max(r.Ap for r in rows_of(eng, mname, amap, (Fraction(0),) * eng.plant.m))
+    out = (best[0], relaxed, best[1], best[2])
+    eng.slope_cache[key] = out
+    return out
+
+
+def expanding_poly(eng, mname, amap):
+    """The expanding case of :func:`slopes_poly` (scale > 0, ε unbounded): ``(direction,
+    d signs)`` when the exact slope exceeds β (d_k = sgn(t_ik)·(its bound) along the row
+    that expands: every cell fails for a large ε), "relaxed" when only the relaxation's
+    slope does (undecided), else None."""
+    if eng.rel.scale <= 0:
+        return None
+    exact, relaxed, direction, i = slopes_poly(eng, mname, amap)
+    if exact > eng.rel.beta:
+        return direction, tuple(sgn(x) for x in eng.rm.norm.rows[i])
+    if relaxed > eng.rel.beta:
+        return "relaxed"
+    return None

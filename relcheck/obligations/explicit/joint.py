@@ -11,12 +11,19 @@ asks, with δ = ξ − x̂, ε and w as real variables (no lattice, no rounding)
 through :class:`relcheck.smt.query.Query`: linear real arithmetic for the ∞- and 1-norms,
 nonlinear for the 2-norm.  With one successor, w is not a variable: the sup over the box W
 of a convex function is at a vertex, and the vertex is read back from the model.
+
+A polyhedral norm is written through its rows (relcheck.encode.norms.Norm.smt_within /
+smt_beyond).  An enclosed map adds its term d to the plant successor, with the symbolic
+engine's linear bound |d_k| ≤ D_k + G_k ρ(ε) + Σ_q rE_kq |w_q|
+(:func:`.closed_poly.enclosure_parts`): a model of that relaxation is replayed with the
+exact bound and is undecided when it does not replay.
 """
 from __future__ import annotations
 
 from fractions import Fraction
 
 from ...smt import query as smt
+from .closed_poly import enclosure_parts
 from .records import Violation
 from .tables import Ew, w_vertices
 
@@ -30,7 +37,7 @@ def joint(eng, clauses, cell, ws0) -> Violation | None:
     got = eng.joint_cache[key]
     if got is None or got == "unknown":
         return None
-    return Violation(cell, got.delta, got.eps, {**ws0, **got.ws}, got.exact)
+    return Violation(cell, got.delta, got.eps, {**ws0, **got.ws}, got.exact, ds=got.ds, relaxed=got.relaxed)
 
 
 def query(eng, clauses):
@@ -49,58 +56,122 @@ def query(eng, clauses):
         q.add(eps <= q.const(eng.hi))
     rho = q.const(eng.rel.scale) * eps + q.const(eng.rel.offset)
     q.add(within(eng, q, d, rho))
-    wv, wvert = {}, {}
+    wv, wvert, dv_ = {}, {}, {}
     for cidx, bc, opts in clauses:
         # the radius of R_X(κ + βε + λd): ρ(·) = scale·(·) + offset
         b = q.const(eng.rel.scale) * (q.const(bc) + q.const(eng.rel.beta) * eps) + q.const(eng.rel.offset)
-        q.add(q.Or(*[_edge_fails(eng, q, d, b, cidx, ei, eng.plant.maps[mname], res, bc, wv, wvert)
-                     for ei, mname, res in opts]))
+        q.add(q.Or(*[_edge_fails(eng, q, d, b, cidx, ei, eng.plant.maps[mname], res, bc, wv, wvert,
+                                 _Encl(q, eng, cidx, ei, eng.plant.maps[mname], u, rho, dv_))
+                     for ei, mname, res, u in opts]))
     st = eng.check(q)
     if st == smt.UNSAT:
         return None
     if st == smt.UNKNOWN:
         return "unknown"
-    allv = d + [eps] + [x for ws in wv.values() for x in ws]
+    allv = d + [eps] + [x for ws in wv.values() for x in ws] + [x for dd in dv_.values() for x in dd]
     exact = all(q.value_is_exact(x) for x in allv)
     dv, ev = q.values(d), q.value(eps)
     wsv = {key: q.values(ws) for key, ws in wv.items()}
-    for key, (amap, r, bc) in wvert.items():
-        # the vertex farthest from the ball (exact on the model's values)
-        wsv[key] = list(max(w_vertices(amap), key=lambda wx: dist(eng, [
-            r[i] - sum((a * x for a, x in zip(amap.A[i], dv)), Fraction(0)) - Ew(amap, wx, i) for i in range(n)])))
-    return Violation(-1, dv, ev, wsv, exact)
+    dsv = {key: q.values(dd) for key, dd in dv_.items()}
+    for key, (amap, r, bc, encl) in wvert.items():
+        # the vertex farthest from the ball (exact on the model's values, d included)
+        dk = dsv.get(key, [Fraction(0)] * n)
+        rho_v = eng.rho(ev)
+        wsv[key] = list(max(w_vertices(amap), key=lambda wx: _vertex_excess(eng, amap, r, dv, dk, wx, encl, rho_v)))
+    return Violation(-1, dv, ev, wsv, exact, ds=dsv, relaxed=bool(dsv))
 
 
-def _edge_fails(eng, q, d, b, cidx, ei, amap, res, bc, wv, wvert):
-    """Formula: along edge ``ei`` every successor residual in ``res`` is beyond ``b``
-    (registers the edge's w variables in ``wv``, or its vertex choice in ``wvert``)."""
+def _vertex_excess(eng, amap, r, dv, dk, wx, encl, rho):
+    """(the model's d lies within its relaxed bound at vertex ``wx``, how far the plant
+    successor at ``wx`` is from the successor with residual r), for the model's δ and d:
+    the largest is the vertex to replay (for an exact map the bound always holds)."""
     n = eng.lat.n
+    far = dist(eng, [r[i] - sum((a * x for a, x in zip(amap.A[i], dv)), Fraction(0)) - Ew(amap, wx, i) - dk[i]
+                     for i in range(n)])
+    return encl.admits(dk, wx, rho), far
+
+
+class _Encl:
+    """The enclosure term d of one (clause, edge) of an enclosed map: variables and their
+    relaxed bounds (nothing for an exact map)."""
+
+    def __init__(self, q, eng, cidx, ei, amap, u, rho, registry):
+        self.q, self.on = q, amap.radius is not None
+        if not self.on:
+            self.d = []
+            return
+        D, G = enclosure_parts(eng, amap, u)
+        self.D, self.G = D, G
+        self.base = [q.const(Dk) + q.const(Gk) * rho for Dk, Gk in zip(D, G)]
+        self.rE = amap.radius.E
+        self.d = [q.real(f"dd_{cidx}_{ei}_{k}") for k in range(eng.lat.n)]
+        registry[(cidx, ei)] = self.d
+
+    def admits(self, dk, w, rho) -> bool:
+        """Exactly: the values ``dk`` lie within the relaxed bound at the disturbance ``w``."""
+        if not self.on:
+            return True
+        for k, x in enumerate(dk):
+            b = self.D[k] + self.G[k] * rho
+            if self.rE is not None:
+                b += sum((c * abs(Fraction(y)) for c, y in zip(self.rE[k], w)), Fraction(0))
+            if abs(x) > b:
+                return False
+        return True
+
+    def also(self, w, f):
+        """``f`` and, for an enclosed map, d's bounds at ``w``."""
+        return self.q.And(self.bounds(w), f) if self.on else f
+
+    def bounds(self, w):
+        """|d_k| ≤ D_k + G_k ρ(ε) + Σ_q rE_kq |w_q| (w: constants or variables)."""
+        if not self.on:
+            return self.q.true()
+        out = []
+        for k, (dk, bk) in enumerate(zip(self.d, self.base)):
+            if self.rE is not None and w:
+                for c, x in zip(self.rE[k], w):
+                    if c:
+                        bk = bk + self.q.const(c) * (self.q.abs(x) if not isinstance(x, Fraction) else
+                                                     self.q.const(abs(x)))
+            out += [dk <= bk, -dk <= bk]
+        return self.q.And(*out)
+
+
+def _edge_fails(eng, q, d, b, cidx, ei, amap, res, bc, wv, wvert, encl):
+    """Formula: along edge ``ei`` every successor residual in ``res`` is beyond ``b``
+    (registers the edge's w variables in ``wv``, or its vertex choice in ``wvert``; the
+    enclosure term's variables ``encl.d`` enter every successor of the edge alike)."""
+    n = eng.lat.n
+    dd = encl.d
     if amap.E is not None and len(res) == 1:
         # one successor: the sup over the box W of a convex function is at a
         # vertex, so w is not a variable (the vertex is read back by the caller)
         r = res[0]
-        wvert[(cidx, ei)] = (amap, r, bc)
-        return q.Or(*[beyond(eng, q, [q.lin([-a for a in amap.A[i]], d, r[i] - Ew(amap, wx, i))
-                                      for i in range(n)], b)
-                      for wx in w_vertices(amap)])
+        wvert[(cidx, ei)] = (amap, r, bc, encl)
+        return q.Or(*[encl.also([Fraction(x) for x in wx], beyond(eng, q, [
+            q.lin([-a for a in amap.A[i]] + ([-1] if dd else []), d + dd[i:i + 1], r[i] - Ew(amap, wx, i))
+            for i in range(n)], b)) for wx in w_vertices(amap)])
     ws = []
     if amap.E is not None:
         ws = [q.real(f"w_{cidx}_{ei}_{p}") for p in range(len(amap.E[0]))]
         for p, wvar in enumerate(ws):
             q.add(wvar >= q.const(amap.W.lo[p]), wvar <= q.const(amap.W.hi[p]))
     wv[(cidx, ei)] = ws
-    far = []
+    far = [encl.bounds(ws)] if encl.on else []
     for r in res:
         v = []
         for i in range(n):
-            coef = [-a for a in amap.A[i]] + ([-x for x in amap.E[i]] if ws else [])
-            v.append(q.lin(coef, d + ws, r[i]))
+            coef = [-a for a in amap.A[i]] + ([-x for x in amap.E[i]] if ws else []) + ([-1] if dd else [])
+            v.append(q.lin(coef, d + ws + dd[i:i + 1], r[i]))
         far.append(beyond(eng, q, v, b))
     return q.And(*far)
 
 
 def dist(eng, v):
     """‖W v‖ (squared for the 2-norm), exact."""
+    if not eng.rm.norm.diagonal:
+        return eng.rm.norm.value(v)
     W = eng.W
     if eng.norm == "inf":
         return max(abs(W[i] * v[i]) for i in range(len(v)))
@@ -111,6 +182,8 @@ def dist(eng, v):
 
 def within(eng, q, d, rho):
     """Formula ‖W d‖ ≤ ρ (for the 2-norm: ρ ≥ 0 and squares compared)."""
+    if not eng.rm.norm.diagonal:
+        return eng.rm.norm.smt_within(d, [0] * len(d), rho)
     W = eng.W
     terms = [q.const(W[i]) * d[i] for i in range(len(d))]
     if eng.norm == "inf":
@@ -128,6 +201,8 @@ def within(eng, q, d, rho):
 
 def beyond(eng, q, v, b):
     """Formula ‖W v‖ > b (for the 2-norm: b < 0 or squares compared)."""
+    if not eng.rm.norm.diagonal:
+        return eng.rm.norm.smt_beyond(v, [0] * len(v), b)
     W = eng.W
     terms = [q.const(W[i]) * v[i] for i in range(len(v))]
     if eng.norm == "inf":

@@ -2,7 +2,7 @@
 violation found in a group (:class:`Violation`), before it is replayed."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 
 import numpy as np
@@ -37,3 +37,8 @@ class Violation:
     ws: dict
     exact: bool = True
     direction: list | None = None     # δ = ρ(ε)·direction for a large ε (expanding map)
+    # the enclosure terms of enclosed maps: d[(candidate, edge)] given as values, or as
+    # (signs σ, map name, plant input): d_k = σ_k·(the exact bound at the witness's ξ and w)
+    ds: dict = field(default_factory=dict)
+    dsign: dict = field(default_factory=dict)
+    relaxed: bool = False             # found under the enclosure's linear relaxation (may not replay)

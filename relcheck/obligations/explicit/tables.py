@@ -146,3 +146,101 @@ def sqrt_up(x: Fraction, bits: int = 64) -> Fraction:
         return Fraction(0)
     S = 1 << bits
     return Fraction(math.isqrt((x.numerator * S * S) // x.denominator) + 1, S)
+
+
+# ------------------------------------------------- exact rows of a polyhedral norm
+# the int64 approximation of a row is used only when its error bound leaves this many
+# bits of resolution above it (otherwise the exact Python-integer path)
+APPROX_SPARE_BITS = 20
+
+
+class RowInts:
+    """Exact values ``X_p = Σ_k ca_k k'_k,p + Σ_j cb_j k_j,p + c0`` (rational coefficients)
+    over the transition pairs p, compared with rational thresholds in integer arithmetic.
+
+    Three representations, all exact in what they answer:
+
+    * ``int64``: ``X = R / D`` with the common denominator D, when the bound of |R| is below
+      INT64_SAFE (the integer path of :func:`residual_ints`);
+    * ``object``: the same with Python integers;
+    * ``approx``: for huge denominators (the dyadic centres of enclosed maps), ``R`` is the
+      int64 sum of the coefficients rounded at a scale S = 2^s, with an exact integer error
+      bound ``err`` (``|S·X − R| ≤ err``): a comparison that the bound decides is decided,
+      and the few pairs it leaves open are evaluated exactly with Python integers."""
+
+    def __init__(self, lat, ca, cb, c0, k, kp):
+        coefs = [Fraction(x) for x in list(ca) + list(cb)]
+        c0 = Fraction(c0)
+        self.arrs = list(kp) + list(k)
+        kmax = [max(abs(lo), abs(hi)) for lo, hi in zip(lat.k_lo, lat.k_hi)] * 2
+        D = math.lcm(c0.denominator, *(c.denominator for c in coefs))
+        self.ints, self.i0, self.D = [int(c * D) for c in coefs], int(c0 * D), D
+        bound = sum(abs(b) * km for b, km in zip(self.ints, kmax)) + abs(self.i0)
+        n = len(self.arrs[0]) if self.arrs else 0
+        if bound < INT64_SAFE:
+            self.kind, self.S, self.err = "int64", D, 0
+            self.R = self._sum([np.int64(b) for b in self.ints], self.i0, np.int64, n)
+            return
+        mag = sum((abs(c) * km for c, km in zip(coefs, kmax)), abs(c0)) + 1
+        s = (INT64_SAFE // 4 // math.ceil(mag)).bit_length() - 1          # S·mag < INT64_SAFE/4
+        if s >= APPROX_SPARE_BITS + (sum(kmax) + 2).bit_length():
+            S = 1 << s
+            ri = [round(c * S) for c in coefs]
+            r0 = round(c0 * S)
+            self.kind, self.S = "approx", S
+            self.err = math.ceil(sum((abs(c * S - r) * km for c, r, km in zip(coefs, ri, kmax)), abs(c0 * S - r0)))
+            self.R = self._sum([np.int64(r) for r in ri], r0, np.int64, n)
+            return
+        self.kind, self.S, self.err = "object", D, 0
+        self.R = self._sum(self.ints, self.i0, object, n)
+
+    def _sum(self, coefs, const, dtype, n, idx=None):
+        out = np.full(n if idx is None else len(idx), const, dtype=dtype)
+        for b, arr in zip(coefs, self.arrs):
+            if b:
+                a = arr if idx is None else arr[idx]
+                out = out + b * a.astype(dtype)
+        return out
+
+    def _exact(self, idx) -> np.ndarray:
+        """The exact numerators D·X at the positions ``idx`` (Python integers)."""
+        return self._sum(self.ints, self.i0, object, len(self.arrs[0]), idx)
+
+    def gt(self, tau) -> np.ndarray:
+        """Exactly ``|X_p| > tau`` for every pair (bool array)."""
+        A = np.abs(self.R)
+        ft = math.floor(Fraction(tau) * self.S)
+        if self.kind != "approx":
+            if ft >= INT64_SAFE and self.kind == "int64":
+                return np.zeros(len(A), dtype=bool)      # int64 residuals are below 2^62
+            return np.asarray(A > max(ft, -1), dtype=bool)
+        # |S·X − R| ≤ err: |R| > ft + err ⇒ |X| > tau;  |R| ≤ ft − err ⇒ |X| ≤ tau
+        hi_t, lo_t = ft + self.err, ft - self.err
+        sure = A > hi_t if hi_t < INT64_SAFE else np.zeros(len(A), dtype=bool)
+        never = A <= lo_t if lo_t >= 0 else np.zeros(len(A), dtype=bool)
+        if lo_t >= INT64_SAFE:
+            never = np.ones(len(A), dtype=bool)
+        out = sure
+        open_ = np.flatnonzero(~sure & ~never)
+        if len(open_):
+            fd = math.floor(Fraction(tau) * self.D)
+            out = out.copy()
+            out[open_] = np.abs(self._exact(open_)) > fd
+        return out
+
+    def value(self, pos: int) -> Fraction:
+        """The exact X at one pair."""
+        return Fraction(int(self._exact(np.array([pos], dtype=np.int64))[0]), self.D)
+
+    def max_abs(self) -> Fraction:
+        """The exact max_p |X_p| (there is at least one pair)."""
+        A = np.abs(self.R)
+        if self.kind != "approx":
+            return Fraction(int(np.max(A)), self.D)
+        m = int(np.max(A))
+        cand = np.flatnonzero(A >= m - 2 * self.err)        # the true max is ≥ (m − err)/S
+        return Fraction(int(np.max(np.abs(self._exact(cand)))), self.D)
+
+    def magnitude(self) -> np.ndarray:
+        """|R| (a ranking of |X| up to the error bound; for choosing among witnesses)."""
+        return np.abs(self.R)
