@@ -14,6 +14,11 @@ optional box disturbances, a finite input set, two grid abstractions ("c" and "o
 most ``max_cells`` cells per mode, random tie rules and block/drop semantics, and the two
 relations (c: acASR, o: acSR) with random κ, β, λ, norm, weights, radius scale/offset and
 input matching (identity, nearest or explicit pairs, some with several candidates).
+
+Two options are drawn from a second random stream, so that without them a seed gives the
+same design as before: ``directions`` gives the ∞-norm relations a polyhedral norm (3–8
+rational directions, the axes among them), ``radius`` makes the maps enclosures (small
+rational :class:`~relcheck.model.design.MapRadius` values, as a sampled map's).
 """
 from __future__ import annotations
 
@@ -22,7 +27,7 @@ import random
 from fractions import Fraction as F
 
 from relcheck.model.design import (TIE_RULES, AffineMap, Box, Design, DMap, Edge, GridAbstraction,
-                             InitialState, InputMatching, InputSet, Output, Plant, Relation)
+                             InitialState, InputMatching, InputSet, MapRadius, Output, Plant, Relation)
 
 DENS = (2, 4, 5, 8, 10)
 
@@ -49,13 +54,15 @@ def _matrix_A(rng: random.Random, n: int, bound: F) -> tuple:
 
 
 def random_design(seed: int, *, max_cells: int = 400, norms=None, simple: bool = False,
-                  disturbance: bool = True, dims=(1, 1, 2, 2, 2, 3)) -> Design:
+                  disturbance: bool = True, dims=(1, 1, 2, 2, 2, 3), directions: bool = False,
+                  radius: bool = False) -> Design:
     """A random design, reproducible from ``seed``.
 
     ``norms``: the norms to draw from (default mostly ∞, sometimes 1 and 2);
     ``simple``: only shapes with one matched input and distinct target modes per mode
     (the explicit engine's closed form, so that tightest κ exists in closed form);
-    ``disturbance``: allow ``E w`` terms; ``dims``: the state dimensions to draw from."""
+    ``disturbance``: allow ``E w`` terms; ``dims``: the state dimensions to draw from;
+    ``directions``: polyhedral norms for the ∞-norm relations; ``radius``: enclosed maps."""
     rng = random.Random(seed)
     if norms is None:
         norms = ("inf",) * 8 + ("1", "2")
@@ -192,5 +199,38 @@ def random_design(seed: int, *, max_cells: int = 400, norms=None, simple: bool =
     rel_o, in_o = relation("o", "acSR", abs_o)
     abs_c = dataclasses.replace(abs_c, inputs=in_c)
     abs_o = dataclasses.replace(abs_o, inputs=in_o)
+    extra = random.Random(f"extra:{seed}")
+    if directions:
+        rel_c, rel_o = (with_directions(extra, r, n) for r in (rel_c, rel_o))
+    if radius:
+        plant = dataclasses.replace(plant, maps={k: with_radius(extra, v) for k, v in maps.items()})
     return Design(title=f"random design {seed}", plant=plant, abstractions={"c": abs_c, "o": abs_o},
                   relations={"c": rel_c, "o": rel_o}, reference="tests/designs/gen.py", source=f"gen:{seed}")
+
+
+def with_directions(rng: random.Random, rel: Relation, n: int) -> Relation:
+    """An ∞-norm relation with a polyhedral norm: the axes (possibly scaled) and up to
+    ``8 − n`` more rational directions, 3–8 rows in all (other norms unchanged)."""
+    if rel.norm != "inf":
+        return rel
+    rows = [tuple(rng.choice((F(1), F(1), F(1, 2), F(2))) if j == i else F(0) for j in range(n)) for i in range(n)]
+    for _ in range(rng.randint(max(0, 3 - n), 8 - n)):
+        row = tuple(F(rng.randint(-4, 4), rng.choice((2, 3, 4, 5))) for _ in range(n))
+        if any(row) and row not in rows:
+            rows.append(row)
+    rng.shuffle(rows)
+    return dataclasses.replace(rel, weights=None, directions=tuple(rows))
+
+
+def with_radius(rng: random.Random, amap: AffineMap) -> AffineMap:
+    """The map as an enclosure: entrywise radii of A, B, c (and E) that are tiny (as a
+    sampled map's) or small enough to change verdicts, some of them zero."""
+    scale = rng.choice((F(1, 10 ** 9), F(1, 1000), F(1, 100), F(1, 40)))
+
+    def mat(rows, cols):
+        return tuple(tuple(F(rng.randint(0, 3)) * scale if rng.random() < 0.6 else F(0) for _ in range(cols))
+                     for _ in range(rows))
+    n, m = len(amap.A), len(amap.B[0])
+    rE = mat(n, len(amap.E[0])) if amap.E is not None and rng.random() < 0.5 else None
+    r = MapRadius(A=mat(n, n), B=mat(n, m), c=tuple(F(rng.randint(0, 2)) * scale for _ in range(n)), E=rE)
+    return dataclasses.replace(amap, radius=r)

@@ -41,6 +41,7 @@ from .records import FAIL, PASS, Violation
 from .tables import RowInts, sgn
 
 ZERO = Fraction(0)
+TRIES = 8            # witnesses tried per failing row of an enclosed map (module docstring)
 
 
 @dataclass(frozen=True)
@@ -158,9 +159,9 @@ def threshold(eng, row: Row, bc, eps) -> Fraction:
 def pairs_poly(eng, c, ei, mname, amap, pc, k, kp):
     """Status (PASS/FAIL per pair) and a witness maker for candidate ``c`` along edge ``ei``
     (map ``amap``), for the pairs with cells ``pc`` (indices ``k``) and successor indices
-    ``kp``; the witness maker has ``best(positions)``: the failing pair with the largest
-    margin on its row among ``positions`` (for an enclosed map, the one most likely to
-    replay beyond the relaxation)."""
+    ``kp``; the witness maker has ``order(positions)``: the failing pairs to try, best
+    first (for an enclosed map a few: the largest margins on the row, and the cells
+    farthest out along each axis, where the relaxation |ξ_j| ≤ M_j + e_j ρ is tight)."""
     sc, beta = eng.rel.scale, eng.rel.beta
     bc = eng.kappa + c.lamd
     rows = rows_of(eng, mname, amap, c.u)
@@ -196,12 +197,17 @@ def pairs_poly(eng, c, ei, mname, amap, pc, k, kp):
         return Violation(int(pc[pos]), delta, eps, {(c.idx, ei): list(row.wsign[s])}, dsign=dsign,
                          relaxed=enclosed(amap))
 
-    def best(positions):
+    def order(positions):
         positions = np.asarray(positions)
         if not enclosed(amap) or len(positions) == 1:
-            return int(positions[0])
+            return [int(positions[0])]
         i = int(coord[positions[0]])
         same = positions[coord[positions] == i]
-        return int(same[int(np.argmax(info[i][0].magnitude()[same]))])
-    witness.best = best
+        mag = info[i][0].magnitude()[same]
+        top = same[np.argsort(-mag, kind="stable")[:TRIES]] if mag.dtype != object else same[:TRIES]
+        out = [int(p) for p in top]
+        for kj in k:
+            out += [int(positions[int(np.argmax(kj[positions]))]), int(positions[int(np.argmin(kj[positions]))])]
+        return list(dict.fromkeys(out))
+    witness.order = order
     return np.where(fail, FAIL, PASS).astype(np.int64), witness

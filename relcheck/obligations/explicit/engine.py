@@ -35,6 +35,7 @@ from .records import FAIL, PASS, UNK, Cand, Violation
 from .tables import residual_ints, unique_rows, w_any
 
 _NO_PAIRS = (np.zeros(0, np.int64), np.zeros(0, np.int64))
+EXACT_TRIES = 3      # cells re-asked with the exact enclosure bound when a relaxed witness fails
 
 
 class Engine:
@@ -207,12 +208,27 @@ class Engine:
                 if len(cands) == 1:
                     bad = np.flatnonzero((status == FAIL) & (cnt == 1))
                     if len(bad):
-                        return witness(witness.best(bad) if hasattr(witness, "best") else int(bad[0])), covered
+                        if not hasattr(witness, "order"):
+                            return witness(int(bad[0])), covered
+                        order = witness.order(bad)
+                        v = witness(order[0])
+                        v.more = [witness(p) for p in order[1:]]
+                        if v.relaxed:        # then the exact enclosure bound at a few cells
+                            v.more += [self._exact_pair(c, ei, e, int(pc[p]), int(ps[p])) for p in order[:EXACT_TRIES]]
+                        return v, covered
                 ok = np.zeros(N, dtype=bool)
                 ok[pc[status == PASS]] = True
                 cov &= ok
             covered.append(cov)
         return None, covered
+
+    def _exact_pair(self, c, ei, e, cell, succ):
+        """A deferred query for one (cell, successor) pair of an enclosed map with the
+        enclosure term's exact bound at the cell (:func:`.joint.at_cell`)."""
+        amap = self.plant.maps[e.map]
+        r = tuple(s - x for s, x in zip(self.point(succ), amap.apply(self.point(cell), c.u)))
+        clauses = ((c.idx, self.kappa + c.lamd, (self.opt(ei, e, (r,), c),)),)
+        return lambda: joint.at_cell(self, clauses, cell, {})
 
     def _rest_one(self, mi, cells, c, trivial, edges, tgt):
         """One candidate: the edges with several successors in the target mode, none
@@ -362,7 +378,7 @@ class Engine:
             ds[key] = [s * x for s, x in zip(sig, b)]
         return ds
 
-    def witness(self, v: Violation, replay, clamp=lambda ws: ws):
+    def witness(self, v: Violation, replay, clamp=lambda ws: ws, quiet=False):
         """Replay the violation exactly; algebraic models are moved to nearby rationals
         (δ scaled inward, ε clamped to its range, w clamped to W by ``clamp``).  A witness
         of the enclosure's relaxation that does not replay is undecided (an unknown
@@ -392,7 +408,17 @@ class Engine:
                         self._ds(v, xi, clamp))
             if ce is not None:
                 return ce
+        for alt in v.more:
+            if callable(alt):           # a query at one cell with the exact enclosure bound
+                alt = alt()
+                if alt is None:
+                    continue
+            ce = self.witness(alt, replay, clamp, quiet=True)
+            if ce is not None:
+                return ce
         if v.relaxed:
+            if quiet:
+                return None
             self.unknown.append(f"{self.oid}: cell {self.lat.k_of(v.cell)} fails only within the enclosure's linear "
                                 "relaxation (|ξ_j| ≤ M_j + e_j ρ(ε)), not for the exact sampled plant "
                                 "(docs/semantics.md §1.13): undecided")

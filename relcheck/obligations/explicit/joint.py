@@ -37,13 +37,26 @@ def joint(eng, clauses, cell, ws0) -> Violation | None:
     got = eng.joint_cache[key]
     if got is None or got == "unknown":
         return None
-    return Violation(cell, got.delta, got.eps, {**ws0, **got.ws}, got.exact, ds=got.ds, relaxed=got.relaxed)
+    v = Violation(cell, got.delta, got.eps, {**ws0, **got.ws}, got.exact, ds=got.ds, relaxed=got.relaxed)
+    if v.relaxed:
+        v.more = [lambda: at_cell(eng, key, cell, ws0)]
+    return v
 
 
-def query(eng, clauses):
+def at_cell(eng, clauses, cell, ws0) -> Violation | None:
+    """The signature's query at one cell with the enclosure terms' exact bound there (when
+    a model of the relaxation does not replay): a model is a witness that must replay."""
+    got = query(eng, tuple(clauses), xhat=eng.point(cell))
+    if got is None or got == "unknown":
+        return None
+    return Violation(cell, got.delta, got.eps, {**ws0, **got.ws}, got.exact, ds=got.ds)
+
+
+def query(eng, clauses, xhat=None):
     """∃ε ∃δ ∃w: every clause (candidate) fails: for some edge, every successor's
     residual r gives ‖W(r − A_e δ − E_e w)‖ > κ + λd + βε.  Real-only SMT (LRA for the
-    ∞- and 1-norms, NRA for the 2-norm).  None (unsat), "unknown" or a Violation (cell −1)."""
+    ∞- and 1-norms, NRA for the 2-norm).  None (unsat), "unknown" or a Violation (cell −1).
+    ``xhat``: the enclosure terms' exact bound at that cell instead of the relaxation."""
     n, norm = eng.lat.n, eng.norm
     eng.queries += 1
     q = smt.Query(f"{eng.oid}:explicit:{eng.queries}", timeout_ms=eng.ctx.options.timeout_ms,
@@ -61,7 +74,7 @@ def query(eng, clauses):
         # the radius of R_X(κ + βε + λd): ρ(·) = scale·(·) + offset
         b = q.const(eng.rel.scale) * (q.const(bc) + q.const(eng.rel.beta) * eps) + q.const(eng.rel.offset)
         q.add(q.Or(*[_edge_fails(eng, q, d, b, cidx, ei, eng.plant.maps[mname], res, bc, wv, wvert,
-                                 _Encl(q, eng, cidx, ei, eng.plant.maps[mname], u, rho, dv_))
+                                 _Encl(q, eng, cidx, ei, eng.plant.maps[mname], u, rho, dv_, d, xhat))
                      for ei, mname, res, u in opts]))
     st = eng.check(q)
     if st == smt.UNSAT:
@@ -78,7 +91,7 @@ def query(eng, clauses):
         dk = dsv.get(key, [Fraction(0)] * n)
         rho_v = eng.rho(ev)
         wsv[key] = list(max(w_vertices(amap), key=lambda wx: _vertex_excess(eng, amap, r, dv, dk, wx, encl, rho_v)))
-    return Violation(-1, dv, ev, wsv, exact, ds=dsv, relaxed=bool(dsv))
+    return Violation(-1, dv, ev, wsv, exact, ds=dsv, relaxed=bool(dsv) and xhat is None)
 
 
 def _vertex_excess(eng, amap, r, dv, dk, wx, encl, rho):
@@ -88,31 +101,48 @@ def _vertex_excess(eng, amap, r, dv, dk, wx, encl, rho):
     n = eng.lat.n
     far = dist(eng, [r[i] - sum((a * x for a, x in zip(amap.A[i], dv)), Fraction(0)) - Ew(amap, wx, i) - dk[i]
                      for i in range(n)])
-    return encl.admits(dk, wx, rho), far
+    return encl.admits(dk, wx, rho, dv), far
 
 
 class _Encl:
     """The enclosure term d of one (clause, edge) of an enclosed map: variables and their
-    relaxed bounds (nothing for an exact map)."""
+    bounds (nothing for an exact map).  The bound is the symbolic engine's relaxation
+    D_k + G_k ρ(ε) (+ Σ_q rE_kq |w_q|), or, at one cell x̂ (``xhat``), the exact bound
+    Σ_j rA_kj |x̂_j + δ_j| + Σ_p rB_kp |u_p| + rc_k (+ Σ_q rE_kq |w_q|)."""
 
-    def __init__(self, q, eng, cidx, ei, amap, u, rho, registry):
+    def __init__(self, q, eng, cidx, ei, amap, u, rho, registry, delta, xhat=None):
         self.q, self.on = q, amap.radius is not None
         if not self.on:
             self.d = []
             return
-        D, G = enclosure_parts(eng, amap, u)
-        self.D, self.G = D, G
-        self.base = [q.const(Dk) + q.const(Gk) * rho for Dk, Gk in zip(D, G)]
-        self.rE = amap.radius.E
+        r = amap.radius
+        self.rE, self.xhat, self.r = r.E, xhat, r
+        self.D, self.G = enclosure_parts(eng, amap, u)
+        self.Du = [sum((b * abs(Fraction(x)) for b, x in zip(r.B[k], u)), Fraction(0)) + r.c[k]
+                   for k in range(eng.lat.n)]
+        if xhat is None:
+            self.base = [q.const(Dk) + q.const(Gk) * rho for Dk, Gk in zip(self.D, self.G)]
+        else:
+            self.base = []
+            for k in range(eng.lat.n):
+                b = q.const(self.Du[k])
+                for a, x, dj in zip(r.A[k], xhat, delta):
+                    if a:
+                        b = b + q.const(a) * q.abs(dj + q.const(x))
+                self.base.append(b)
         self.d = [q.real(f"dd_{cidx}_{ei}_{k}") for k in range(eng.lat.n)]
         registry[(cidx, ei)] = self.d
 
-    def admits(self, dk, w, rho) -> bool:
-        """Exactly: the values ``dk`` lie within the relaxed bound at the disturbance ``w``."""
+    def admits(self, dk, w, rho, dv) -> bool:
+        """Exactly: the values ``dk`` lie within the bound at the disturbance ``w`` (and the
+        model's δ = ``dv``)."""
         if not self.on:
             return True
         for k, x in enumerate(dk):
-            b = self.D[k] + self.G[k] * rho
+            if self.xhat is None:
+                b = self.D[k] + self.G[k] * rho
+            else:
+                b = self.Du[k] + sum((a * abs(xj + dj) for a, xj, dj in zip(self.r.A[k], self.xhat, dv)), Fraction(0))
             if self.rE is not None:
                 b += sum((c * abs(Fraction(y)) for c, y in zip(self.rE[k], w)), Fraction(0))
             if abs(x) > b:

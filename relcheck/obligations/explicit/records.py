@@ -42,3 +42,4 @@ class Violation:
     ds: dict = field(default_factory=dict)
     dsign: dict = field(default_factory=dict)
     relaxed: bool = False             # found under the enclosure's linear relaxation (may not replay)
+    more: list = field(default_factory=list)    # further witnesses to try when this one does not replay
