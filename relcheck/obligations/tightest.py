@@ -15,7 +15,14 @@ For the claimed β, the smallest κ for which the relation's obligations hold:
 * init (cond. 1): the exact distance of the initial states.
 
 The smallest β that can hold at all is the largest induced norm ‖W A_e W⁻¹‖ over the
-plant's maps (the growth of the ε-ball in one step).
+plant's maps (the growth of the ε-ball in one step); for a polyhedral norm or an enclosed
+map, the largest growth over the unit ball's vertices with the enclosure's term.
+
+Polyhedral norms and enclosed maps take the exact route too (∞-type norms).  For an
+enclosed map the explicit engine decides the condition under the enclosure's linear
+relaxation, as the symbolic engine does, so κ* is the smallest κ at which the relaxed
+condition holds: the step holds there (sound), and the exact κ* is at most that much
+smaller (just below κ*, an engine may answer unknown).
 """
 from __future__ import annotations
 
@@ -26,6 +33,7 @@ from . import relation_checks as rc
 from .catalogue import explicit_fits
 from .context import CheckContext
 from .explicit import ExplicitUnsupported, explicit_acasr_step, explicit_acsr_step
+from .explicit.expanding import growth
 from .explicit.tightest import explicit_tightest
 from .result import HOLDS, VIOLATED
 
@@ -45,8 +53,15 @@ def induced_norm(A, weights, norm: str):
 
 
 def smallest_beta(ctx: CheckContext, role: str):
+    """The largest growth of a ball in one step over the plant's maps: the induced norm
+    ‖W A_e W⁻¹‖ (sympy for the 2-norm); for a polyhedral norm or an enclosed map (∞, 1)
+    the max over the unit ball's vertices of ‖A v‖ plus the enclosure's term
+    (:func:`.explicit.expanding.growth`), below which the step fails for every κ."""
     rm = ctx.relation(role)
-    vals = [induced_norm(rm.plant.maps[e.map].A, rm.weights, rm.rel.norm) for e in rm.plant.edges]
+    maps = [rm.plant.maps[e.map] for e in rm.plant.edges]
+    if rm.rel.norm != "2" and (not rm.norm.diagonal or any(m.radius is not None for m in maps)):
+        return max(growth(rm.norm, m)[0] for m in maps)
+    vals = [induced_norm(m.A, rm.weights, rm.rel.norm) for m in maps]
     if rm.rel.norm == "2":
         import sympy
         return max(vals, key=lambda v: sympy.N(v, 50))
@@ -151,10 +166,13 @@ def _exact(ctx, role, step, init_k):
                                                f"but the {engine} engine answers {r.verdict} at κ = {fmt(k)})"}, ""
     text = fmt(kstar) if attained else f"{fmt(kstar)} (not attained: every κ > {fmt(kstar)} holds)"
     below = f" and κ* − δ = {fmt(checks['below'][0])} (violated)" if "below" in checks else ""
+    relaxed = "" if all(m.radius is None for m in rm.plant.maps.values()) else (
+        "; enclosed maps: κ* of the enclosure's linear relaxation |ξ_j| ≤ M_j + e_j ρ(ε), an upper bound of the "
+        "exact κ*")
     got = {"tightest_kappa": to_json_number(kstar), "attained": attained, "tightest_kappa_text": text,
            "confirmation": seen["at:symbolic"], "confirmations": seen,
            "route": f"{ans.route}, confirmed by exact symbolic and explicit queries at κ* "
-                    f"({'holds' if attained else 'violated'}){below}"}
+                    f"({'holds' if attained else 'violated'}){below}{relaxed}"}
     if "below" in checks and attained:      # violated at the first, holds at the second
         got["bracket"] = [to_json_number(checks["below"][0]), to_json_number(kstar)]
     return got, ""

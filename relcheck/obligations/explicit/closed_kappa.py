@@ -15,7 +15,10 @@ with F strictly decreasing: the piece's threshold κ_p is the root of F, the pie
 
 - ∞-norm: h is affine in ε per coordinate i (:mod:`.closed_inf`), and per (mode, input,
   edge, coordinate) only the cell maximising |r_i − m_i| matters (the formula is in
-  :func:`.tightest.explicit_tightest_kappa`).
+  :func:`.tightest.explicit_tightest_kappa`).  A polyhedral norm or an enclosed map: the
+  same per row t_i of the norm, with |t_i·r − m_i| + H_i + A'_i ρ(ε) (:mod:`.closed_poly`;
+  the enclosure under the engines' relaxation, so κ* is the smallest κ that the relaxed
+  condition admits: an upper bound of the exact one, by at most the relaxation's slack).
 - 1-norm: the sup is attained at a vertex δ = ±ρ/W_j e_j, w ∈ vert W (:mod:`.closed_one`);
   for each vertex h is piecewise linear in ε with breakpoints where a coordinate of
   r − Ew ∓ ρ(ε)A e_j/W_j changes sign, and the root is found on the segment where F
@@ -43,7 +46,8 @@ import numpy as np
 
 from ...model.numbers import fmt
 from .errors import ExplicitUnsupported
-from .expanding import expanding
+from .closed_poly import row_ints, rows_of
+from .expanding import expanding, expanding_poly, slopes_poly
 from .records import Cand
 from .sup_kappa import SupProblem, USpec
 from .tables import Ew, residual_ints, succ_table, unique_rows, w_mid_half, w_vertices
@@ -92,6 +96,8 @@ def _box_groups(eng):
     of I and ǔ as the closed forms' inputs."""
     plant, grid, rel, rm = eng.plant, eng.grid, eng.rel, eng.rm
     box = plant.inputs.box
+    if any(m.radius is not None for m in plant.maps.values()):
+        raise ExplicitUnsupported("enclosed maps with a plant input box (Def. 2)")
     if plant.m != 1:
         raise ExplicitUnsupported("a plant input box with more than one input (Def. 2)")
     a, b = box.lo[0], box.hi[0]
@@ -141,7 +147,11 @@ def none_reason(eng, g: Group) -> str | None:
     edges = eng.edges_of(g.mi, g.cands)
     for e in edges:
         amap = eng.plant.maps[e.map]
-        if isinstance(expanding(eng, e.map, amap), list):
+        if eng.generic:
+            why = poly_expands(eng, e.map, amap)
+            if why:
+                return f"the map {e.map} of mode {mode} expands: {why}, so every cell fails for a large ε"
+        elif isinstance(expanding(eng, e.map, amap), list):
             return (f"the map {e.map} of mode {mode} expands: ‖W A W⁻¹‖ = {fmt(_induced(eng, amap))} > β, "
                     "so every cell fails for a large ε")
     tgt = [eng.plant.modes.index(e.target) for e in edges]
@@ -157,6 +167,21 @@ def none_reason(eng, g: Group) -> str | None:
         else:
             whys.append(f"the matched abstract input {_pt(eng.grid.inputs[c.j])} is disabled")
     return f"mode {mode}, {g.what}, cell {_pt(eng.point(cell))}: " + "; ".join(dict.fromkeys(whys))
+
+
+def poly_expands(eng, mname, amap) -> str | None:
+    """The expanding case of a polyhedral norm or an enclosed map (:func:`.expanding.slopes_poly`):
+    a reason when the exact growth exceeds β; :class:`ExplicitUnsupported` when only the
+    enclosure's relaxation does (its closed forms would not be the exact ones)."""
+    got = expanding_poly(eng, mname, amap)
+    exact, relaxed, _, _ = slopes_poly(eng, mname, amap)
+    if got == "relaxed":
+        raise ExplicitUnsupported(f"the map {mname} expands only under the enclosure's linear relaxation "
+                                  f"(exact growth {fmt(exact)} ≤ β < {fmt(relaxed)})")
+    if got is None:
+        return None
+    what = "max over the unit ball of ‖A v‖" + (" plus the enclosure's growth" if amap.radius is not None else "")
+    return f"{what} = {fmt(exact)} > β"
 
 
 def _induced(eng, amap) -> Fraction:
@@ -190,7 +215,7 @@ def group_pieces(eng, g: Group):
             best = t if best is None else max(best, t)
         if g.joint:
             sigs = {eng.residual_set(g.mi, int(cell), c, e, tgt[ei]) for cell in np.flatnonzero(live & (cnt >= 2))}
-            probs += [_problem(eng, ((c.idx, None if g.uspec else c.lamd, ((ei, e.map, res),)),), g.uspec)
+            probs += [_problem(eng, ((c.idx, None if g.uspec else c.lamd, (eng.opt(ei, e, res, c),)),), g.uspec)
                       for res in sorted(sigs)]
     return best, probs
 
@@ -202,15 +227,22 @@ def _problem(eng, clauses, uspec=None) -> SupProblem:
     whose residuals move with u)."""
     prob = SupProblem(eng, clauses, uspec)
     if uspec is None:
-        prob.ub = min(max(min(single_kappa(eng, eng.plant.maps[m], lamd, r) for r in res) for _, m, res in opts)
+        prob.ub = min(max(min(single_kappa(eng, m, lamd, r, u) for r in res) for _, m, res, u in opts)
                       for _, lamd, opts in clauses)
     return prob
 
 
-def single_kappa(eng, amap, lamd, r) -> Fraction:
-    """The threshold of one successor with residual r (∞- or 1-norm)."""
+def single_kappa(eng, mname, lamd, r, u=None) -> Fraction:
+    """The threshold of one successor with residual r along map ``mname`` (∞- or 1-norm;
+    ``u``: the plant input, for an enclosed map's term d)."""
+    amap = eng.plant.maps[mname]
     if eng.norm == "1":
         return one_norm_threshold(eng, amap, lamd, r)
+    rel = eng.rel
+    if eng.generic:     # (an exact map's rows do not depend on u here: no enclosure term)
+        rows = rows_of(eng, mname, amap, u if u is not None else (Fraction(0),) * eng.plant.m)
+        return max(_inf_piece(1, abs(sum((t * x for t, x in zip(row.t, r)), Fraction(0)) - row.m), row.H, row.Ap,
+                              lamd, rel.scale, rel.offset, rel.beta) for row in rows)
     W, n, rel = eng.W, eng.lat.n, eng.rel
     sc, off, beta = rel.scale, rel.offset, rel.beta
     best = None
@@ -238,7 +270,7 @@ def _joint_problems(eng, g, trivial, edges, tgt):
     sigs = {}
     for cell in np.flatnonzero(g.cells):
         cell = int(cell)
-        clauses = tuple((c.idx, c.lamd, tuple((ei, e.map, eng.residual_set(g.mi, cell, c, e, tgt[ei]))
+        clauses = tuple((c.idx, c.lamd, tuple(eng.opt(ei, e, eng.residual_set(g.mi, cell, c, e, tgt[ei]), c)
                                               for ei, e in enumerate(edges)))
                         for c, tr in zip(g.cands, trivial) if not tr[cell])
         sigs.setdefault(clauses, cell)
@@ -252,6 +284,8 @@ def _single_threshold(eng, c, e, pc, ps):
     amap = eng.plant.maps[e.map]
     k = [kg[pc] for kg in eng.kgrid]
     kp = eng.kp_of(ps)
+    if eng.generic:
+        return poly_threshold(eng, e.map, amap, c, k, kp)
     if eng.norm == "inf":
         return inf_threshold(eng, amap, c, k, kp)
     cols = [residual_ints(eng.lat, amap, c.u, k, kp, i) for i in range(eng.lat.n)]
@@ -273,6 +307,14 @@ def inf_threshold(eng, amap, c, k, kp) -> Fraction:
         t = _inf_piece(W[i], rmax, h_i, a_i, c.lamd, rel.scale, rel.offset, rel.beta)
         best = t if best is None else max(best, t)
     return best
+
+
+def poly_threshold(eng, mname, amap, c, k, kp) -> Fraction:
+    """A polyhedral norm or an enclosed map: the largest threshold over the norm's rows,
+    from the largest |t_i·r − m_i| (exact, :class:`.tables.RowInts`)."""
+    rel = eng.rel
+    return max(_inf_piece(1, row_ints(eng, row, k, kp).max_abs(), row.H, row.Ap, c.lamd, rel.scale, rel.offset,
+                          rel.beta) for row in rows_of(eng, mname, amap, c.u))
 
 
 def one_norm_threshold(eng, amap, lamd, r) -> Fraction:

@@ -67,30 +67,43 @@ def _two_norm_direction(eng, mname, M, beta):
     return "unknown"
 
 
-def slopes_poly(eng, mname, amap):
-    """∞-type norm ‖v‖ = max_i |t_i·v|, map A with enclosure radii rA (none: 0): ``(exact,
-    relaxed, direction, row)``.  ``exact`` = max over the unit ball's vertices v and rows i
-    of |t_i A v| + Σ_k |t_ik| Σ_j rA_kj |v_j| (the exact enclosure's growth, attained at a
-    vertex: a convex function of v), with its maximiser ``direction`` (t_i A v ≥ 0) and
-    ``row``; ``relaxed`` = max_i a_i + Σ_k |t_ik| Σ_j rA_kj e_j, the growth under the
-    engines' relaxation |ξ_j| ≤ M_j + e_j ρ (≥ exact).  Cached per map."""
-    key = ("poly", mname)
-    if key in eng.slope_cache:
-        return eng.slope_cache[key]
-    norm, n = eng.rm.norm, eng.lat.n
+def growth(norm, amap):
+    """The exact asymptotic growth of a ball in one step of ``amap`` (with its enclosure),
+    for an ∞-type norm ‖v‖ = max_i |t_i·v| or a weighted 1-norm: ``(value, direction,
+    row)``.  ∞: the max over the unit ball's vertices v and rows i of |t_i A v| + Σ_k |t_ik|
+    Σ_j rA_kj |v_j| (a convex function of v, so a vertex attains it; ``direction`` with
+    t_i A v ≥ 0); 1: the max over the vertices ±e_j/W_j of Σ_i W_i (|(A v)_i| + Σ_j rA_ij
+    |v_j|) (row None).  Without an enclosure this is the induced norm."""
+    n = len(amap.A)
     rA = amap.radius.A if amap.radius is not None else [[Fraction(0)] * n for _ in range(n)]
-    verts = norm.vertices
+    if norm.p == "1":
+        W = norm.weights
+        vals = [sum((W[i] * (abs(amap.A[i][j]) + rA[i][j]) for i in range(n)), Fraction(0)) / W[j] for j in range(n)]
+        j = max(range(n), key=lambda jj: vals[jj])
+        return vals[j], [(1 / W[j] if jj == j else Fraction(0)) for jj in range(n)], None
     best = None
     for i, t in enumerate(norm.rows):
         g = [sum((t[k] * amap.A[k][j] for k in range(n)), Fraction(0)) for j in range(n)]
         spread = [sum((abs(t[k]) * rA[k][j] for k in range(n)), Fraction(0)) for j in range(n)]
-        for v in verts:
+        for v in norm.vertices:
             gv = sum((x * y for x, y in zip(g, v)), Fraction(0))
-            val = abs(gv) + sum((s * abs(y) for s, y in zip(spread, v)), Fraction(0))
+            val = abs(gv) + sum((c * abs(y) for c, y in zip(spread, v)), Fraction(0))
             if best is None or val > best[0]:
                 best = (val, list(v) if gv >= 0 else [-y for y in v], i)
+    return best
+
+
+def slopes_poly(eng, mname, amap):
+    """∞-type norm, map A with enclosure radii rA (none: 0): ``(exact, relaxed, direction,
+    row)``.  ``exact``, ``direction`` and ``row`` are :func:`growth`'s; ``relaxed`` = max_i
+    a_i + Σ_k |t_ik| Σ_j rA_kj e_j, the growth under the engines' relaxation
+    |ξ_j| ≤ M_j + e_j ρ (≥ exact).  Cached per map."""
+    key = ("poly", mname)
+    if key in eng.slope_cache:
+        return eng.slope_cache[key]
+    exact, direction, row = growth(eng.rm.norm, amap)
     relaxed = max(r.Ap for r in rows_of(eng, mname, amap, (Fraction(0),) * eng.plant.m))
-    out = (best[0], relaxed, best[1], best[2])
+    out = (exact, relaxed, direction, row)
     eng.slope_cache[key] = out
     return out
 

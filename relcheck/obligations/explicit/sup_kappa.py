@@ -24,6 +24,10 @@ There are finitely many polyhedra and each is visited at most once, so the loop 
 unbounded LP means that the step fails for every κ.  A plant input box of Def. 2 adds u
 (in the matched input's rounding cell, half-open) and t ≥ |u − ǔ| for ď(u, ǔ)
 (the bound grows with t, so ∃t ≥ |u − ǔ| is the same as t = |u − ǔ|).
+
+A polyhedral norm gives the forms ±t_i·v.  An enclosed map adds its term d to the plant
+successor, with the engines' relaxed bound |d_k| ≤ D_k + G_k ρ(ε) + Σ_q rE_kq a_q, where
+a_q ≤ w_q ∨ a_q ≤ −w_q (∃a_q ≤ |w_q| is a_q = |w_q|, since the bound grows with a_q).
 """
 from __future__ import annotations
 
@@ -33,6 +37,7 @@ from fractions import Fraction
 
 from ...model.errors import InternalError
 from ...smt import query as smt
+from .closed_poly import enclosure_parts
 from .lp import maximize
 
 # a linear form is a dict {variable name: coefficient}, the constant under the key "";
@@ -98,6 +103,9 @@ class SupProblem:
 
     def _norm_forms(self, v):
         """The linear forms whose maximum is ‖W v‖ (v a list of forms)."""
+        norm = self.eng.rm.norm
+        if not norm.diagonal:
+            return [_sum([_add({}, vk, s * t) for t, vk in zip(row, v) if t]) for row in norm.rows for s in (1, -1)]
         W = self.eng.W
         if self.eng.norm == "inf":
             return [_add({}, vi, s * W[i]) for i, vi in enumerate(v) for s in (1, -1)]
@@ -117,13 +125,31 @@ class SupProblem:
             out.append(_le(_lin((1, "u"), (-1, "t"), const=-us.uc)))        # t ≥ u − ǔ
             out.append(_le(_lin((-1, "u"), (-1, "t"), const=us.uc)))        # t ≥ ǔ − u
         for cidx, _, opts in self.clauses:
-            for ei, mname, _ in opts:
+            for ei, mname, _, u in opts:
                 amap = eng.plant.maps[mname]
-                if amap.E is None:
-                    continue
-                for p, (lo, hi) in enumerate(zip(amap.W.lo, amap.W.hi)):
-                    w = f"w_{cidx}_{ei}_{p}"
-                    out += [_le(_lin((-1, w), const=lo)), _le(_lin((1, w), const=-hi))]
+                if amap.E is not None:
+                    for p, (lo, hi) in enumerate(zip(amap.W.lo, amap.W.hi)):
+                        w = f"w_{cidx}_{ei}_{p}"
+                        out += [_le(_lin((-1, w), const=lo)), _le(_lin((1, w), const=-hi))]
+                if amap.radius is not None:
+                    out += self._enclosure(cidx, ei, amap, u, rho)
+        return out
+
+    def _enclosure(self, cidx, ei, amap, u, rho):
+        """|d_k| ≤ D_k + G_k ρ(ε) + Σ_q rE_kq a_q with a_q ≤ |w_q| (module docstring)."""
+        D, G = enclosure_parts(self.eng, amap, u)
+        rE = amap.radius.E
+        out = []
+        if rE is not None:
+            for p in range(len(amap.E[0])):
+                a, w = f"a_{cidx}_{ei}_{p}", f"w_{cidx}_{ei}_{p}"
+                out.append(("or", [_le(_lin((1, a), (-1, w))), _le(_lin((1, a), (1, w)))]))
+        for k in range(self.eng.lat.n):
+            bound = _add(_lin(const=D[k]), rho, G[k])
+            if rE is not None:
+                bound = _add(bound, _lin(*[(c, f"a_{cidx}_{ei}_{p}") for p, c in enumerate(rE[k])]))
+            dk = _lin((1, f"dd_{cidx}_{ei}_{k}"))
+            out += [_le(_add(dk, bound, Fraction(-1))), _le(_add(_add({}, dk, Fraction(-1)), bound, Fraction(-1)))]
         return out
 
     def _bound(self, lamd):
@@ -141,13 +167,15 @@ class SupProblem:
         eng, n = self.eng, self.eng.lat.n
         b = self._bound(lamd)
         alts = []
-        for ei, mname, res in opts:
+        for ei, mname, res, _u in opts:
             amap = eng.plant.maps[mname]
             far = []
             for r in res:
                 v = []
                 for i in range(n):
                     f = _lin(*[(-amap.A[i][j], self.d[j]) for j in range(n)], const=r[i])
+                    if amap.radius is not None:
+                        f = _add(f, _lin((-1, f"dd_{cidx}_{ei}_{i}")))
                     if amap.E is not None:
                         f = _add(f, _lin(*[(-e, f"w_{cidx}_{ei}_{p}") for p, e in enumerate(amap.E[i])]))
                     if self.uspec is not None:        # r refers to u0: − B(u − u0)

@@ -36,6 +36,8 @@ from .engine import Engine
 from .errors import ExplicitUnsupported
 from .sup_kappa import raise_best, violated_at
 from ...smt import query as smt
+from .closed_poly import row_ints, rows_of
+from .expanding import slopes_poly
 from .tables import residual_ints, w_mid_half
 
 ROUTE_CLOSED = "closed form (explicit engine)"
@@ -128,6 +130,17 @@ def _constant_radius(ctx, role, eng) -> TightestAnswer:
     return TightestAnswer("unknown", reason=r.reason, route=ROUTE_CLOSED, queries=r.queries)
 
 
+def _poly_pieces(eng, mname, amap, c, k, kp):
+    """:func:`explicit_tightest_kappa`'s pieces for a polyhedral norm or an enclosed map, per
+    row t_i (in the rows' own units: W_i = 1): (max|t_i·r − m_i| + H_i + A'_i·offset, A'_i, λd).
+    Only the enclosure's relaxation expanding is no closed form of the exact condition."""
+    exact, relaxed, _, _ = slopes_poly(eng, mname, amap)
+    if relaxed > eng.rel.beta >= exact:
+        raise ExplicitUnsupported(f"the map {mname} expands only under the enclosure's linear relaxation")
+    return [(row_ints(eng, row, k, kp).max_abs() + row.H + row.Ap * eng.rel.offset, row.Ap, c.lamd)
+            for row in rows_of(eng, mname, amap, c.u)]
+
+
 def explicit_tightest_kappa(ctx: CheckContext, role: str) -> tuple[Fraction | None, bool, Fraction]:
     """The smallest κ for which the step condition (Def. 3 for an acASR, Def. 2 for an
     acSR; the initial condition is not part of it) holds for every ε ≥ κ with the claimed
@@ -141,7 +154,9 @@ def explicit_tightest_kappa(ctx: CheckContext, role: str) -> tuple[Fraction | No
     when ``G_p > β``; otherwise its left end decides: ``κ ≥ A_p / (1 + β − G_p)`` (when that
     is ≥ ε0) or ``κ ≥ A_p − (β − G_p) ε0``.  Per (mode, input, edge, coordinate) only the
     cell maximising ``|r_i − m_i|`` matters.  (For scale = 0 the radius is the constant
-    offset: each piece holds for every κ or for none.)
+    offset: each piece holds for every κ or for none.)  A polyhedral norm or an enclosed
+    map has one piece per row t_i of the norm, with ``W_i = 1``, |t_i·r − m_i| for
+    |r_i − m_i|, H_i for h_i and A'_i for a_i (:mod:`.closed_poly`).
 
     Returns ``(κ*, attained, smallest β)``: κ* = max(0, max_p threshold_p) (attained: the
     conditions are closed, so κ* itself holds); ``None`` (attained False) when no κ works
@@ -201,6 +216,9 @@ def explicit_tightest_kappa(ctx: CheckContext, role: str) -> tuple[Fraction | No
             amap = eng.plant.maps[e.map]
             k = [kg[pc] for kg in eng.kgrid]
             kp = eng.kp_of(ps)
+            if eng.generic:
+                pieces += _poly_pieces(eng, e.map, amap, c, k, kp)
+                continue
             for i in range(n):
                 a_i = sum((abs(amap.A[i][j]) / W[j] for j in range(n)), Fraction(0))
                 m_i, h_i = w_mid_half(amap, i)
