@@ -209,12 +209,13 @@ def random_design(seed: int, *, max_cells: int = 400, norms=None, simple: bool =
 
 
 def with_directions(rng: random.Random, rel: Relation, n: int) -> Relation:
-    """An ∞-norm relation with a polyhedral norm: the axes (possibly scaled) and up to
-    ``8 − n`` more rational directions, 3–8 rows in all (other norms unchanged)."""
+    """An ∞-norm relation with a polyhedral norm: the axes (possibly scaled) and more
+    rational directions, 3–8 distinct rows in all (other norms unchanged)."""
     if rel.norm != "inf":
         return rel
     rows = [tuple(rng.choice((F(1), F(1), F(1, 2), F(2))) if j == i else F(0) for j in range(n)) for i in range(n)]
-    for _ in range(rng.randint(max(0, 3 - n), 8 - n)):
+    total = rng.randint(max(3, n), 8)
+    while len(rows) < total:
         row = tuple(F(rng.randint(-4, 4), rng.choice((2, 3, 4, 5))) for _ in range(n))
         if any(row) and row not in rows:
             rows.append(row)

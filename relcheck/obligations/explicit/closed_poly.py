@@ -204,7 +204,7 @@ def pairs_poly(eng, c, ei, mname, amap, pc, k, kp):
         i = int(coord[positions[0]])
         same = positions[coord[positions] == i]
         mag = info[i][0].magnitude()[same]
-        top = same[np.argsort(-mag, kind="stable")[:TRIES]] if mag.dtype != object else same[:TRIES]
+        top = same[np.argsort(-mag, kind="stable")[:TRIES]]
         out = [int(p) for p in top]
         for kj in k:
             out += [int(positions[int(np.argmax(kj[positions]))]), int(positions[int(np.argmin(kj[positions]))])]

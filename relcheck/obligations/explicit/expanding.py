@@ -85,6 +85,15 @@ def growth(norm, amap):
     for i, t in enumerate(norm.rows):
         g = [sum((t[k] * amap.A[k][j] for k in range(n)), Fraction(0)) for j in range(n)]
         spread = [sum((abs(t[k]) * rA[k][j] for k in range(n)), Fraction(0)) for j in range(n)]
+        if norm.diagonal:
+            # the box's best vertex is v_j = sgn(g_j)/W_j (|v_j| = 1/W_j at every vertex); where
+            # g_j = 0 only the enclosure needs v_j ≠ 0 (:func:`expanding`'s direction otherwise)
+            W = norm.weights
+            v = [Fraction(sgn(x)) / w if x else (1 / w if c else Fraction(0)) for x, c, w in zip(g, spread, W)]
+            val = sum((abs(x) / w + c / w for x, c, w in zip(g, spread, W)), Fraction(0))
+            if best is None or val > best[0]:
+                best = (val, v, i)
+            continue
         for v in norm.vertices:
             gv = sum((x * y for x, y in zip(g, v)), Fraction(0))
             val = abs(gv) + sum((c * abs(y) for c, y in zip(spread, v)), Fraction(0))
