@@ -23,18 +23,26 @@ The modules, in the order of a check:
   one successor at a time, the rest jointly);
 - :mod:`.closed_inf`, :mod:`.closed_one`, :mod:`.closed_two`: one successor in the ∞-norm
   (closed form), the 1-norm (vertex enumeration) and the 2-norm (exact NRA);
-- :mod:`.expanding`: the expanding direction of a map whose induced norm exceeds β;
+- :mod:`.closed_poly`: one successor for a polyhedral ∞-norm ‖v‖ = max_i |t_i·v| or an
+  enclosed (sampled) map, per norm row, with the enclosure term d bounded under the
+  symbolic engine's relaxation |ξ_j| ≤ M_j + e_j ρ(ε) (so both engines decide the same
+  condition; a witness of the relaxation alone is undecided);
+- :mod:`.expanding`: the expanding direction of a map whose induced norm exceeds β (for a
+  polyhedral norm or an enclosure: the largest growth over the unit ball's vertices);
 - :mod:`.joint`: several successors or matched inputs, one real-only query per signature;
 - :mod:`.api`: :func:`explicit_acasr_step`, :func:`explicit_acsr_step` and the replay of
   every violation;
 - :mod:`.tightest`: the closed-form tightest κ.
 
 A model with algebraic numbers is moved to nearby rationals (δ scaled slightly inward, ε
-and w clamped) and only reported once it replays exactly.
+and w clamped) and only reported once it replays exactly.  The enclosure term of a witness
+is replayed with its exact bound (relcheck.obligations.replay); when only the relaxation
+fails there, other witnesses are tried and then queries at single cells with the exact
+bound, and otherwise the group is undecided.
 """
-from .api import ROUTE_INF, ROUTE_LRA, ROUTE_NRA, ROUTE_ONE, explicit_acasr_step, explicit_acsr_step
+from .api import ROUTE_INF, ROUTE_LRA, ROUTE_NRA, ROUTE_ONE, ROUTE_POLY, explicit_acasr_step, explicit_acsr_step
 from .errors import ExplicitUnsupported
 from .tightest import explicit_tightest_kappa
 
-__all__ = ["ExplicitUnsupported", "ROUTE_INF", "ROUTE_LRA", "ROUTE_NRA", "ROUTE_ONE", "explicit_acasr_step",
+__all__ = ["ExplicitUnsupported", "ROUTE_INF", "ROUTE_LRA", "ROUTE_NRA", "ROUTE_ONE", "ROUTE_POLY", "explicit_acasr_step",
            "explicit_acsr_step", "explicit_tightest_kappa"]

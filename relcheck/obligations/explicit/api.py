@@ -7,8 +7,13 @@ The groups are visited in the symbolic engine's order: per mode and abstract inp
 :func:`..replay.replay_acasr_step` / :func:`..replay.replay_acsr_step`; a closed-form or
 rational witness that does not replay is an :class:`~relcheck.model.errors.InternalError`.
 
+Norms: weighted ∞-, 1- and 2-norms, and polyhedral ∞-norms (max_i |t_i·v|).  Enclosed
+(sampled) maps are decided for the ∞-type norms, under the enclosure's linear relaxation
+that the symbolic engine uses (:mod:`.closed_poly`); a witness of the relaxation alone is
+undecided, never a verdict.
+
 Not supported (verdict unknown with the reason): plant input boxes for Def. 2, nearest
-matching against a plant input box for Def. 3.
+matching against a plant input box for Def. 3, enclosed maps with the 1- and 2-norms.
 """
 from __future__ import annotations
 
@@ -26,6 +31,7 @@ ROUTE_INF = "explicit per-cell, exact integer arithmetic"
 ROUTE_ONE = ROUTE_INF + " (1-norm: exact vertex enumeration per distinct residual)"
 ROUTE_LRA = ROUTE_INF + " + real-only SMT (LRA) per distinct residual signature"
 ROUTE_NRA = "explicit lattice enumeration + exact nonlinear real arithmetic per distinct residual"
+ROUTE_POLY = ROUTE_INF + " (∞-type norm: one comparison per norm row; enclosed maps under the linear relaxation)"
 
 
 def clamp_ws(plant, mode, ws, u_of):
@@ -62,6 +68,8 @@ def _route(eng: Engine) -> str:
         return ROUTE_NRA
     if eng.queries:
         return ROUTE_LRA
+    if eng.generic:
+        return ROUTE_POLY
     return ROUTE_ONE if eng.norm == "1" else ROUTE_INF
 
 

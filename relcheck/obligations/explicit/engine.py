@@ -13,8 +13,9 @@ in this order:
    disabled at the cell (Def. 2), no matched input, no abstract successor in a target
    mode (drop semantics);
 3. **one successor at a time** (:meth:`Engine.pair_status`): the closed form of the
-   ∞-norm (:mod:`.closed_inf`), the vertex enumeration of the 1-norm (:mod:`.closed_one`),
-   the exact NRA query of the 2-norm (:mod:`.closed_two`), per distinct residual;
+   weighted ∞-norm (:mod:`.closed_inf`), of a polyhedral ∞-norm or an enclosed map
+   (:mod:`.closed_poly`), the vertex enumeration of the 1-norm (:mod:`.closed_one`), the
+   exact NRA query of the 2-norm (:mod:`.closed_two`), per distinct residual;
 4. **several successors in one target mode, several matched inputs**: a cell is cleared
    exactly when one successor (one input) covers alone; the rest is decided per distinct
    residual signature by a real-only query (:mod:`.joint`).

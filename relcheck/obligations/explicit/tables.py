@@ -215,11 +215,9 @@ class RowInts:
                 return np.zeros(len(A), dtype=bool)      # int64 residuals are below 2^62
             return np.asarray(A > max(ft, -1), dtype=bool)
         # |S·X − R| ≤ err: |R| > ft + err ⇒ |X| > tau;  |R| ≤ ft − err ⇒ |X| ≤ tau
-        hi_t, lo_t = ft + self.err, ft - self.err
-        sure = A > hi_t if hi_t < INT64_SAFE else np.zeros(len(A), dtype=bool)
-        never = A <= lo_t if lo_t >= 0 else np.zeros(len(A), dtype=bool)
-        if lo_t >= INT64_SAFE:
-            never = np.ones(len(A), dtype=bool)
+        hi_t, lo_t = ft + self.err, ft - self.err       # |R| < INT64_SAFE: clamp into int64's range
+        sure = A > max(hi_t, -1) if hi_t < INT64_SAFE else np.zeros(len(A), dtype=bool)
+        never = A <= min(lo_t, INT64_SAFE) if lo_t >= 0 else np.zeros(len(A), dtype=bool)
         out = sure
         open_ = np.flatnonzero(~sure & ~never)
         if len(open_):
