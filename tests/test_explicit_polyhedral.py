@@ -298,7 +298,7 @@ def test_exact_growth_beyond_beta_means_no_kappa_works():
 
 
 # ================================================================ tightest κ
-@pytest.mark.parametrize("seed", [0, 3, 5, 8, 13, 21])
+@pytest.mark.parametrize("seed", [0, 1, 6, 15, 31, 39])     # 1, 15, 31, 39: exact LPs (sup_kappa)
 @pytest.mark.parametrize("opt", ["d", "dr"])
 def test_tightest_kappa_is_confirmed_by_both_engines(seed, opt):
     d = _inf(seed, directions=True, radius="r" in opt)
