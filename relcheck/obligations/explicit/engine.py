@@ -13,8 +13,9 @@ in this order:
    disabled at the cell (Def. 2), no matched input, no abstract successor in a target
    mode (drop semantics);
 3. **one successor at a time** (:meth:`Engine.pair_status`): the closed form of the
-   ∞-norm (:mod:`.closed_inf`), the vertex enumeration of the 1-norm (:mod:`.closed_one`),
-   the exact NRA query of the 2-norm (:mod:`.closed_two`), per distinct residual;
+   weighted ∞-norm (:mod:`.closed_inf`), of a polyhedral ∞-norm or an enclosed map
+   (:mod:`.closed_poly`), the vertex enumeration of the 1-norm (:mod:`.closed_one`), the
+   exact NRA query of the 2-norm (:mod:`.closed_two`), per distinct residual;
 4. **several successors in one target mode, several matched inputs**: a cell is cleared
    exactly when one successor (one input) covers alone; the rest is decided per distinct
    residual signature by a real-only query (:mod:`.joint`).
@@ -28,13 +29,14 @@ import numpy as np
 from ...model.errors import InternalError
 from ...smt import query as smt
 from ..context import CheckContext
-from . import closed_inf, closed_one, closed_two, joint
-from .expanding import expanding
+from . import closed_inf, closed_one, closed_poly, closed_two, joint
+from .expanding import expanding, expanding_poly
 from .errors import ExplicitUnsupported
 from .records import FAIL, PASS, UNK, Cand, Violation
 from .tables import residual_ints, unique_rows, w_any
 
 _NO_PAIRS = (np.zeros(0, np.int64), np.zeros(0, np.int64))
+EXACT_TRIES = 3      # cells re-asked with the exact enclosure bound when a relaxed witness fails
 
 
 class Engine:
@@ -56,6 +58,11 @@ class Engine:
         self.single_cache: dict = {}
         self.joint_cache: dict = {}
         self.slope_cache: dict = {}
+        self.row_cache: dict = {}
+        # an ∞-type norm that is not weighted, or an enclosed map: the closed form of
+        # :mod:`.closed_poly` (weighted norms of exact maps keep :mod:`.closed_inf`)
+        self.generic = self.norm == "inf" and (not self.rm.norm.diagonal or any(
+            m.radius is not None for m in self.plant.maps.values()))
         self.smt2: list[str] = []
         self.lo, self.hi, self.empty = self._eps_range()
 
@@ -129,10 +136,9 @@ class Engine:
         # along the expanding direction, whatever the matched input and its successors
         if self.hi is None:
             for ei, e in enumerate(edges):
-                u = expanding(self, e.map, self.plant.maps[e.map])
-                if isinstance(u, list):
-                    ws = {(c.idx, ei): w_any(self.plant.maps[e.map]) for c in cands}
-                    return Violation(int(np.flatnonzero(cells)[0]), self.zero(), self.lo, ws, direction=u)
+                v = self._expanding(cells, cands, ei, e)
+                if v is not None:
+                    return v
         trivial, trivial_ws = self.trivial_failures(cells, cands, tgt)
         all_trivial = cells & np.logical_and.reduce(trivial)
         if all_trivial.any():
@@ -144,6 +150,26 @@ class Engine:
         if len(cands) == 1:
             return self._rest_one(mi, cells, cands[0], trivial[0], edges, tgt)
         return self._rest_joint(mi, cells, cands, trivial, trivial_ws, covered, edges, tgt)
+
+    def _expanding(self, cells, cands, ei, e) -> Violation | None:
+        """A violation along the expanding direction of edge ``e``'s map (ε unbounded), or
+        None.  Under the enclosure's relaxation alone (the exact map does not expand) the
+        group is undecided: :class:`ExplicitUnsupported`."""
+        amap = self.plant.maps[e.map]
+        ws = {(c.idx, ei): w_any(amap) for c in cands}
+        cell = int(np.flatnonzero(cells)[0])
+        if not self.generic:
+            u = expanding(self, e.map, amap)
+            return Violation(cell, self.zero(), self.lo, ws, direction=u) if isinstance(u, list) else None
+        got = expanding_poly(self, e.map, amap)
+        if got == "relaxed":
+            raise ExplicitUnsupported(f"the map {e.map} expands only under the enclosure's linear relaxation "
+                                      "(its exact growth is ≤ β < the relaxed one): undecided")
+        if got is None:
+            return None
+        direction, sig = got
+        dsign = {(c.idx, ei): (sig, e.map, c.u) for c in cands} if amap.radius is not None else {}
+        return Violation(cell, self.zero(), self.lo, ws, direction=direction, dsign=dsign)
 
     def trivial_failures(self, cells, cands, tgt):
         """Failures that do not depend on ξ, per candidate: a bool (N,) mask (a disabled
@@ -187,12 +213,27 @@ class Engine:
                 if len(cands) == 1:
                     bad = np.flatnonzero((status == FAIL) & (cnt == 1))
                     if len(bad):
-                        return witness(int(bad[0])), covered
+                        if not hasattr(witness, "order"):
+                            return witness(int(bad[0])), covered
+                        order = witness.order(bad)
+                        v = witness(order[0])
+                        v.more = [witness(p) for p in order[1:]]
+                        if v.relaxed:        # then the exact enclosure bound at a few cells
+                            v.more += [self._exact_pair(c, ei, e, int(pc[p]), int(ps[p])) for p in order[:EXACT_TRIES]]
+                        return v, covered
                 ok = np.zeros(N, dtype=bool)
                 ok[pc[status == PASS]] = True
                 cov &= ok
             covered.append(cov)
         return None, covered
+
+    def _exact_pair(self, c, ei, e, cell, succ):
+        """A deferred query for one (cell, successor) pair of an enclosed map with the
+        enclosure term's exact bound at the cell (:func:`.joint.at_cell`)."""
+        amap = self.plant.maps[e.map]
+        r = tuple(s - x for s, x in zip(self.point(succ), amap.apply(self.point(cell), c.u)))
+        clauses = ((c.idx, self.kappa + c.lamd, (self.opt(ei, e, (r,), c),)),)
+        return lambda: joint.at_cell(self, clauses, cell, {})
 
     def _rest_one(self, mi, cells, c, trivial, edges, tgt):
         """One candidate: the edges with several successors in the target mode, none
@@ -202,7 +243,10 @@ class Engine:
         for ei, e in enumerate(edges):
             t = tgt[ei]
             cnt = c.succ.count(t, N)
-            todo = np.flatnonzero(live & (cnt >= 2) & ~self._edge_covered(c, ei, e, t, live))
+            several = live & (cnt >= 2)
+            if not several.any():
+                continue
+            todo = np.flatnonzero(several & ~self._edge_covered(c, ei, e, t, live))
             if len(todo) == 0:
                 continue
             groups: dict = {}
@@ -210,7 +254,7 @@ class Engine:
                 res = self.residual_set(mi, int(cell), c, e, t)
                 groups.setdefault(res, int(cell))
             for res, cell in groups.items():
-                v = joint.joint(self, ((c.idx, self.kappa + c.lamd, ((ei, e.map, res),)),), cell, {})
+                v = joint.joint(self, ((c.idx, self.kappa + c.lamd, (self.opt(ei, e, res, c),)),), cell, {})
                 if v is not None:
                     return v
         return None
@@ -228,7 +272,7 @@ class Engine:
                     if tw[cell] >= 0:
                         ws0[(c.idx, int(tw[cell]))] = w_any(self.plant.maps[edges[int(tw[cell])].map])
                     continue
-                opts = tuple((ei, e.map, self.residual_set(mi, cell, c, e, tgt[ei])) for ei, e in enumerate(edges))
+                opts = tuple(self.opt(ei, e, self.residual_set(mi, cell, c, e, tgt[ei]), c) for ei, e in enumerate(edges))
                 clauses.append((c.idx, self.kappa + c.lamd, opts))
             groups.setdefault(tuple(clauses), (cell, ws0))
         for key, (cell, ws0) in groups.items():
@@ -245,6 +289,12 @@ class Engine:
         ok = np.zeros(N, dtype=bool)
         ok[pc[keep][status == PASS]] = True
         return ok
+
+    def opt(self, ei, e, res, c) -> tuple:
+        """One edge of a signature's clause: (edge index, map name, residuals, the plant
+        input for an enclosed map's term d, else None: exact maps keep sharing signatures
+        across inputs)."""
+        return ei, e.map, res, (c.u if self.plant.maps[e.map].radius is not None else None)
 
     def residual_set(self, mi, cell, c, e, t):
         """The exact residuals of the abstract successors of ``cell`` in target mode ``t``."""
@@ -266,6 +316,8 @@ class Engine:
             return np.zeros(0, dtype=np.int64), None
         k = [kg[pc] for kg in self.kgrid]
         kp = self.kp_of(ps)
+        if self.generic:
+            return closed_poly.pairs_poly(self, c, ei, e.map, amap, pc, k, kp)
         if self.norm == "inf":
             return closed_inf.pairs_inf(self, c, ei, amap, pc, k, kp)
         cols = [residual_ints(self.lat, amap, c.u, k, kp, i) for i in range(self.lat.n)]
@@ -307,7 +359,7 @@ class Engine:
             # tell the slope)  ε free: the query decides the single-successor problem exactly
             if self.norm == "1":
                 return closed_one.one_norm_far(self, amap, bc, r)
-            got = joint.query(self, ((0, bc, ((0, mname, (r,)),)),))
+            got = joint.query(self, ((0, bc, ((0, mname, (r,), None),)),))
             if got is None or got == "unknown":
                 return got
             return got.delta, got.eps, got.ws[(0, 0)], got.exact
@@ -321,15 +373,28 @@ class Engine:
         return None
 
     # ------------------------------------------------------------- witnesses
-    def witness(self, v: Violation, replay):
+    def _ds(self, v: Violation, xi, clamp):
+        """The enclosure terms of the witness at ξ: the model's values, and d_k = σ_k·(the
+        exact bound at ξ, u, w) for the closed forms' sign vectors."""
+        ds = {key: list(d) for key, d in v.ds.items()}
+        ws = clamp(v.ws)
+        for key, (sig, mname, u) in v.dsign.items():
+            b = self.plant.maps[mname].radius.bound(xi, u, ws.get(key) or None)
+            ds[key] = [s * x for s, x in zip(sig, b)]
+        return ds
+
+    def witness(self, v: Violation, replay, clamp=lambda ws: ws, quiet=False):
         """Replay the violation exactly; algebraic models are moved to nearby rationals
-        (δ scaled inward, ε clamped to its range, w clamped to W by the caller)."""
+        (δ scaled inward, ε clamped to its range, w clamped to W by ``clamp``).  A witness
+        of the enclosure's relaxation that does not replay is undecided (an unknown
+        reason), never an internal error."""
         xh = self.point(v.cell)
         if v.direction is not None:
             eps = max(self.lo, Fraction(1))
             for _ in range(400):
                 xi = tuple(a + self.rho(eps) * b for a, b in zip(xh, v.direction))
-                ce = replay(self.lat.k_of(v.cell), xi, eps, {key: list(w) for key, w in v.ws.items()})
+                ce = replay(self.lat.k_of(v.cell), xi, eps, {key: list(w) for key, w in v.ws.items()},
+                            self._ds(v, xi, clamp))
                 if ce is not None:
                     return ce
                 eps *= 2
@@ -344,9 +409,25 @@ class Engine:
         for t in tries:
             delta = [x * (1 - t) for x in v.delta]
             xi = tuple(a + b for a, b in zip(xh, delta))
-            ce = replay(self.lat.k_of(v.cell), xi, eps, {key: list(w) for key, w in v.ws.items()})
+            ce = replay(self.lat.k_of(v.cell), xi, eps, {key: list(w) for key, w in v.ws.items()},
+                        self._ds(v, xi, clamp))
             if ce is not None:
                 return ce
+        for alt in v.more:
+            if callable(alt):           # a query at one cell with the exact enclosure bound
+                alt = alt()
+                if alt is None:
+                    continue
+            ce = self.witness(alt, replay, clamp, quiet=True)
+            if ce is not None:
+                return ce
+        if v.relaxed:
+            if quiet:
+                return None
+            self.unknown.append(f"{self.oid}: cell {self.lat.k_of(v.cell)} fails only within the enclosure's linear "
+                                "relaxation (|ξ_j| ≤ M_j + e_j ρ(ε)), not for the exact sampled plant "
+                                "(docs/semantics.md §1.13): undecided")
+            return None
         if v.exact:
             raise InternalError(f"{self.oid}: explicit witness does not replay exactly: cell {self.lat.k_of(v.cell)} "
                                 f"δ={[str(x) for x in v.delta]} ε={v.eps} ws={v.ws}")
