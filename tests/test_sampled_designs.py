@@ -105,9 +105,9 @@ def test_step_verdict_matches_the_closed_form(name, kappa):
         margin = mp_of(kappa) * (1 + mp_of(BETA) - _phi()) - worst
     assert abs(margin) > mpmath.mpf(10) ** -6          # far from the edge: d (~2⁻⁷⁰) cannot tip it
     expected = "holds" if margin > 0 else "violated"
-    r = _run(design, engine="symbolic")
-    assert r.verdict == expected, (r.verdict, r.reason)
-    assert _run(design).verdict == expected            # auto: the symbolic engine decides enclosed maps
+    for engine in ("symbolic", "explicit", "auto"):        # auto: the explicit engine first for enclosed maps
+        r = _run(design, engine=engine)
+        assert r.verdict == expected, (engine, r.verdict, r.reason)
 
 
 def test_kappa_threshold_lies_between_tight_and_kappa_small():
@@ -118,9 +118,19 @@ def test_kappa_threshold_lies_between_tight_and_kappa_small():
     assert float(kstar) == pytest.approx(0.0224711, abs=1e-7)
 
 
-def test_explicit_engine_leaves_enclosed_maps_undecided():
-    r = _run(load_design(SAMPLED / "holds.toml"), engine="explicit")
-    assert r.verdict == "unknown" and "enclosed" in r.reason and "f" in r.reason
+def test_explicit_engine_decides_enclosed_maps_like_the_symbolic_one():
+    """The explicit engine's closed form with the enclosure term (docs/semantics.md §1.13)
+    and the symbolic engine agree on the violated design, each counterexample replayed."""
+    design = load_design(SAMPLED / "kappa-small.toml")
+    for engine in ("explicit", "symbolic"):
+        r = _run(design, engine=engine)
+        assert r.verdict == "violated" and r.counterexample.replayed, engine
+        data = r.counterexample.data
+        [branch] = data["branches"]
+        xi, u = [F(x) for x in data["plant_state"]], [F(x) for x in branch["plant_input"]]
+        d = [F(x) for x in branch["d"]]
+        assert design.plant.maps["f"].admits(xi, u, None, d)          # d within the exact bound
+        assert [F(x) for x in branch["plant_successor"]] == list(design.plant.maps["f"].apply(xi, u, None, d))
 
 
 def test_violated_counterexample_replays_with_d_within_the_bound():

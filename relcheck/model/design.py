@@ -128,6 +128,14 @@ class AffineMap:
             out.append(v)
         return tuple(out)
 
+    def clamp(self, xi, u, w=None, d=None):
+        """``d`` with each entry clamped to its exact bound at (ξ, u, w) (``d`` itself
+        without a radius): the nearest enclosure term this map can produce to a model of a
+        relaxed query (docs/semantics.md §1.13)."""
+        if d is None or self.radius is None:
+            return d
+        return tuple(max(-b, min(b, Fraction(x))) for x, b in zip(d, self.radius.bound(xi, u, w)))
+
     def admits(self, xi, u, w=None, d=None) -> bool:
         """Whether ``w`` is a disturbance and ``d`` an enclosure term this map can produce
         at (ξ, u): ``w ∈ W`` (none without E) and ``|d_i|`` within the radius bound (``d``

@@ -30,10 +30,11 @@ def explicit_fits(ctx: CheckContext, role: str) -> bool:
 
 def _step(kind: str):
     """Engine dispatch for the step conditions.  ``symbolic``: the SMT lattice encoding.
-    ``explicit``: the exact per-cell engine.  ``auto``: symbolic for the ∞ and 1 norms;
-    for the 2-norm (quadratic) the explicit engine's exact route first; and the other
-    engine whenever one answers *unknown* (a verdict is never upgraded to holds without
-    a decision)."""
+    ``explicit``: the exact per-cell engine.  ``auto``: symbolic for weighted ∞ and 1
+    norms of exact maps; the explicit engine first for the 2-norm (quadratic), a
+    polyhedral norm (2k disjuncts per query) or a sampled map (the enclosure term), where
+    its closed forms are 10–30× faster; and the other engine whenever one answers
+    *unknown* (a verdict is never upgraded to holds without a decision)."""
     def run(ctx: CheckContext) -> Result:
         from .explicit import explicit_acasr_step, explicit_acsr_step
         sym = def3.acasr_step if kind == "acASR" else def2.acsr_step
@@ -44,7 +45,10 @@ def _step(kind: str):
             return sym(ctx)
         if engine == "explicit":
             return exp(ctx)
-        first, second = (exp, sym) if ctx.relation(role).rel.norm == "2" else (sym, exp)
+        rm = ctx.relation(role)
+        explicit_first = (rm.rel.norm == "2" or not rm.norm.diagonal
+                          or any(m.radius is not None for m in rm.plant.maps.values()))
+        first, second = (exp, sym) if explicit_first else (sym, exp)
         if not explicit_fits(ctx, role):     # never materialise a huge lattice behind the user's back
             first, second = sym, None
         res = first(ctx)

@@ -34,6 +34,7 @@ from ..smt import query as smt
 from ..smt.task import SmtScopes, SmtTask, auto_batch, solve_tasks, submit_tasks, var_name
 from ..smt.text import Script, Term, and_, comment, not_, or_
 from .result import HOLDS, UNKNOWN, VIOLATED, Result
+from .strategy import Relaxed
 
 
 def pt(v) -> str:
@@ -53,10 +54,14 @@ def merged(oid, ref, parts, seconds, route) -> Result:
 class EdgeTerms:
     """The plant successor's terms along each (mode, edge, input) and their measurement
     formulas, built once: they do not depend on the state (the query's ξ is always
-    ``xi0..``, the disturbance of edge ``ei`` always ``w{ei}_p``)."""
+    ``xi0..``, the disturbance of edge ``ei`` always ``w{ei}_p``).  For enclosed maps the
+    enclosure term's bound uses ``xi_abs``, linear upper bounds of |ξ_j| (a superset of
+    the exact term: a model the exact plant does not produce is undecided, never a
+    counterexample; :func:`relaxed_replay`)."""
 
-    def __init__(self, plant):
+    def __init__(self, plant, xi_abs=None):
         self.plant = plant
+        self.xi_abs = xi_abs      # linear bounds of |ξ_j| for enclosed maps (encode.plant.successor)
         self._succ: dict = {}
         self._meas: dict = {}
 
@@ -72,7 +77,7 @@ class EdgeTerms:
         got = self._succ.get(key)
         if got is None:
             S = Script()
-            s = successor(S, self.plant.maps[e.map], xi, list(u), f"w{ei}")
+            s = successor(S, self.plant.maps[e.map], xi, list(u), f"w{ei}", self.xi_abs)
             out = self.plant.outputs[e.target]
             ts = level_terms(out, s.terms) if out.kind == "quantized" else []
             got = self._succ[key] = (s, ts, S.decls)
@@ -109,11 +114,16 @@ def solve_edges(timeout_ms, keep, q, T0: Script, items, build, replay, name, scr
     if keep:
         scripts.append(script_text(q.name, T0, T, r))
     cex = None
+    relaxed = None
     if r == smt.SAT:
-        cex = next((c for c in map(replay, items) if c is not None), None)
-        if cex is None:
+        cex, relaxed = first_replay(replay, items)
+        if cex is None and relaxed is None:
             raise InternalError(f"{q.name}: the solver's model does not replay")
     reason = q.reason
+    if relaxed is not None and cex is None:
+        q.pop()
+        unknown.append(f"{q.name}: {relaxed}")
+        return 1, None
     q.pop()
     if r != smt.UNKNOWN:
         return 1, cex
@@ -302,11 +312,40 @@ def _replayed(executor, q: _Query, timeout_ms) -> tuple:
     if a.status != smt.SAT:
         return None, f"satisfiable, but asked again for its model: {a.status} ({a.why(timeout_ms)})"
     m = a.model()
-    cex = next((c for c in (q.site.replay(m, it) for it in q.items) if c is not None), None)
-    if cex is None:
+    cex, relaxed = first_replay(lambda it: q.site.replay(m, it), q.items)
+    if cex is None and relaxed is None:
         raise InternalError(f"{q.name}: the solver's model does not replay")
-    return cex, ""
+    return cex, relaxed or ""
+
+
+def first_replay(replay, items) -> tuple:
+    """``(counterexample, None)`` for the first item whose replay gives one; else ``(None,
+    why)`` when some item's model is one only within the enclosure's linear relaxation
+    (:class:`relcheck.obligations.strategy.Relaxed`: undecided), else ``(None, None)``."""
+    relaxed = None
+    for it in items:
+        try:
+            cex = replay(it)
+        except Relaxed as exc:
+            relaxed = relaxed or str(exc)
+            continue
+        if cex is not None:
+            return cex, None
+    return None, relaxed
 
 
 def _kept(q: _Query, a) -> str:
     return script_text(q.name, q.site.T0, q.T, a.status)
+
+
+def relaxed_replay(amap, xi, u, w, d, replay):
+    """``replay(d')`` with the model's enclosure term ``d`` clamped to its exact bound
+    (:meth:`relcheck.model.design.AffineMap.clamp`); when clamping was needed and the
+    clamped point is no counterexample, the model is one of the relaxation only
+    (:class:`Relaxed`)."""
+    dc = amap.clamp(xi, u, w, d)
+    cex = replay(dc)
+    if cex is None and dc is not None and tuple(dc) != tuple(d):
+        raise Relaxed("the model violates the condition only within the enclosure's linear relaxation "
+                      "(docs/semantics.md §1.13), not for the exact sampled plant")
+    return cex

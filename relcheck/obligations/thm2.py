@@ -18,7 +18,9 @@ from ..runtime.executor import SerialExecutor, chunks, shared, ships_tasks
 from ..smt.text import Script, Term, and_, or_
 from ..systems.outputs import plant_output
 from . import bounds
-from .closed import EdgeTerms, Site, measured_failure, merged, names, pt, session, solve_edges, solve_sites
+from .closed import (EdgeTerms, Site, measured_failure, merged, names, pt, relaxed_replay, session, solve_edges,
+                     solve_sites)
+from .relation import xi_magnitudes
 from .result import Counterexample, Result, Timer
 
 OID, REF = "thm2.observer", "Thm. 2 (eq. def_R'(epsilon))"
@@ -58,12 +60,13 @@ class _Encoder:
     def __init__(self, ctx, obs, band):
         self.ctx, self.obs, self.band = ctx, obs, band
         self.rm, self.plant, self.grid = obs.rm, obs.rm.plant, obs.grid
-        self.edges = EdgeTerms(self.plant)
         self.points: dict = {}
         self.balls: dict = {}
         self.far: dict = {}
         self.xi = [Term.var(f"xi{i}") for i in range(self.plant.n)]
         self.eps = Term.var("eps")
+        # ξ lies in an observer candidate's ball of radius ρ(ε): |ξ_j| ≤ M_j + e_j ρ(ε)
+        self.edges = EdgeTerms(self.plant, xi_magnitudes(self.rm, self.eps))
 
     def point(self, sid):
         p = self.points.get(sid)
@@ -130,8 +133,10 @@ class _Encoder:
         ei, e = item
         s, _, _ = self.edges.successor(mode, ei, e, u_terms, self.xi)
         uv = tuple(u) if u is not None else tuple(m.values(u_terms))
-        return _replay(self.obs, b, j, mode, e, xs, m.values(self.xi), m.value(self.eps), uv,
-                       m.values(s.w) if s.w else None, self.band, m.values(s.d) if s.d else None)
+        xi, w = m.values(self.xi), m.values(s.w) if s.w else None
+        return relaxed_replay(self.plant.maps[e.map], xi, uv, w, m.values(s.d) if s.d else None,
+                              lambda d: _replay(self.obs, b, j, mode, e, xs, xi, m.value(self.eps), uv, w,
+                                                self.band, d))
 
     def read(self, site, items) -> tuple:
         """The variables :meth:`replay` reads along ``items``."""

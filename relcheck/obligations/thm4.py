@@ -22,7 +22,9 @@ from ..smt import query as smt
 from ..smt.text import Script, Term, and_, not_, or_
 from ..systems.outputs import plant_output
 from . import bounds
-from .closed import EdgeTerms, Site, measured_failure, merged, names, pt, session, solve_edges, solve_sites
+from .closed import (EdgeTerms, Site, measured_failure, merged, names, pt, relaxed_replay, session, solve_edges,
+                     solve_sites)
+from .relation import xi_magnitudes
 from .result import UNKNOWN, VIOLATED, Counterexample, Result, Timer
 
 OID, REF = "thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))"
@@ -60,9 +62,10 @@ class _Encoder:
         self.c, self.o, self.plant = K.c, K.o, K.c.plant
         cr, orl = self.c.rel, self.o.rel
         self.bmax, self.lmax = max(cr.beta, orl.beta), max(cr.lam, orl.lam)
-        self.edges = EdgeTerms(self.plant)
         self.xi = [Term.var(f"xi{i}") for i in range(self.plant.n)]
         self.e1, self.e2 = Term.var("eps1"), Term.var("eps2")
+        # ξ lies in a c-candidate's ball of radius ρ_c(ε1): |ξ_j| ≤ M_j + e_j ρ_c(ε1)
+        self.edges = EdgeTerms(self.plant, xi_magnitudes(self.c, self.e1))
         self.points: dict = {}
         self.balls: dict = {}
         self.lower: dict = {}
@@ -141,8 +144,10 @@ class _Encoder:
         qid, mode, xh, xc, u, dterm = site
         ei, e = item
         s, _, _ = self.edges.successor(mode, ei, e, u, self.xi)
-        return _replay(self.K, qid, mode, e, xh, xc, u, dterm, self.band, xi=m.values(self.xi), e1=m.value(self.e1),
-                       e2=m.value(self.e2), w=m.values(s.w) if s.w else None, d=m.values(s.d) if s.d else None)
+        xi, w = m.values(self.xi), m.values(s.w) if s.w else None
+        return relaxed_replay(self.plant.maps[e.map], xi, u, w, m.values(s.d) if s.d else None,
+                              lambda d: _replay(self.K, qid, mode, e, xh, xc, u, dterm, self.band, xi=xi,
+                                                e1=m.value(self.e1), e2=m.value(self.e2), w=w, d=d))
 
     def read(self, site, items) -> tuple:
         """The variables :meth:`replay` reads along ``items``."""

@@ -157,9 +157,11 @@ def _exact(ctx, role, step, init_k, executor=None):
     if kstar > 0 and kx >= init_k:
         checks["below"] = (_below(kstar), VIOLATED)
     exp = explicit_acasr_step if rm.rel.kind == "acASR" else explicit_acsr_step
+    engines = [("explicit", exp)] if _explicit_only(rm) else [("symbolic", partial(step, executor=executor)),
+                                                              ("explicit", exp)]
     seen = {}
     for name, (k, want) in checks.items():
-        for engine, fn in (("symbolic", partial(step, executor=executor)), ("explicit", exp)):
+        for engine, fn in engines:
             r = fn(ctx, role, kappa=k)
             seen[f"{name}:{engine}"] = r.verdict
             if r.verdict in (HOLDS, VIOLATED) and r.verdict != want:
@@ -171,13 +173,23 @@ def _exact(ctx, role, step, init_k, executor=None):
     relaxed = "" if all(m.radius is None for m in rm.plant.maps.values()) else (
         "; enclosed maps: κ* of the enclosure's linear relaxation |ξ_j| ≤ M_j + e_j ρ(ε), an upper bound of the "
         "exact κ*")
+    decided = [e for e, _ in engines if seen[f"at:{e}"] in (HOLDS, VIOLATED)]
+    by = (" and ".join(decided) + " queries") if decided else "no engine (every confirmation was undecided)"
+    skipped = ("; the symbolic confirmation is not run for a polyhedral norm or a sampled map (its queries at κ* "
+               "stay undecided for minutes; `relcheck check --engine symbolic` asks them)") if len(engines) == 1 else ""
     got = {"tightest_kappa": to_json_number(kstar), "attained": attained, "tightest_kappa_text": text,
-           "confirmation": seen["at:symbolic"], "confirmations": seen,
-           "route": f"{ans.route}, confirmed by exact symbolic and explicit queries at κ* "
-                    f"({'holds' if attained else 'violated'}){below}{relaxed}"}
+           "confirmation": seen.get("at:symbolic", seen["at:explicit"]), "confirmations": seen,
+           "route": f"{ans.route}, confirmed by exact {by} at κ* "
+                    f"({'holds' if attained else 'violated'}){below}{relaxed}{skipped}"}
     if "below" in checks and attained:      # violated at the first, holds at the second
         got["bracket"] = [to_json_number(checks["below"][0]), to_json_number(kstar)]
     return got, ""
+
+
+def _explicit_only(rm) -> bool:
+    """Whether κ* is confirmed by the explicit engine alone: a polyhedral norm or a sampled
+    map, where the symbolic queries at the boundary κ* do not finish in useful time."""
+    return not rm.norm.diagonal or any(m.radius is not None for m in rm.plant.maps.values())
 
 
 def _optimise(ctx, role, step, init_k, why, executor=None) -> dict:

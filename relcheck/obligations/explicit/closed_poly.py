@@ -61,6 +61,7 @@ class Row:
 
 
 def enclosed(amap) -> bool:
+    """Whether the map is a validated enclosure (a sampled map with radii, §1.13)."""
     return amap.radius is not None
 
 
