@@ -30,7 +30,6 @@ def _box_system(shape, n_inputs, base, width, rng_seed=0):
     strides = np.cumprod((1,) + shape[::-1])[:-1][::-1].astype(np.int64)
     offs = np.array(np.meshgrid(*[np.arange(wmax)] * d, indexing="ij")).reshape(d, -1).T  # (wmax^d, d)
     S = len(offs)
-    src_all, inp_all, dst_all = [], [], []
     # build per input: arrays (n, S) with a mask; then interleave to sort by (src, inp)
     dsts = np.empty((n, n_inputs, S), dtype=np.int64)
     mask = np.zeros((n, n_inputs, S), dtype=bool)

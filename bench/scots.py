@@ -278,7 +278,7 @@ def relcheck_side(emit, design, repeat=5, budget=20.0):
     ws, cs, res_s = runs(lambda: safety(g.system, safe), repeat, budget)
     if res_s.n_winning != res.n_winning:
         raise AssertionError("safety() and synthesize_spec disagree")
-    del g, sysm, res_s
+    g = sysm = res_s = None              # freed before the next measurement
     gc.collect()
     peak, _ = traced_peak_mb(built)
     emit({**info, "abstraction": {**abst, "tracemalloc_peak_mib": peak, "rss_growth_mib": rss_growth,

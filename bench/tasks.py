@@ -42,14 +42,14 @@ def lazy_check(emit, families=FAMILIES, side=30):
 # --------------------------------------------------------------- symbolic c.acasr.step
 def sym_step(emit, family, side, kappa, repeat=3, budget=30.0, timeout_s=600.0):
     """c.acasr.step with the symbolic engine on a side × side c-lattice (lazy grid)."""
-    from relcheck.obligations import relation_checks as rc
+    from relcheck.obligations.def3 import acasr_step
     from .lazy import lazy_context
     design = _family(family)(side)
     k = _kappa(kappa)
 
     def once():
         ctx = lazy_context(design, timeout_s=timeout_s)
-        return rc.acasr_step(ctx, kappa=k)
+        return acasr_step(ctx, kappa=k)
     extra = {}
     if side * side <= 10 ** 4:     # small lattices: how many (state, input) pairs are enabled at all
         from relcheck.systems.abstraction import build_abstraction
@@ -82,7 +82,6 @@ def explicit(emit, family, side, ops=("proof", "cex", "tightest_closed", "tighte
     """Build the c-abstraction once (timed), then run the explicit engine's checks on it.
     ``tightest_auto`` is the library's ``tightest_kappa`` (closed form + symbolic
     confirmation queries at κ* and κ* − 10⁻¹²)."""
-    from relcheck.systems.abstraction import build_abstraction
     from relcheck.obligations.context import CheckContext, Options
     from relcheck.obligations.explicit import explicit_acasr_step, explicit_tightest_kappa
     from relcheck.obligations.tightest import tightest_kappa
@@ -122,7 +121,6 @@ def explicit(emit, family, side, ops=("proof", "cex", "tightest_closed", "tighte
 def abstraction(emit, kind, side=None, shape=None, repeat=3, budget=30.0):
     """build_abstraction(design, 'c'): kind 'P' (the paper's 4-mode plant, side × side
     c-lattice) or 'dcdc' (one-mode affine plant on a shape[0] × shape[1] lattice, 2 inputs)."""
-    from relcheck.systems.abstraction import build_abstraction
     from .designs import diag_design, paper_scaled
     design = paper_scaled(side) if kind == "P" else diag_design(shape=tuple(shape))
     base = rss_mb()
@@ -178,7 +176,6 @@ def synthesis(emit, shape_kind, shape, repeat=5, budget=30.0):
 def paper_synthesis(emit, repeat=10, budget=10.0):
     """synthesize_spec on the paper's Ŝ (fresh system each time, so the Game is built),
     and build_sc."""
-    from relcheck.systems.abstraction import build_abstraction
     from relcheck.synthesis.fixpoints import build_sc, synthesize_spec
     from .designs import paper
     d = paper()
@@ -219,7 +216,7 @@ def observer(emit, o_eta, repeat=1, budget=60.0):
     changed (κ' = η'), and their obligations (ctrl.nonblocking, thm2, thm3, thm4 in the
     band), through relcheck.pipeline.output_feedback as certify runs them.  Ŝ_C is synthesised
     first (untimed here).  One process, then (repeat > 1) the CLI's default workers."""
-    from relcheck.obligations import relation_checks as rc
+    from relcheck.obligations.def2 import acsr_step
     from relcheck.obligations.context import CheckContext, Options
     from relcheck.pipeline.output_feedback import output_feedback
     from relcheck.synthesis.fixpoints import build_sc, synthesize_spec
@@ -242,7 +239,7 @@ def observer(emit, o_eta, repeat=1, budget=60.0):
         if i == 0:
             ctx = CheckContext(d, Options(timeout_s=600))
             og = ctx.relation("o").grid
-            ostep = rc.acsr_step(ctx)
+            ostep = acsr_step(ctx)
             emit({"o_states": og.system.n_states, "o_transitions": og.system.n_transitions,
                   "o_acsr_step": ostep.verdict, "o_acsr_step_s": ostep.seconds})
         K, res, sc, row = once(1)

@@ -12,7 +12,7 @@ import shutil
 import sys
 from pathlib import Path
 
-DESIGNS = ("mizoguchi-ushio-2016", "quantized-inputs")
+DESIGNS = ("mizoguchi-ushio-2016", "quantized-inputs", "dcdc-boost")
 
 
 def regenerate(name: str, root: Path, jobs: int = 1, progress=None):

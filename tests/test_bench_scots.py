@@ -5,7 +5,6 @@ recorded sample, so no compiler is needed and nothing here depends on timing."""
 from __future__ import annotations
 
 import json
-import stat
 import sys
 from pathlib import Path
 

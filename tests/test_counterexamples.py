@@ -35,7 +35,6 @@ from relcheck.model.design import (AffineMap, Box, Design, Edge, GridAbstraction
 from relcheck.model.numbers import fmt
 from relcheck.obligations.catalogue import CATALOGUE, run_obligations
 from relcheck.obligations.context import CheckContext, Options
-from relcheck.obligations.replay import replay_acasr_step, replay_acsr_step
 
 ROOT = Path(__file__).parent.parent
 CASES = sorted((ROOT / "tests" / "designs" / "cases").glob("*.toml"))

@@ -1,4 +1,4 @@
-"""Differential tests: the symbolic engine (relation_checks: SMT over the lattice) and the
+"""Differential tests: the symbolic engine (def2 / def3: SMT over the lattice) and the
 explicit engine (explicit: exact per cell) agree on random small affine designs
 (tests/designs/gen.py), every violation replays, and the explicit closed-form tightest κ is
 confirmed by the symbolic engine (holds at κ*, violated just below it).
@@ -21,10 +21,11 @@ sys.path.insert(0, str(Path(__file__).parent))
 from designs.gen import random_design  # noqa: E402
 
 from relcheck.obligations import explicit as ex  # noqa: E402
-from relcheck.obligations import relation_checks as rc  # noqa: E402
+from relcheck.obligations.def2 import acsr_step  # noqa: E402
+from relcheck.obligations.def3 import acasr_step  # noqa: E402
 from relcheck.obligations.context import CheckContext, Options  # noqa: E402
 
-ENGINES = {"c": (rc.acasr_step, ex.explicit_acasr_step), "o": (rc.acsr_step, ex.explicit_acsr_step)}
+ENGINES = {"c": (acasr_step, ex.explicit_acasr_step), "o": (acsr_step, ex.explicit_acsr_step)}
 TINY = F(1, 10 ** 9)
 
 

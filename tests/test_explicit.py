@@ -13,7 +13,8 @@ from relcheck.model.design import (AffineMap, Box, Design, Edge, GridAbstraction
 from relcheck.io.loader import load_design
 from relcheck.obligations import explicit as ex
 from relcheck.obligations.explicit import tables as ex_tables
-from relcheck.obligations import relation_checks as rc
+from relcheck.obligations.def2 import acsr_step
+from relcheck.obligations.def3 import acasr_step
 from relcheck.obligations.context import CheckContext
 
 ETA = F(5, 1000)
@@ -97,7 +98,7 @@ def test_paper_drop_semantics_violated_at_the_domain_edge(paper):
     mapname = b["edge"].split("(")[1].rstrip(")")
     nominal = d.plant.maps[mapname].apply([F(x) for x in ce["cell"]["point"]], [F(x) for x in ce["abstract_input"]])
     assert not lat.contains_k(lat.round_point(nominal))
-    assert rc.acasr_step(c2).verdict == "violated"
+    assert acasr_step(c2).verdict == "violated"
 
 
 def test_paper_two_norm_violated_at_eta(paper):
@@ -119,7 +120,7 @@ def test_paper_one_norm_agrees_with_symbolic(paper):
     c1 = CheckContext(_with_relation(paper, "c", norm="1"))
     for kappa in (F(1, 100), F(1, 200)):
         e = ex.explicit_acasr_step(c1, kappa=kappa)
-        s = rc.acasr_step(c1, kappa=kappa)
+        s = acasr_step(c1, kappa=kappa)
         assert e.verdict == s.verdict
     assert ex.explicit_acasr_step(c1, kappa=F(1, 100)).verdict == "holds"
     r = ex.explicit_acasr_step(c1, kappa=F(1, 200))
@@ -134,12 +135,12 @@ def test_bounded_epsilon_range(paper):
     big = ex.explicit_acasr_step(c0, kappa=F(1, 100))
     assert big.verdict == "violated"
     assert F(big.counterexample.data["epsilon"]) > F(1, 100)
-    assert rc.acasr_step(c0, kappa=F(1, 100)).verdict == "violated"
+    assert acasr_step(c0, kappa=F(1, 100)).verdict == "violated"
     assert ex.explicit_acasr_step(c0, kappa=F(1, 100), eps_max=F(1, 100)).verdict == "holds"
-    assert rc.acasr_step(c0, kappa=F(1, 100), eps_max=F(1, 100)).verdict == "holds"
+    assert acasr_step(c0, kappa=F(1, 100), eps_max=F(1, 100)).verdict == "holds"
     r = ex.explicit_acasr_step(c0, kappa=F(1, 100), eps_max=F(101, 10000))
     assert r.verdict == "violated"
-    assert rc.acasr_step(c0, kappa=F(1, 100), eps_max=F(101, 10000)).verdict == "violated"
+    assert acasr_step(c0, kappa=F(1, 100), eps_max=F(101, 10000)).verdict == "violated"
     assert ex.explicit_tightest_kappa(c0, "c")[0] is None
 
 
@@ -197,10 +198,10 @@ def test_two_maps_into_one_mode_use_the_joint_route():
     maps = {"f": AffineMap(A=zero, B=zero, E=((F(1),),), W=Box((F(0),), (F(1, 10),))),
             "g": AffineMap(A=zero, B=zero, c=(F(1, 10),))}
     d = _design_1d(maps, [Edge("m", "m", "f"), Edge("m", "m", "g")], [(F(0),)], kappa=F(1, 20), beta=F(0))
-    res = _agree(d, [F(1, 25), F(49, 1000), F(1, 20), F(3, 40), F(1, 10)], "c", ex.explicit_acasr_step, rc.acasr_step)
+    res = _agree(d, [F(1, 25), F(49, 1000), F(1, 20), F(3, 40), F(1, 10)], "c", ex.explicit_acasr_step, acasr_step)
     assert [r.verdict for r in res] == ["violated", "violated", "holds", "holds", "holds"]
     assert all(r.queries > 0 and r.route == ex.ROUTE_LRA for r in res[:4])
-    res = _agree(d, [F(49, 1000), F(1, 20)], "o", ex.explicit_acsr_step, rc.acsr_step)
+    res = _agree(d, [F(49, 1000), F(1, 20)], "o", ex.explicit_acsr_step, acsr_step)
     assert [r.verdict for r in res] == ["violated", "holds"]
     with pytest.raises(ex.ExplicitUnsupported):
         ex.explicit_tightest_kappa(CheckContext(d), "c")
@@ -213,7 +214,7 @@ def test_several_matched_inputs_share_the_plant_state():
     pairs = (((F(0),), (F(-1, 10),)), ((F(0),), (F(1, 10),)))
     d = _design_1d(maps, [Edge("m", "m", "f")], [(F(-1, 10),), (F(1, 10),)], ainputs=[(F(0),)],
                    kappa=F(1, 20), beta=F(1, 2), matching=InputMatching("pairs", pairs=pairs))
-    res = _agree(d, [F(1, 40), F(1, 20), F(1, 10), F(3, 20), F(1, 5)], "c", ex.explicit_acasr_step, rc.acasr_step)
+    res = _agree(d, [F(1, 40), F(1, 20), F(1, 10), F(3, 20), F(1, 5)], "c", ex.explicit_acasr_step, acasr_step)
     assert {r.verdict for r in res} == {"holds", "violated"}
     with pytest.raises(ex.ExplicitUnsupported):
         ex.explicit_tightest_kappa(CheckContext(d), "c")
@@ -228,10 +229,10 @@ def test_disabled_abstract_input_violates_def2():
     r = ex.explicit_acsr_step(c, "o")
     assert r.verdict == "violated"
     assert r.counterexample.data["branches"][0]["reason"] == "disabled at the cell"
-    assert rc.acsr_step(c, "o").verdict == "violated"
+    assert acsr_step(c, "o").verdict == "violated"
     assert ex.explicit_tightest_kappa(c, "o")[0] is None
     # Def. 3 only quantifies over enabled inputs: it holds
-    assert ex.explicit_acasr_step(c, "c").verdict == rc.acasr_step(c, "c").verdict == "holds"
+    assert ex.explicit_acasr_step(c, "c").verdict == acasr_step(c, "c").verdict == "holds"
 
 
 def test_disturbance_is_absorbed_by_kappa():
@@ -246,8 +247,8 @@ def test_disturbance_is_absorbed_by_kappa():
     assert ex.explicit_acasr_step(c, "c", kappa=kstar).verdict == "holds"
     below = ex.explicit_acasr_step(c, "c", kappa=kstar - F(1, 10 ** 9))
     assert below.verdict == "violated" and below.counterexample.data["branches"][0]["w"] is not None
-    assert rc.acasr_step(c, "c", kappa=kstar).verdict == "holds"
-    assert rc.acasr_step(c, "c", kappa=kstar - F(1, 10 ** 9)).verdict == "violated"
+    assert acasr_step(c, "c", kappa=kstar).verdict == "holds"
+    assert acasr_step(c, "c", kappa=kstar - F(1, 10 ** 9)).verdict == "violated"
 
 
 def test_plant_input_box_is_unknown_for_def2(paper):
@@ -290,8 +291,8 @@ def test_huge_denominators_take_the_exact_big_integer_path():
     kstar, attained, _ = ex.explicit_tightest_kappa(c, "c")
     assert attained and F(1, 40) < kstar <= F(1, 20)
     assert ex.explicit_acasr_step(c, "c", kappa=kstar).verdict == "holds"
-    assert rc.acasr_step(c, "c", kappa=kstar).verdict == "holds"
+    assert acasr_step(c, "c", kappa=kstar).verdict == "holds"
     tiny = F(1, big * 10)
     r = ex.explicit_acasr_step(c, "c", kappa=kstar - tiny)
     assert r.verdict == "violated" and r.counterexample.replayed
-    assert rc.acasr_step(c, "c", kappa=kstar - tiny).verdict == "violated"
+    assert acasr_step(c, "c", kappa=kstar - tiny).verdict == "violated"

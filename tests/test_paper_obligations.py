@@ -6,7 +6,7 @@ import pytest
 from relcheck.io.loader import load_design
 from relcheck.obligations.catalogue import run_obligations
 from relcheck.obligations.context import CheckContext
-from relcheck.obligations import relation_checks as rc
+from relcheck.obligations.def3 import acasr_step
 
 
 @pytest.fixture(scope="module")
@@ -40,7 +40,7 @@ def test_output_condition_counterexample_replays(results):
 
 
 def test_kappa_too_small_is_violated_with_replayed_counterexample(ctx):
-    r = rc.acasr_step(ctx, kappa=F(4, 1000))
+    r = acasr_step(ctx, kappa=F(4, 1000))
     assert r.verdict == "violated"
     ce = r.counterexample
     assert ce.replayed
@@ -49,7 +49,7 @@ def test_kappa_too_small_is_violated_with_replayed_counterexample(ctx):
 
 
 def test_kappa_099_eta_violated(ctx):
-    r = rc.acasr_step(ctx, kappa=F(99, 100) * F(5, 1000))
+    r = acasr_step(ctx, kappa=F(99, 100) * F(5, 1000))
     assert r.verdict == "violated" and r.counterexample.replayed
 
 
@@ -57,7 +57,7 @@ def test_drop_semantics_violates_the_step_at_the_domain_edge():
     from dataclasses import replace
     d = load_design()
     d2 = replace(d, abstractions={**d.abstractions, "c": replace(d.abstractions["c"], out_of_domain="drop")})
-    r = rc.acasr_step(CheckContext(d2))
+    r = acasr_step(CheckContext(d2))
     assert r.verdict == "violated" and r.counterexample.replayed
     ce = r.counterexample.data
     # near the upper edge x̂1 ≤ 0.4 the successor under û = 0.064 leaves the domain and the

@@ -49,3 +49,19 @@ def test_quantized_certificate_is_current(tmp_path):
     from relcheck.io.loader import load_design
     cert = certify(load_design("quantized-inputs"))
     assert summary(certification_json(cert)) == summary(_committed("quantized-inputs"))
+
+
+def test_dcdc_boost_certificate_is_current():
+    """The boost converter (state feedback, plant-level safety): the committed certificate is
+    what certify gives now, and it claims the written safe set for the real plant."""
+    from relcheck.pipeline.certify import certify
+    from relcheck.io.loader import load_design
+    fresh = certification_json(certify(load_design("dcdc-boost")))
+    rep = _committed("dcdc-boost")
+    assert summary(fresh) == summary(rep)
+    v = {o["id"]: o for o in rep["obligations"]}
+    assert rep["verdict"] == "certified"
+    assert v["thm1.state-feedback"]["verdict"] == "holds" and v["spec.plant"]["verdict"] == "holds"
+    assert v["spec.plant"]["details"].get("part_of_verdict") is not False    # guarantee = "plant"
+    assert "thm4.closed-loop" not in v and "o.acsr.step" not in v            # no o-relation
+    assert rep["sizes"]["c_abstraction_states"] == 801 * 801

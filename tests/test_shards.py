@@ -28,8 +28,8 @@ from relcheck.io.loader import load_design
 from relcheck.obligations import closed, thm2, thm4
 from relcheck.obligations.context import CheckContext, Options
 from relcheck.obligations.result import Counterexample
-from relcheck.runtime.executor import ForkExecutor, SerialExecutor, TaskFailed, make_executor, ships_tasks
-from relcheck.smt.task import SmtAnswer, SmtScopes, SmtTask
+from relcheck.runtime.executor import ForkExecutor, SerialExecutor, make_executor, ships_tasks
+from relcheck.smt.task import SmtAnswer, SmtScopes
 from relcheck.smt.text import Script
 
 HERE = Path(__file__).parent / "designs"

@@ -28,7 +28,8 @@ from designs.gen import random_design  # noqa: E402
 from relcheck.io.loader import load_design  # noqa: E402
 from relcheck.model.design import (AffineMap, Box, Design, DMap, Edge, GridAbstraction, InitialState,  # noqa: E402
                                    InputMatching, InputSet, Output, Plant, Relation)
-from relcheck.obligations import relation_checks as rc  # noqa: E402
+from relcheck.obligations.def2 import acsr_step  # noqa: E402
+from relcheck.obligations.def3 import acasr_step  # noqa: E402
 from relcheck.obligations.context import CheckContext, Options  # noqa: E402
 from relcheck.obligations.explicit import explicit_acasr_step, explicit_acsr_step  # noqa: E402
 from relcheck.obligations.explicit.tightest import explicit_tightest  # noqa: E402
@@ -131,7 +132,7 @@ TABLE = [
 def _decide(ctx, role, kappa):
     """The verdicts of both engines at κ (the explicit engine has no input box in Def. 2)."""
     rel = ctx.relation(role).rel
-    sym = rc.acasr_step if rel.kind == "acASR" else rc.acsr_step
+    sym = acasr_step if rel.kind == "acASR" else acsr_step
     exp = explicit_acasr_step if rel.kind == "acASR" else explicit_acsr_step
     return {r.verdict for r in (sym(ctx, role, kappa=kappa), exp(ctx, role, kappa=kappa))} - {"unknown"}
 

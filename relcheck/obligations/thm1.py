@@ -117,7 +117,7 @@ def _verdict(ctx, cert) -> Result:
         return Result(OID, REF, "", UNKNOWN, 0, 0, "direct",
                       reason="c.acasr.monotone is violated but its counterexample does not transfer to S_C")
     # Def. 3, cond. 1 on S_C's initial states
-    from .relation_checks import acasr_init
+    from .def3 import acasr_init
     ini = hyp["c.acasr.init"]
     if ini is None or ini.verdict != HOLDS:
         r = acasr_init(ctx, "c", oid=OID, only=set(init))

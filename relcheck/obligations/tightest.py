@@ -30,7 +30,8 @@ from fractions import Fraction
 from functools import partial
 
 from ..model.numbers import fmt, to_json_number
-from . import relation_checks as rc
+from .def2 import acsr_step
+from .def3 import acasr_step
 from .catalogue import explicit_fits
 from .context import CheckContext
 from .explicit import ExplicitUnsupported, explicit_acasr_step, explicit_acsr_step
@@ -109,7 +110,7 @@ def tightest_kappa(ctx: CheckContext, role: str, executor=None) -> dict:
     exact route of the explicit engine for the ∞- and 1-norms, the bisection for the
     2-norm, the optimiser as the last resort."""
     rm = ctx.relation(role)
-    step = rc.acasr_step if rm.rel.kind == "acASR" else rc.acsr_step
+    step = acasr_step if rm.rel.kind == "acASR" else acsr_step
     init_k = _init_kappa(ctx, role)
     out = {"claimed_kappa": fmt(rm.rel.kappa), "beta": fmt(rm.rel.beta), "norm": rm.rel.norm}
     sb = smallest_beta(ctx, role)

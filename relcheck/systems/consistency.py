@@ -26,11 +26,11 @@ def consistent_inf(plant, amap, u, xi_balls, xp_balls, out_mode, y, u_cell=None,
     None when the elimination is too large."""
     n = plant.n
     if xi_balls:
-        box = _slabs(xi_balls)
+        box = _slabs_memo(xi_balls, memo)
         if box is None:
             return False
     if xp_balls:
-        pbox = _slabs(xp_balls)
+        pbox = _slabs_memo(xp_balls, memo)
         if pbox is None:
             return False
     key = (id(amap), u, out_mode, y, None if u_cell is None else tuple(u_cell))
@@ -39,7 +39,7 @@ def consistent_inf(plant, amap, u, xi_balls, xp_balls, out_mode, y, u_cell=None,
         got = _static_rows(plant, amap, u, out_mode, y, u_cell)
         got = got + (_static_rows(plant, amap, u, out_mode, y, u_cell, measurement=False)[3],)
         if memo is not None:
-            memo[key] = got + (amap,)        # the map is kept alive with its id
+            memo[key] = got = got + (amap, {})   # the map is kept alive with its id; rows per direction
     eye, coef, const, static, nv = got[:5]
     if static is False:
         return False
@@ -51,9 +51,13 @@ def consistent_inf(plant, amap, u, xi_balls, xp_balls, out_mode, y, u_cell=None,
             rows.append((t + pad, hi, False))
             rows.append((tuple(-x for x in t) + pad, -lo, False))
     if xp_balls:
+        along = got[7] if len(got) > 7 else {}
         for t, (lo, hi) in pbox.items():
-            a = tuple(sum((t[i] * coef[i][0][j] for i in range(n) if t[i]), Fraction(0)) for j in range(nv))
-            k = sum((t[i] * const[i] for i in range(n) if t[i]), Fraction(0))
+            ak = along.get(t)
+            if ak is None:          # t·(A, E, B) and t·(c + B u): fixed per (map, input, direction)
+                ak = along[t] = (tuple(sum((t[i] * coef[i][0][j] for i in range(n) if t[i]), Fraction(0)) for j in range(nv)),
+                                 sum((t[i] * const[i] for i in range(n) if t[i]), Fraction(0)))
+            a, k = ak
             slack = sum((abs(t[i]) * b[i] for i in range(n)), Fraction(0)) if b else Fraction(0)
             rows.append((a, hi - k + slack, False))
             rows.append((tuple(-x for x in a), k - lo + slack, False))
@@ -103,6 +107,18 @@ def _static_rows(plant, amap, u, out_mode, y, u_cell, measurement=True):
             cst = sum((row[i] * const[i] for i in range(n)), Fraction(0))
             rows += lp.output_rows(a, cst, Fraction(y[r]), out.step, out.ties)
     return eye, coef, const, lp.integer_rows(rows), nv
+
+
+def _slabs_memo(balls, memo):
+    """:func:`_slabs`, remembered in ``memo`` by the balls' exact data (a controller asks
+    about the same few balls for every measurement and edge)."""
+    if memo is None:
+        return _slabs(balls)
+    key = ("slabs",) + tuple((id(norm), tuple(c), r) for norm, c, r in balls)
+    got = memo.get(key)
+    if got is None:
+        got = memo[key] = (_slabs(balls), [norm for norm, _, _ in balls])   # the norms kept alive with their ids
+    return got[0]
 
 
 def _slabs(balls):

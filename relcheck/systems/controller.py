@@ -163,14 +163,34 @@ class OFController:
         measurements that no plant state consistent with both components gives are left out."""
         cands, b = key
         j, u, jo = self.matched_inputs(v, cands)
+        near = self._measurable(cands, v)
         succ = {}
         for y, b2 in self.observer.successors(b, jo).items():
+            if y not in near:
+                continue   # no successor candidate's ball measures y': _update would be empty
             c2 = self._update(cands, b, v, j, u, y, b2)
             if not c2:
                 continue   # no plant state consistent with both components measures y'
             b2 = self._refine(cands, b, u, y, b2, c2)
             succ[y] = (frozenset(c2), b2)
         return succ
+
+    def _measurable(self, cands, v) -> set:
+        """The measurements y' that some x' in the ρ_c(ε1*)-ball of an Ŝ_C successor of a
+        candidate can give (an over-approximation by the balls' bounding boxes,
+        :func:`relcheck.systems.observer.output_range`).  :meth:`_update` keeps a successor
+        only for an x' in that ball measuring y', so every other y' gives no candidate; the
+        filter spares one exact test per candidate for each of them (an uninformative
+        observer, whose ε2* is large, offers many)."""
+        from .observer import output_range
+        grid, plant = self.cgrid, self.c.plant
+        axes = [self.c.radius(self.eps1) * e for e in self.c.norm.extent]
+        out: set = set()
+        for i in cands:
+            for t in self._sysc.post(i, v):
+                m2, k2 = grid.state_of(self.sc.states[int(t)])
+                out.update(output_range(plant, m2, grid.lattice.point(k2), axes))
+        return out
 
     def _update(self, cands, b, v, j, u, y, b2) -> set:
         plant, grid = self.c.plant, self.cgrid

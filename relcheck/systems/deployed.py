@@ -122,6 +122,9 @@ def deployed_size(out, trans, initial) -> int:
     return len(set(merge_compatible(out2, trans2, [block_of[s] for s in initial])))
 
 
+CLIMB_WORK = 100_000      # local search: trials × machine states (the paper's 222 states keep all 200 trials)
+
+
 def determinise(K, *, budget: int | None = None, climb: int = 200) -> tuple["DetController", dict]:
     """M_det for a won belief game (docs/deployment.md §1).  The heuristic:
 
@@ -135,7 +138,8 @@ def determinise(K, *, budget: int | None = None, climb: int = 200) -> tuple["Det
     3. *local search*: at each belief with several allowed inputs (expanded pairs of the
        game's winning region, no new expansion), try each other input and keep a change
        that makes the deployed machine smaller, preferring K's input; at most ``climb``
-       trials.
+       trials, and fewer on a large machine (each trial rebuilds it: at most
+       :data:`CLIMB_WORK` machine states in all, at least 8 trials).
 
     Any allowed choice is non-blocking and winning: every allowed pair's successors are in
     the winning region.  Returns (M_det, statistics)."""
@@ -174,6 +178,7 @@ def determinise(K, *, budget: int | None = None, climb: int = 200) -> tuple["Det
     choice.update(cands[best][1])
     current, trials = sizes[best], 0
     order = _machine(game, init, choice, label)[0]
+    climb = min(climb, max(8, CLIMB_WORK // max(1, len(order))))
     for g in order:
         alts = [v for v in win.get(g, ()) if v != choice[g]]
         for v in alts:

@@ -1,7 +1,7 @@
 """The explicit engine: an independent exact per-cell checker of the step conditions of
 Defs. 2 and 3 for affine plants and grid abstractions.
 
-It shares no encoding with the symbolic engine (:mod:`..relation_checks`): the abstract
+It shares no encoding with the symbolic engine (:mod:`..def2`, :mod:`..def3`): the abstract
 successors are read from the *built* finite system (:mod:`.tables`), and the plant side is
 computed in closed form.  That independence is what the differential tests rely on.  The
 quantifier order is the one of the definitions, with ρ(x) = scale·x + offset the radius of

@@ -1,6 +1,6 @@
 """The explicit engine's step checks: Def. 3, cond. 2 (:func:`explicit_acasr_step`) and
 Def. 2, cond. 2 (:func:`explicit_acsr_step`), with the same semantics and arguments as the
-symbolic engine's :func:`..relation_checks.acasr_step` / :func:`..relation_checks.acsr_step`.
+symbolic engine's :func:`..def3.acasr_step` / :func:`..def2.acsr_step`.
 
 The groups are visited in the symbolic engine's order: per mode and abstract input û
 (Def. 3), per mode and plant input u (Def. 2).  Every violation is replayed by
@@ -109,7 +109,7 @@ def acasr_groups(eng: Engine):
 def explicit_acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
                         oid: str = "c.acasr.step", pairs=None) -> Result:
     """Def. 3, cond. 2 for R(ε) from Ŝ to S, decided per cell (see the package docstring);
-    the same semantics and arguments as :func:`..relation_checks.acasr_step`.
+    the same semantics and arguments as :func:`..def3.acasr_step`.
 
     ``pairs`` restricts the condition to some (state, input) pairs of Ŝ: a dict
     ``{(mode index, input index): bool mask over the cells}`` (absent keys: no cell).  This
@@ -159,7 +159,7 @@ def explicit_acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_m
 def explicit_acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
                        oid: str = "o.acsr.step") -> Result:
     """Def. 2, cond. 2 for Ř(ε) from S to Š, decided per cell (see the package docstring);
-    the same semantics and arguments as :func:`..relation_checks.acsr_step`."""
+    the same semantics and arguments as :func:`..def2.acsr_step`."""
     eng = Engine(ctx, role, kappa, eps_max, oid)
     why = unsupported(eng)
     if why:

@@ -197,7 +197,6 @@ def group_pieces(eng, g: Group):
     """``(κ threshold of the closed-form pieces or None, [SupProblem])`` of one group
     (none_reason(g) is None)."""
     N = eng.grid.ncells
-    mode = eng.plant.modes[g.mi]
     edges = eng.edges_of(g.mi, g.cands)
     tgt = [eng.plant.modes.index(e.target) for e in edges]
     trivial, _ = eng.trivial_failures(g.cells, g.cands, tgt)

@@ -70,7 +70,7 @@ def explicit_tightest(ctx: CheckContext, role: str) -> TightestAnswer:
         raise ExplicitUnsupported(why)
     if eng.norm not in ("inf", "1"):
         raise ExplicitUnsupported(f"exact tightest κ needs the ∞- or 1-norm (relation {role} uses {eng.norm})")
-    sc, off = eng.rel.scale, eng.rel.offset
+    sc = eng.rel.scale
     if sc < 0:
         raise ExplicitUnsupported("tightest κ needs a non-negative radius scale")
     if sc == 0:
