@@ -278,13 +278,19 @@ def relcheck_side(emit, design, repeat=5, budget=20.0):
     ws, cs, res_s = runs(lambda: safety(g.system, safe), repeat, budget)
     if res_s.n_winning != res.n_winning:
         raise AssertionError("safety() and synthesize_spec disagree")
+    plant_level = None                   # the design's own promise: guarantee = "plant" (untimed)
+    own = d.controller.specification
+    if own is not None and own.guarantee == "plant":
+        from relcheck.obligations.context import CheckContext
+        from relcheck.obligations.plant_guarantee import effective_spec
+        plant_level = synthesize_spec(g, effective_spec(CheckContext(d), own)).n_winning
     g = sysm = res_s = None              # freed before the next measurement
     gc.collect()
     peak, _ = traced_peak_mb(built)
     emit({**info, "abstraction": {**abst, "tracemalloc_peak_mib": peak, "rss_growth_mib": rss_growth,
                                   "rss_before_mib": base},
           "game": game, "synthesis_cold": cold, "synthesis": warm, "masks": summary(wm, cm),
-          "safety": summary(ws, cs), "winning": res.n_winning, "safe": int(safe.sum()),
+          "safety": summary(ws, cs), "winning": res.n_winning, "winning_plant_level": plant_level, "safe": int(safe.sum()),
           "realisable": res.realisable, "spec": spec.note, "peak_rss_mib": first_peak,
           "peak_rss_end_mib": peak_rss_mb(), "median_s": abst["median_s"], "n": abst["n"]})
 
@@ -311,6 +317,7 @@ def side_by_side(rel: dict, sc: dict) -> dict:
         "synthesis_cold_s": (rel["synthesis_cold"]["median_s"], sc["synthesis_s"]),
         "safety_fixed_point_s": (rel["safety"]["median_s"], sc["synthesis_s"]),
         "winning": (rel["winning"], sc["winning"]),
+        "winning_plant_level": (rel.get("winning_plant_level"), sc["winning"]),
         "states": (rel["states"], sc["grid"]["cells"]),
         "blocked_pairs": (rel["blocked_pairs"], sc["blocked_pairs"]),
     }
@@ -328,6 +335,7 @@ LABELS = {
     "synthesis_cold_s": "safety game cold (relcheck: synthesize_spec on a fresh table)",
     "safety_fixed_point_s": "fixed point + controller alone (relcheck: safety, masks given)",
     "winning": "winning domain (relcheck: lattice points; SCOTS: cells)",
+    "winning_plant_level": "winning domain, plant-level (relcheck: the box shrunk by ρ(ε*); SCOTS: cells)",
     "states": "abstract states (relcheck: 801 × 801 points; SCOTS: 800 × 799 cells)",
     "blocked_pairs": "blocked (state, input) pairs (SCOTS: 'out of domain' lines)",
 }

@@ -27,7 +27,24 @@ def regenerate(name: str, root: Path, jobs: int = 1, progress=None):
     out.mkdir(parents=True)
     cert = certify(load_design(name), Options(keep_smt2=True), progress=progress, jobs=jobs)
     write_certification(cert, out)
+    _compress_large(out)
     return cert
+
+
+LARGE = 4 * 2 ** 20       # bytes: a larger JSON file is committed gzipped
+
+
+def _compress_large(out: Path) -> None:
+    """Replace each JSON file over :data:`LARGE` bytes by its gzip (``NAME.json.gz``, no
+    timestamp, so an unchanged file gives the same bytes): ``dcdc-boost``'s Ŝ_C is 214,445
+    states, about 26 MB as text.  ``gzip -dk`` restores the file as certify wrote it."""
+    import gzip
+    for f in sorted(out.glob("*.json")):
+        if f.stat().st_size > LARGE:
+            with open(f, "rb") as src, open(f.with_name(f.name + ".gz"), "wb") as raw, \
+                    gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0) as dst:
+                shutil.copyfileobj(src, dst)
+            f.unlink()
 
 
 def summary(report: dict) -> dict:

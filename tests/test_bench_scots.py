@@ -159,6 +159,9 @@ def test_results_layout_side_by_side(tmp_path, monkeypatch, small_design, capsys
     sb = S["side_by_side"]
     assert set(sb) == set(scots.LABELS)
     for k, row in sb.items():
+        if row["relcheck"] is None:         # a lattice-guarantee design has no plant-level domain
+            assert k == "winning_plant_level" and row["ratio"] is None
+            continue
         assert row["ratio"] == pytest.approx(row["relcheck"] / row["scots"]), k
     assert sb["winning"]["scots"] == 593089 and sb["winning"]["relcheck"] == rel["winning"]
     assert sb["abstraction_s"]["relcheck"] == rel["abstraction"]["median_s"]
