@@ -53,9 +53,10 @@ def _version(mod: str) -> str | None:
     return getattr(m, "__version__", None)
 
 
-def _git(*args) -> str:
+def _git(*args, strip=True) -> str:
     try:
-        return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True, timeout=20).stdout.strip()
+        out = subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True, timeout=20).stdout
+        return out.strip() if strip else out
     except Exception:
         return ""
 
@@ -76,6 +77,6 @@ def machine() -> dict:
 
 
 def tree() -> dict:
-    status = _git("status", "--porcelain", "--", "relcheck")
+    status = _git("status", "--porcelain", "--", "relcheck", strip=False)   # "XY path": the columns matter
     return {"commit": _git("rev-parse", "HEAD"), "branch": _git("rev-parse", "--abbrev-ref", "HEAD"),
             "relcheck_changes_not_committed": [l[3:] for l in status.splitlines() if l.strip()]}
