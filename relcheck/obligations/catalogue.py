@@ -38,7 +38,10 @@ def _step(kind: str):
     def run(ctx: CheckContext) -> Result:
         from .explicit import explicit_acasr_step, explicit_acsr_step
         sym = def3.acasr_step if kind == "acASR" else def2.acsr_step
-        exp = explicit_acasr_step if kind == "acASR" else explicit_acsr_step
+        explicit = explicit_acasr_step if kind == "acASR" else explicit_acsr_step
+
+        def exp(ctx):
+            return explicit(ctx, executor=ctx.executor)
         role = "c" if kind == "acASR" else "o"
         engine = ctx.options.engine
         if engine == "symbolic":

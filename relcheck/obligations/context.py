@@ -43,6 +43,14 @@ class CheckContext:
     design: Design
     options: Options = field(default_factory=Options)
     overrides: dict = field(default_factory=dict)   # e.g. {"c": Relation(...)} for tightest search
+    # where the explicit engine may send per-mode shards (an executor whose tasks leave this
+    # process, Dask: relcheck.obligations.explicit.shards); never pickled with the context
+    executor: object = field(default=None, compare=False, repr=False)
+
+    def __getstate__(self):
+        state = dict(self.__dict__)
+        state["executor"] = None
+        return state
 
     @cached_property
     def grids(self) -> dict[str, GridSystem]:

@@ -157,7 +157,7 @@ def _exact(ctx, role, step, init_k, executor=None):
     checks = {"at": (kstar, HOLDS if attained else VIOLATED)}
     if kstar > 0 and kx >= init_k:
         checks["below"] = (_below(kstar), VIOLATED)
-    exp = explicit_acasr_step if rm.rel.kind == "acASR" else explicit_acsr_step
+    exp = partial(explicit_acasr_step if rm.rel.kind == "acASR" else explicit_acsr_step, executor=executor)
     engines = [("explicit", exp)] if _explicit_only(rm) else [("symbolic", partial(step, executor=executor)),
                                                               ("explicit", exp)]
     seen = {}

@@ -89,7 +89,10 @@ def _relations_job(key):
     """The relation obligations (the catalogue) and, when asked, the tightest κ."""
     from ..runtime.executor import shared
     from ..obligations.tightest import tightest_parameters
+    from ..runtime.executor import ships_tasks
     ctx, tightest, progress, executor = shared(key)
+    if ships_tasks(executor):              # the explicit engine's per-mode shards go there too
+        ctx.executor = executor
     results = run_obligations(ctx, progress=progress)
     return results, (tightest_parameters(ctx, executor) if tightest else {})
 

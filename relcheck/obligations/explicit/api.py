@@ -107,13 +107,20 @@ def acasr_groups(eng: Engine):
 
 
 def explicit_acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_max=None,
-                        oid: str = "c.acasr.step", pairs=None) -> Result:
+                        oid: str = "c.acasr.step", pairs=None, modes=None, executor=None) -> Result:
     """Def. 3, cond. 2 for R(ε) from Ŝ to S, decided per cell (see the package docstring);
     the same semantics and arguments as :func:`..def3.acasr_step`.
 
     ``pairs`` restricts the condition to some (state, input) pairs of Ŝ: a dict
     ``{(mode index, input index): bool mask over the cells}`` (absent keys: no cell).  This
-    is Thm. 1's condition on the composed system S_C (:mod:`..thm1`)."""
+    is Thm. 1's condition on the composed system S_C (:mod:`..thm1`).  ``modes``: only
+    these mode indices (one shard).  ``executor``: on one whose tasks leave this process
+    (Dask), the modes are decided as shards there (:mod:`.shards`)."""
+    if pairs is None and modes is None:
+        from .shards import sharded_step
+        got = sharded_step(ctx, "acASR", executor, role=role, kappa=kappa, eps_max=eps_max, oid=oid)
+        if got is not None:
+            return got
     eng = Engine(ctx, role, kappa, eps_max, oid)
     why = unsupported(eng)
     if why:
@@ -123,6 +130,8 @@ def explicit_acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_m
     with Timer() as tm:
         for mi, j, cells, cands in acasr_groups(eng):
             mode = eng.plant.modes[mi]
+            if modes is not None and mi not in modes:
+                continue
             if pairs is not None:
                 if (mi, j) not in pairs:
                     continue
@@ -157,9 +166,15 @@ def explicit_acasr_step(ctx: CheckContext, role: str = "c", *, kappa=None, eps_m
 
 # =================================================================== Def. 2 step
 def explicit_acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_max=None,
-                       oid: str = "o.acsr.step") -> Result:
+                       oid: str = "o.acsr.step", modes=None, executor=None) -> Result:
     """Def. 2, cond. 2 for Ř(ε) from S to Š, decided per cell (see the package docstring);
-    the same semantics and arguments as :func:`..def2.acsr_step`."""
+    the same semantics and arguments as :func:`..def2.acsr_step`; ``modes`` and
+    ``executor`` as for :func:`explicit_acasr_step`."""
+    if modes is None:
+        from .shards import sharded_step
+        got = sharded_step(ctx, "acSR", executor, role=role, kappa=kappa, eps_max=eps_max, oid=oid)
+        if got is not None:
+            return got
     eng = Engine(ctx, role, kappa, eps_max, oid)
     why = unsupported(eng)
     if why:
@@ -168,6 +183,8 @@ def explicit_acsr_step(ctx: CheckContext, role: str = "o", *, kappa=None, eps_ma
     groups = 0
     with Timer() as tm:
         for mi, ui, cells, cands, u in acsr_groups(eng):
+            if modes is not None and mi not in modes:
+                continue
             mode = eng.plant.modes[mi]
             if cands is None:
                 eng.unknown.append("a plant input box is not supported by the explicit engine (Def. 2)")
