@@ -84,8 +84,12 @@ def shards():
     hand-built scripts."""
     from relcheck.obligations.catalogue import run_obligations
     from relcheck.obligations.context import CheckContext
+    from relcheck.obligations import thm2, thm4
     from relcheck.pipeline.certify import certify
-    cert = certify(load_design(CASES / "certify-small.toml"), Options(keep_smt2=True), tightest=False, jobs=1)
+    with pytest.MonkeyPatch.context() as m:      # the triangle bound would prove every site: keep the queries
+        m.setattr(thm4, "usable", lambda K, band: False)
+        m.setattr(thm2, "usable_observer", lambda obs, band: False)
+        cert = certify(load_design(CASES / "certify-small.toml"), Options(keep_smt2=True), tightest=False, jobs=1)
     results = list(cert.results)
     results += run_obligations(CheckContext(load_design(CASES / "kappa-small.toml"), Options(keep_smt2=True)))
     real = []
@@ -324,10 +328,13 @@ def small_cert():
     return certify(load_design(CASES / "certify-small.toml"), tightest=False, jobs=1)
 
 
-def test_a_worker_that_raises_makes_a_sharded_thm4_unknown(local_dask, small_cert):
+def test_a_worker_that_raises_makes_a_sharded_thm4_unknown(local_dask, small_cert, monkeypatch):
     """thm4 (holds on certify-small) as shards on a LocalCluster whose worker raises on the
-    task of one query: unknown, the reason names the query and the exception."""
+    task of one query: unknown, the reason names the query and the exception (the triangle
+    bound, which would prove every site here, is off so that the queries are sent)."""
+    from relcheck.obligations import thm4
     from relcheck.obligations.thm4 import thm4_closed_loop
+    monkeypatch.setattr(thm4, "usable", lambda K, band: False)
     K = small_cert.controller
     fine = thm4_closed_loop(small_cert.ctx, K, executor=local_dask)
     assert fine.verdict == "holds" and fine.queries > 1

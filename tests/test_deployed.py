@@ -232,7 +232,8 @@ def test_paper_reuses_every_thm4_decision(paper):
 
 def test_quantized_inputs_checks_the_new_states(quantized):
     r = _v(quantized)["thm4.deployed"]
-    assert r.details["checked_states"] > 0 and r.queries > 0     # M_det differs from K: decided anew
+    # M_det differs from K: its states are decided anew (by the triangle bound here, no SMT left)
+    assert r.details["checked_states"] > 0 and r.verdict == "holds" and "triangle" in r.route
 
 
 def _patched(cert, m, v):

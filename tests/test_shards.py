@@ -270,9 +270,11 @@ def test_sharded_closed_loop_conforms(design, oid, band, certs, request):
     assert len(set(where.values())) == 1, where      # the first counterexample in state order, everywhere
 
 
-def test_the_shard_path_is_taken_only_off_this_process(certs, request):
+def test_the_shard_path_is_taken_only_off_this_process(certs, request, monkeypatch):
     """The fork executor keeps the inherited-state chunks (no shard task), the Dask one
-    sends shards and runs nothing in its local pool."""
+    sends shards and runs nothing in its local pool (the triangle bound, which proves
+    every site of this design in the client, is off here so that queries remain)."""
+    monkeypatch.setattr(thm4, "usable", lambda K, band: False)
     cert = certs["small-loop"]
     dk = request.getfixturevalue("local_dask")
     assert not ships_tasks(SerialExecutor()) and not ships_tasks(ForkExecutor(2)) and ships_tasks(dk)

@@ -21,16 +21,23 @@ from . import bounds
 from .closed import (EdgeTerms, Site, measured_failure, merged, names, pt, relaxed_replay, session, solve_edges,
                      solve_sites)
 from .relation import xi_magnitudes
-from .result import Counterexample, Result, Timer
+from .result import VIOLATED, Counterexample, Result, Timer
+from .triangle import ObserverBound, probe_thm2, usable_observer
 
 OID, REF = "thm2.observer", "Thm. 2 (eq. def_R'(epsilon))"
 
 
 def thm2_observer(ctx, obs, *, band=True, executor=None, shards=None) -> Result:
-    """thm2 on every state of the observer ``obs`` (closed under every o-input first)."""
+    """thm2 on every state of the observer ``obs`` (closed under every o-input first);
+    beyond the band a few far plant states are replayed first (:func:`.triangle.probe_thm2`)."""
     with Timer() as tm:
         obs.close()      # every successor computed here, before any fork
-        parts = thm2_parts(ctx, obs, range(len(obs.beliefs)), band=band, executor=executor, shards=shards)
+        cex = None if band else probe_thm2(obs, _sites(_Encoder(ctx, obs, band), range(len(obs.beliefs))), _replay)
+        parts = [] if cex is not None else \
+            thm2_parts(ctx, obs, range(len(obs.beliefs)), band=band, executor=executor, shards=shards)
+    if cex is not None:
+        return Result(OID, REF, "", VIOLATED, tm.seconds, 0, "exact", "exact replay of a far plant state, every ε ≥ κ'",
+                      cex)
     return thm2_result(parts, tm.seconds, band)
 
 
@@ -51,7 +58,7 @@ def thm2_parts(ctx, obs, bids, *, band=True, executor=None, shards=None) -> list
 
 def thm2_result(parts, seconds, band=True) -> Result:
     return merged(OID, REF, parts, seconds, "SMT per (observer state, o-input, mode, edge)" +
-                  (", ε in the band" if band else ", every ε ≥ κ'"))
+                  (" the exact triangle bound does not prove, ε in the band" if band else ", every ε ≥ κ'"))
 
 
 class _Encoder:
@@ -67,6 +74,8 @@ class _Encoder:
         self.eps = Term.var("eps")
         # ξ lies in an observer candidate's ball of radius ρ(ε): |ξ_j| ≤ M_j + e_j ρ(ε)
         self.edges = EdgeTerms(self.plant, xi_magnitudes(self.rm, self.eps))
+        # sites the exact triangle bound proves are not asked (relcheck.obligations.triangle)
+        self.bound = ObserverBound(obs) if usable_observer(obs, band) else None
 
     def point(self, sid):
         p = self.points.get(sid)
@@ -159,7 +168,7 @@ def _sites(enc, bids):
             for u in (us if us is not None else [None]):
                 for mode in plant.modes:
                     xs = enc.in_mode(b, mode)
-                    if xs:
+                    if xs and not (enc.bound is not None and enc.bound.holds_site(b, j, u, mode, xs, succ)):
                         yield b, j, u, mode, xs, succ
 
 

@@ -25,6 +25,7 @@ from . import bounds
 from .closed import (EdgeTerms, Site, measured_failure, merged, names, pt, relaxed_replay, session, solve_edges,
                      solve_sites)
 from .relation import xi_magnitudes
+from .triangle import SiteBound, probe_thm4, usable
 from .result import UNKNOWN, VIOLATED, Counterexample, Result, Timer
 
 OID, REF = "thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))"
@@ -43,13 +44,21 @@ def thm4_closed_loop(ctx, K, *, band=True, executor=None, oid: str = OID, shards
     if init_cex is not None:
         return Result(oid, REF, "", VIOLATED, 0, 0, "exact", "initial condition (Def. 3, cond. 1)", init_cex)
     ex = executor or SerialExecutor()
+    if not band:                      # beyond the band: far plant states replayed first
+        with Timer() as tp:
+            cex = probe_thm4(K, _sites(_Encoder(ctx, K, band), range(len(K.states))), _replay)
+        if cex is not None:
+            return Result(oid, REF, "", VIOLATED, tp.seconds, 0, "exact",
+                          "exact replay of a far plant state, every ε ≥ κ+κ'", cex)
     with Timer() as tm:
         if ships_tasks(ex) if shards is None else shards:
             parts = [_shards(ctx, K, band, ex)]
         else:
             parts = ex.run(_states, chunks(len(K.states), ex.jobs), {"thm4": (ctx, K, band)})
     res = merged(OID, REF, parts, tm.seconds,
-                 "SMT per (controller state, mode, edge)" + (", ε1, ε2 in the band" if band else ", every ε ≥ κ+κ'"))
+                 ("SMT per (controller state, mode, edge) the exact triangle bound does not prove"
+                  if usable(K, band) else "SMT per (controller state, mode, edge)")
+                 + (", ε1, ε2 in the band" if band else ", every ε ≥ κ+κ'"))
     res.id = oid
     return res
 
@@ -69,6 +78,8 @@ class _Encoder:
         self.points: dict = {}
         self.balls: dict = {}
         self.lower: dict = {}
+        # sites the exact triangle bound proves are not asked (relcheck.obligations.triangle)
+        self.bound = SiteBound(K, self.bmax, self.lmax) if usable(K, band) else None
 
     def point(self, g, sid):
         p = self.points.get((id(g), sid))
@@ -193,6 +204,8 @@ def _sites(enc, qids):
                 if key not in decided:
                     decided.add(key)
                     todo.append((ei, e))
+            if enc.bound is not None:
+                todo = [it for it in todo if not enc.bound.holds(qid, mode, xh, xc, u, dterm, it[1])]
             if not todo:
                 continue
             T0 = enc.common(xh, xc)

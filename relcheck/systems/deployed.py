@@ -122,6 +122,7 @@ def deployed_size(out, trans, initial) -> int:
     return len(set(merge_compatible(out2, trans2, [block_of[s] for s in initial])))
 
 
+RESOLVE_BUDGET = 128      # new (belief, input) expansions the re-solve may make, at most
 CLIMB_WORK = 100_000      # local search: trials × machine states (the paper's 222 states keep all 200 trials)
 
 
@@ -132,7 +133,8 @@ def determinise(K, *, budget: int | None = None, climb: int = 200) -> tuple["Det
        game re-solved with the inputs ordered by how many of K's states enable them (most
        first: a machine that plays one input wherever it may has few distinct outputs);
        the re-solve may expand new (belief, input) pairs, at most ``budget`` of them
-       (default: as many as K has states), else it is dropped;
+       (default: twice as many as K has states plus 32, at most :data:`RESOLVE_BUDGET`),
+       else it is dropped;
     2. keep the candidate with the smallest deployed machine (ties: K's, whose thm4
        decisions are reused);
     3. *local search*: at each belief with several allowed inputs (expanded pairs of the
@@ -165,7 +167,8 @@ def determinise(K, *, budget: int | None = None, climb: int = 200) -> tuple["Det
             count[K.choice[k]] = count.get(K.choice[k], 0) + 1
     prefer = sorted(count, key=lambda v: (-count[v], v))
     if prefer and prefer[0] != min(count):
-        alt = game.solve_preferring(init, prefer, budget if budget is not None else 2 * len(K.states) + 32)
+        alt = game.solve_preferring(init, prefer, budget if budget is not None
+                                       else min(2 * len(K.states) + 32, RESOLVE_BUDGET))
         stats["resolve_expansions"] = game.expansions - stats["expansions_before"]
         if alt is not None:
             cands.append(("the input K chooses most often first", alt))
