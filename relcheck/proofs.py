@@ -12,7 +12,7 @@ import shutil
 import sys
 from pathlib import Path
 
-DESIGNS = ("mizoguchi-ushio-2016", "quantized-inputs", "dcdc-boost")
+DESIGNS = ("mizoguchi-ushio-2016", "quantized-inputs", "dcdc-boost", "dcdc-boost-networked")
 
 
 def regenerate(name: str, root: Path, jobs: int = 1, progress=None):

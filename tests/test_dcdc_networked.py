@@ -1,10 +1,11 @@
-"""The boost converter in the paper's setting (tests/designs/dcdc-networked-draft.toml, not
-shipped: docs/design-format.md, "The boost converter").  What relcheck decides on it today:
-the relations hold, the output condition fails (so thm4 must be checked directly), and the
-output-feedback controller is built; with an observer whose error bound ε2* exceeds the
-domain, each controller state keeps exactly one candidate, so the controller is an
-open-loop schedule along the abstract closed loop."""
+"""The boost converter in the paper's setting, the embedded ``dcdc-boost-networked``
+(docs/design-format.md, "The boost converter"): the relations hold, the output condition
+fails (so thm4 is checked directly), the observer's error bound ε2* exceeds the domain, so
+each controller state keeps exactly one candidate (an open-loop schedule along the abstract
+closed loop), and the closed loop is certified; with the observer's κ' claimed below its
+rounding error the o-relation is refuted with a replayed counterexample."""
 from fractions import Fraction
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -16,13 +17,13 @@ from relcheck.obligations.plant_guarantee import effective_spec
 from relcheck.synthesis.fixpoints import build_sc, synthesize_spec
 from relcheck.systems.controller import build_controller
 
-DRAFT = Path(__file__).parent / "designs" / "dcdc-networked-draft.toml"
+NAME = "dcdc-boost-networked"
 RELATIONS = ("c.acasr.monotone", "c.acasr.init", "c.acasr.step", "o.acsr.monotone", "o.acsr.init", "o.acsr.step")
 
 
 @pytest.fixture(scope="module")
 def ctx():
-    return CheckContext(load_design(str(DRAFT)))
+    return CheckContext(load_design(NAME))
 
 
 def test_relations_hold_and_the_output_condition_fails(ctx):
@@ -52,3 +53,31 @@ def test_the_controller_is_built_with_one_candidate_per_state(ctx):
     (c0,), _ = K.states[K.initial[0]]                            # the initial point's lattice point
     mode, k = cg.state_of(K.sc.states[c0])
     assert (mode, tuple(cg.lattice.point(k))) == ("00", (Fraction("1.363"), Fraction("5.7105")))
+
+
+def test_certified_with_the_plant_level_promise(tmp_path):
+    """certify: thm2, thm3 and thm4 hold directly, spec.plant holds, the deployed controller
+    is certified; the committed certificate (proofs/) is what certify gives now."""
+    import json
+    from relcheck.io.report import certification_json
+    from relcheck.pipeline.certify import certify
+    from relcheck.proofs import summary
+    cert = certify(load_design(NAME), tightest=False)
+    v = {r.id: r.verdict for r in cert.results}
+    assert cert.verdict == "certified"
+    for oid in ("thm2.observer", "thm3.bold-rc", "thm4.closed-loop", "thm4.deployed", "spec.plant", "ctrl.nonblocking"):
+        assert v[oid] == "holds", oid
+    committed = json.loads((Path(__file__).resolve().parents[1] / "proofs" / NAME / "report.json").read_text("utf-8"))
+    fresh = summary(certification_json(cert))
+    assert fresh["verdict"] == committed["verdict"] and fresh["sizes"] == committed["sizes"]
+    assert fresh["obligations"] == {k: x for k, x in summary(committed)["obligations"].items() if k in fresh["obligations"]}
+
+
+def test_an_o_kappa_below_the_rounding_error_is_refuted():
+    d = load_design(NAME)
+    rel = dict(d.relations)
+    rel["o"] = replace(rel["o"], kappa=Fraction(1, 10))        # one o-cell of radius η' = 1/5 needs κ' ≥ 1.41 η'
+    ctx = CheckContext(replace(d, relations=rel))
+    r = {x.id: x for x in run_obligations(ctx, only=("o.acsr.init", "o.acsr.step"))}
+    bad = [x for x in r.values() if x.verdict == "violated"]
+    assert bad and all(x.counterexample is not None and x.counterexample.replayed for x in bad)

@@ -65,7 +65,7 @@ CASES = [
     ("paper c κ too small", lambda: _paper(c=F(4, 1000)), explicit_acasr_step, "c", "violated"),
     ("paper o holds", lambda: _paper(), explicit_acsr_step, "o", "holds"),
     ("paper o κ' too small", lambda: _paper(o=F(4, 100)), explicit_acsr_step, "o", "violated"),
-    ("networked boost c (polygon, sampled)", lambda: load_design(str(HERE / "dcdc-networked-draft.toml")),
+    ("networked boost c (polygon, sampled)", lambda: load_design("dcdc-boost-networked"),
      explicit_acasr_step, "c", "holds"),
 ]
 

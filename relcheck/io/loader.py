@@ -25,7 +25,8 @@ from .toml_values import (MAX_DEPTH, MAX_LIST, _Table, _box, _depth, _derr, _mat
 
 EMBEDDED = {"mizoguchi-ushio-2016": "mizoguchi-ushio-2016.toml",
             "quantized-inputs": "quantized-inputs.toml",
-            "dcdc-boost": "dcdc-boost.toml"}
+            "dcdc-boost": "dcdc-boost.toml",
+            "dcdc-boost-networked": "dcdc-boost-networked.toml"}
 DEFAULT_DESIGN = "mizoguchi-ushio-2016"
 FORMAT_VERSION = 1
 MAX_INDEX = 2 ** 62          # |k| of a lattice point 2ηk, and cells × modes (int64 headroom)

@@ -63,6 +63,7 @@ class SiteBound:
         self.proved = 0
 
     def induced(self, rm, amap) -> Fraction:
+        """‖A‖ in rm's norm, exact (:meth:`relcheck.encode.norms.Norm.induced`; cached)."""
         key = (id(rm), id(amap))
         if key not in self._induced:
             self._induced[key] = (rm.norm.induced(amap.A), amap)
