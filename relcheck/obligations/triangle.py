@@ -143,11 +143,12 @@ class SiteBound:
         self._memo[key] = out
         return out
 
-    def _d_bound(self, amap, u, pts_c, eps1):
-        """``|d_i|`` bounded over the c-balls at the band's top (None: an exact map)."""
+    def _d_bound(self, amap, u, pts_c, eps1, ext=None):
+        """``|d_i|`` bounded over the balls of radius ``eps1`` around ``pts_c`` (extent
+        ``ext``, default the c-norm's; None: an exact map)."""
         if amap.radius is None:
             return None
-        ext = self.c.norm.extent
+        ext = self.c.norm.extent if ext is None else ext
         big = [max(abs(Fraction(p[j])) for p in pts_c) + eps1 * ext[j] for j in range(self.plant.n)]
         return amap.radius.bound(big, u)
 
@@ -230,7 +231,7 @@ class ObserverBound(SiteBound):
             amap = plant.maps[e.map]
             if amap.E is not None:
                 return False
-            dmax = self._d_ball(amap, u, pts, top)
+            dmax = self._d_bound(amap, u, pts, top, rm.norm.extent)
             g = self.induced(rm, amap)
             dn = self._affine(rm, amap, u, pts[0], dmax)[2]
             for y in self._levels_of(e, amap, u, pts, top, dmax, rm.norm.extent):
@@ -248,13 +249,6 @@ class ObserverBound(SiteBound):
                         return False
         self.proved += 1
         return True
-
-    def _d_ball(self, amap, u, pts, top):
-        if amap.radius is None:
-            return None
-        ext = self.rm.norm.extent
-        big = [max(abs(Fraction(p[j])) for p in pts) + top * ext[j] for j in range(self.plant.n)]
-        return amap.radius.bound(big, u)
 
     def _impossible(self, amap, u, pts, top, target, y) -> bool:
         from ..systems.consistency import consistent_inf
