@@ -474,7 +474,7 @@ def _fail_nth_write(monkeypatch, n, err):
     return calls
 
 
-@pytest.mark.parametrize("nth", [1, 20, "report.json"])
+@pytest.mark.parametrize("nth", [1, 10, "report.json"])    # the new result writes 23 files, 14 of them smt2
 def test_env_no_space_mid_staging(o, monkeypatch, capsys, nth):
     """ENOSPC at the first file, mid-way through smt2/, and at report.json: exit 2, one
     line naming the file, the old result intact, no staging directory left."""
@@ -536,7 +536,9 @@ def test_env_read_only_directory_for_real(o):
 def test_env_full_disk_for_real(o):
     """A tmpfs just big enough for the old result (skipped where none can be mounted)."""
     old = tree(o)
-    size = sum(len(b) for b in old.values()) + 64 * 4096
+    # tmpfs counts whole pages per file: room for the old result and 8 pages, fewer than the
+    # new result's 23 files need
+    size = sum(-(-len(b) // 4096) * 4096 for b in old.values()) + 8 * 4096
     with _tmpfs(o.parent.parent / "full", f"size={size}") as m:
         shutil.copytree(o, m / "O", symlinks=True)
         one_line_error(*certify(NEW, m / "O"), "No space left on device (ENOSPC)")

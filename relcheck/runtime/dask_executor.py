@@ -155,6 +155,7 @@ class DaskExecutor(_Base):
         if self._closed:
             return
         self._closed = True
+        _quiet_teardown()
         if self._starting is not None:          # closed before its first task: wait for the start
             try:
                 self.cluster, self.client, self._config = self._starting.join()
@@ -171,7 +172,19 @@ class DaskExecutor(_Base):
                 logging.getLogger(__name__).debug("closing the Dask %s failed", what, exc_info=True)
         if self._config is not None:
             self._config.__exit__(None, None, None)
+        _quiet_teardown()            # the cluster's close restored the level it found
         self._interrupts.__exit__()
+
+
+def _quiet_teardown() -> None:
+    """distributed logs the comms that close during a teardown, with a traceback, at INFO
+    (``distributed.batched``: "Batched Comm Closed"), also after an interrupt; once the
+    executor closes, nothing of its cluster is relcheck's to report, so those loggers stay
+    at ERROR from then on."""
+    for name in ("distributed", "distributed.batched", "distributed.core", "distributed.comm"):
+        lg = logging.getLogger(name)
+        if lg.getEffectiveLevel() < logging.ERROR:
+            lg.setLevel(logging.ERROR)
 
 
 class _Pending:
