@@ -95,3 +95,18 @@ def test_the_bound_needs_unit_radii(certs):
     cert = certs["o-radius-decreasing"]
     assert not triangle.usable(cert.controller, True)
     assert not triangle.usable(certs["paper"].controller, False)
+
+
+def test_a_cached_part_is_not_reused_for_a_map_with_a_larger_norm():
+    """Two maps with the same image A x̂ + B u + c (here 0) but ‖A‖ = 1/2 and 3: the second
+    must not take the first's cached part (it cannot stay in the band: 3 · ε1* > ε1*)."""
+    from types import SimpleNamespace as NS
+    from relcheck.encode.norms import Norm
+    rm = NS(rel=NS(kappa=F(1, 10)), norm=Norm.of("inf", 1), plant=None)
+    K = NS(c=rm, o=rm)
+    img, x2, top = (F(0),), (F(0),), F(1)
+    fresh = triangle.SiteBound(K, F(1, 2), 0)
+    assert fresh._part((F(3), img, F(0), rm), x2, top) is None
+    primed = triangle.SiteBound(K, F(1, 2), 0)
+    assert primed._part((F(1, 2), img, F(0), rm), x2, top) is not None
+    assert primed._part((F(3), img, F(0), rm), x2, top) is None

@@ -134,7 +134,7 @@ class SiteBound:
     def _part(self, a, x2, top):
         """max over ε ∈ {κ, top} of max(κ, U(ε)) − β_max ε, or None when U(top) > top."""
         g, img, dn, rm = a
-        key = ("part", id(rm), img, tuple(x2), dn)
+        key = ("part", id(rm), g, img, tuple(x2), dn)     # g: two maps may share an image
         if key in self._memo:
             return self._memo[key]
         k = rm.rel.kappa
