@@ -81,3 +81,14 @@ def test_an_o_kappa_below_the_rounding_error_is_refuted():
     r = {x.id: x for x in run_obligations(ctx, only=("o.acsr.init", "o.acsr.step"))}
     bad = [x for x in r.values() if x.verdict == "violated"]
     assert bad and all(x.counterexample is not None and x.counterexample.replayed for x in bad)
+
+
+def test_a_lost_command_read_as_open_switch_is_unrealisable():
+    """tests/designs/dcdc-command-lost.toml: a lost command leaves the switch open (p = 1),
+    never twice in a row.  Even with the state measured and at the lattice level, the
+    safety game is lost from the initial state: no controller exists to certify."""
+    d = load_design(str(Path(__file__).parent / "designs" / "dcdc-command-lost.toml"))
+    ctx = CheckContext(d)
+    cg = ctx.relation("c").grid
+    res = synthesize_spec(cg, effective_spec(ctx, d.controller.specification))
+    assert not res.realisable
