@@ -2,7 +2,7 @@
  * relcheck deployed controller (generated; do not edit)
  * Design: DC-DC boost converter (SCOTS v0.2 examples/dcdc) over a lossy measurement channel: output feedback with a symbolic observer
  * Reference: SCOTS v0.2 examples/dcdc/dcdc.cc; Mizoguchi & Ushio 2016, Sec. 6 (the channel)
- * Design SHA-256 (embedded): f2609942972c5c59d70564142f911a93aa58232f74c908e9d791b12b6405e95f
+ * Design SHA-256 (embedded): d44c87d891b2321e5f550215c9f50fe803765361d0a72fb4ebfc29a826f64360
  * Verdict: certified; ctrl.nonblocking.deployed: holds; thm4.deployed: holds
  *
  * 27 states, 2 distinct plant inputs, 54 transitions;
