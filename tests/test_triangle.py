@@ -105,8 +105,8 @@ def test_a_cached_part_is_not_reused_for_a_map_with_a_larger_norm():
     rm = NS(rel=NS(kappa=F(1, 10)), norm=Norm.of("inf", 1), plant=None)
     K = NS(c=rm, o=rm)
     img, x2, top = (F(0),), (F(0),), F(1)
-    fresh = triangle.SiteBound(K, F(1, 2), 0)
+    fresh = triangle.SiteBound(K, F(1, 2))
     assert fresh._part((F(3), img, F(0), rm), x2, top) is None
-    primed = triangle.SiteBound(K, F(1, 2), 0)
+    primed = triangle.SiteBound(K, F(1, 2))
     assert primed._part((F(1, 2), img, F(0), rm), x2, top) is not None
     assert primed._part((F(3), img, F(0), rm), x2, top) is None

@@ -79,7 +79,7 @@ class _Encoder:
         self.balls: dict = {}
         self.lower: dict = {}
         # sites the exact triangle bound proves are not asked (relcheck.obligations.triangle)
-        self.bound = SiteBound(K, self.bmax, self.lmax) if usable(K, band) else None
+        self.bound = SiteBound(K, self.bmax) if usable(K, band) else None
 
     def point(self, g, sid):
         p = self.points.get((id(g), sid))

@@ -55,8 +55,8 @@ def usable_observer(obs, band: bool) -> bool:
 class SiteBound:
     """The test of one controller's sites, with what sites share cached."""
 
-    def __init__(self, K, bmax, lmax):
-        self.K, self.bmax, self.lmax = K, bmax, lmax
+    def __init__(self, K, bmax):
+        self.K, self.bmax = K, bmax
         self.c, self.o, self.plant = K.c, K.o, K.c.plant
         self._induced: dict = {}
         self._memo: dict = {}
@@ -96,11 +96,7 @@ class SiteBound:
         key = ("img", id(amap), u, tuple(x0))
         got = self._memo.get(key)
         if got is None:
-            n = self.plant.n
-            got = tuple(sum((Fraction(amap.A[i][j]) * x0[j] for j in range(n)), Fraction(0))
-                        + sum((Fraction(b) * Fraction(v) for b, v in zip(amap.B[i], u)), Fraction(0)) + Fraction(amap.c[i])
-                        for i in range(n))
-            self._memo[key] = got
+            got = self._memo[key] = tuple(amap.apply(x0, u))
             self._memo[("map", id(amap))] = amap          # kept alive with its id
         return got
 
@@ -159,7 +155,7 @@ class SiteBound:
         from ..systems.consistency import consistent_inf
         K, plant = self.K, self.plant
         out = []
-        for y in self._levels(e, amap, u, pts_c, eps1, dmax):
+        for y in self._levels_of(e, amap, u, pts_c, eps1, dmax, self.c.norm.extent):
             q2 = K.trans[qid].get(y)
             hs = os_ = None
             if q2 is not None:
@@ -178,11 +174,6 @@ class SiteBound:
                     return None
         return out
 
-    def _levels(self, e, amap, u, pts_c, eps1, dmax):
-        """Every measurement H(x') can take over the bounding box of the successors of the
-        c-balls at ε1* (exact ends; a superset)."""
-        return self._levels_of(e, amap, u, pts_c, eps1, dmax, self.c.norm.extent)
-
     def _levels_of(self, e, amap, u, pts_c, eps1, dmax, ext):
         """The measurements of the successors of the balls of radius ``eps1`` (extent
         ``ext``) around ``pts_c``: the levels of their bounding box (a superset)."""
@@ -193,9 +184,9 @@ class SiteBound:
         lo = [None] * n
         hi = [None] * n
         for p in pts_c:
+            img = self._image(amap, u, p)
             for i in range(n):
-                ctr = sum((Fraction(amap.A[i][j]) * p[j] for j in range(n)), Fraction(0)) \
-                    + sum((Fraction(b) * Fraction(v) for b, v in zip(amap.B[i], u)), Fraction(0)) + Fraction(amap.c[i])
+                ctr = img[i]
                 r = sum((abs(Fraction(amap.A[i][j])) * eps1 * ext[j] for j in range(n)), Fraction(0)) \
                     + (dmax[i] if dmax is not None else 0)
                 lo[i] = ctr - r if lo[i] is None else min(lo[i], ctr - r)
