@@ -1,4 +1,5 @@
 """Shared fixtures: certifications are expensive, so each is computed once per session."""
+import signal
 from pathlib import Path
 
 import pytest
@@ -24,3 +25,22 @@ def paper_cert():
     from relcheck.pipeline.certify import certify
     from relcheck.io.loader import load_design
     return certify(load_design(), tightest=True)
+
+
+@pytest.fixture(autouse=True)
+def _module_deadline(request):
+    """A module that sets ``BOUND_S`` has each of its tests end within that many seconds (an
+    alarm raises in the main thread; the executors wait in short slices, so it gets
+    through)."""
+    seconds = getattr(request.module, "BOUND_S", None)
+    if not seconds:
+        yield
+        return
+
+    def expired(signum, frame):
+        raise TimeoutError(f"the test ran longer than {seconds} s")
+    old = signal.signal(signal.SIGALRM, expired)
+    signal.alarm(seconds)
+    yield
+    signal.alarm(0)
+    signal.signal(signal.SIGALRM, old)

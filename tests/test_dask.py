@@ -31,21 +31,8 @@ from relcheck.smt.task import SmtTask, solve_task, solve_tasks  # noqa: E402
 
 
 CASES = Path(__file__).parent / "designs" / "cases"
-BOUND_S = 90          # per test
+BOUND_S = 90          # per test (tests/conftest.py)
 needs_fork = pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
-
-
-@pytest.fixture(autouse=True)
-def _deadline():
-    """Every test in this file ends within BOUND_S (an alarm raises in the main thread;
-    the executors wait in short slices, so it gets through)."""
-    def expired(signum, frame):
-        raise TimeoutError(f"the test ran longer than {BOUND_S} s")
-    old = signal.signal(signal.SIGALRM, expired)
-    signal.alarm(BOUND_S)
-    yield
-    signal.alarm(0)
-    signal.signal(signal.SIGALRM, old)
 
 
 def _wait_for(cond, timeout, what):

@@ -3,9 +3,8 @@ on an executor whose tasks leave the process, each mode is a self-contained task
 design's exact data, no solver state), and the merged result is the one-process result:
 the same verdict, the same first counterexample (replayed), the same reasons; a failed
 shard is unknown, never holds.  Run through pickle in this process (``Loopback``) and on
-a LocalCluster.  Every test is bounded by an alarm; the cluster is closed by its fixture."""
+a LocalCluster.  Every test is bounded by an alarm (BOUND_S, tests/conftest.py); the cluster is closed by its fixture."""
 import pickle
-import signal
 from dataclasses import replace
 from fractions import Fraction as F
 from pathlib import Path
@@ -18,18 +17,7 @@ from relcheck.obligations.explicit import explicit_acasr_step, explicit_acsr_ste
 from relcheck.runtime.executor import SerialExecutor, TaskFailed, make_executor
 
 HERE = Path(__file__).parent / "designs"
-BOUND_S = 120
-
-
-@pytest.fixture(autouse=True)
-def _deadline():
-    def expired(signum, frame):
-        raise TimeoutError(f"the test ran longer than {BOUND_S} s")
-    old = signal.signal(signal.SIGALRM, expired)
-    signal.alarm(BOUND_S)
-    yield
-    signal.alarm(0)
-    signal.signal(signal.SIGALRM, old)
+BOUND_S = 120       # per test (tests/conftest.py)
 
 
 class Loopback(SerialExecutor):

@@ -17,7 +17,6 @@ Every test is bounded by an alarm; the LocalCluster is closed by its fixture.
 """
 import os
 import pickle
-import signal
 from dataclasses import replace
 from fractions import Fraction as F
 from pathlib import Path
@@ -33,18 +32,7 @@ from relcheck.smt.task import SmtAnswer, SmtScopes
 from relcheck.smt.text import Script
 
 HERE = Path(__file__).parent / "designs"
-BOUND_S = 120
-
-
-@pytest.fixture(autouse=True)
-def _deadline():
-    def expired(signum, frame):
-        raise TimeoutError(f"the test ran longer than {BOUND_S} s")
-    old = signal.signal(signal.SIGALRM, expired)
-    signal.alarm(BOUND_S)
-    yield
-    signal.alarm(0)
-    signal.signal(signal.SIGALRM, old)
+BOUND_S = 120       # per test (tests/conftest.py)
 
 
 class Loopback(SerialExecutor):
