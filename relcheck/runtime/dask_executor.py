@@ -74,6 +74,7 @@ class DaskExecutor(_Base):
         self._pending, self._closed = {}, False     # token -> futures in flight
         self._starting = self._config = None        # a background start; its dask settings
         self._lock = threading.Lock()
+        self._start_lock = threading.RLock()
         self._local = make_executor(local_jobs if local_jobs is not None else default_jobs())
         self._interrupts = interrupts_redelivered().__enter__()
         if scheduler is not None:
@@ -90,6 +91,10 @@ class DaskExecutor(_Base):
         ``wait=False``: start it in a helper thread while this one goes on (the next task,
         :meth:`describe` or :meth:`close` waits for it), where the workers can be forked
         from a forkserver that ignores SIGINT (:func:`_background_start`); else now."""
+        with self._start_lock:                  # two threads send tasks (certify's thm2 and thm4)
+            self._start(wait)
+
+    def _start(self, wait: bool) -> None:
         if self.client is not None:
             return
         if self._closed:
@@ -100,10 +105,12 @@ class DaskExecutor(_Base):
             return
         try:
             if self._starting is not None:
-                starting, self._starting = self._starting, None
-                self.cluster, self.client, self._config = starting.join()
+                parts = self._starting.join()    # (still set meanwhile: other threads queue their tasks)
+                self._starting = None
+                self.cluster, self.client, self._config = parts
             else:
                 dist = _distributed()
+                self._config = _Settings(WORKER_SETTINGS)           # read by the workers as they start
                 with _sigint_ignored_by_children():
                     self.cluster = dist.LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
                                                      dashboard_address=":0", silence_logs=logging.CRITICAL)
@@ -115,23 +122,25 @@ class DaskExecutor(_Base):
             raise
 
     def _workers(self) -> int:
-        return len(self.client.scheduler_info(n_workers=-1).get("workers", {})) or 1
+        return _workers(self.client)
 
     def submit(self, fn: Callable, items: Iterable) -> "_Pending":
         """The tasks sent now; the handle's ``result()`` waits for them (``map`` in two
-        steps, so that the caller prepares the next tasks while these run)."""
+        steps, so that the caller prepares the next tasks while these run).  While the
+        LocalCluster starts in the background (``start(wait=False)``) the caller does not
+        wait for it: the tasks are sent by the starting thread as soon as the cluster is up."""
         items = list(items)
         if not items:
             return Done([])
+        pending = _Pending(self)
+        if self._starting is not None and self._starting.later(lambda client: _send(self, client, fn, items, pending)):
+            with self._lock:
+                self.tasks += len(items)
+            return pending
         self.start()
-        token = uuid.uuid4().hex[:10]
-        name = getattr(fn, "__name__", "task")
-        keys = [f"relcheck-{name}-{token}-{i}" for i in range(len(items))]
-        futures = self.client.map(fn, items, key=keys, retries=self.retries, pure=False)
-        with self._lock:                          # submit may be called from two threads (certify's thm2)
-            self._pending[token] = futures
+        with self._lock:
             self.tasks += len(items)
-        return _Pending(self, token, futures)
+        return _send(self, self.client, fn, items, pending)
 
     def map(self, fn: Callable, items: Iterable) -> list:
         return self.submit(fn, items).result()
@@ -152,6 +161,10 @@ class DaskExecutor(_Base):
                 "retries": self.retries}
 
     def close(self) -> None:
+        with self._start_lock:
+            self._close()
+
+    def _close(self) -> None:
         if self._closed:
             return
         self._closed = True
@@ -171,9 +184,62 @@ class DaskExecutor(_Base):
             except Exception:    # closing after a lost scheduler: nothing left to release
                 logging.getLogger(__name__).debug("closing the Dask %s failed", what, exc_info=True)
         if self._config is not None:
-            self._config.__exit__(None, None, None)
+            self._config.restore()
         _quiet_teardown()            # the cluster's close restored the level it found
         self._interrupts.__exit__()
+
+
+class FromTask(_Base):
+    """The cluster seen from inside one of its tasks (:func:`from_task`): :meth:`map` sends
+    sub-tasks through ``distributed.worker_client`` and gathers them in item order, a
+    :class:`TaskFailed` per failed sub-task, as :class:`DaskExecutor` does; the task
+    secedes from its worker's thread while they run, so that the worker runs them too.
+    The connection is made with the first sub-task (a task that sends none makes none).
+    ``tasks`` counts what it sent (the task returns it, and the client adds it to its own
+    count)."""
+
+    kind = "dask"
+    remote = True
+
+    def __init__(self, stack: contextlib.ExitStack, retries: int = 1):
+        self.retries, self.tasks, self._stack, self._client = retries, 0, stack, None
+        self._pending, self._lock = {}, threading.Lock()
+
+    @property
+    def client(self):
+        """The worker's client (connected, and this task seceded, on first use)."""
+        if self._client is None:
+            self._client = self._stack.enter_context(_distributed().worker_client())
+        return self._client
+
+    @property
+    def jobs(self) -> int:
+        return _workers(self.client)
+
+    def start(self, wait: bool = True) -> None:
+        pass
+
+    def submit(self, fn: Callable, items: Iterable) -> "_Pending":
+        items = list(items)
+        if not items:
+            return Done([])
+        with self._lock:
+            self.tasks += len(items)
+        return _send(self, self.client, fn, items, _Pending(self))
+
+    def map(self, fn: Callable, items: Iterable) -> list:
+        return self.submit(fn, items).result()
+
+    def run(self, fn: Callable, items: Iterable, state: dict):
+        raise RuntimeError("work that inherits this process's state cannot be sent from inside a Dask task")
+
+
+@contextlib.contextmanager
+def from_task(retries: int = 1):
+    """Inside a task running on a Dask worker: a :class:`FromTask` executor on the same
+    cluster, for the sub-tasks of that task."""
+    with contextlib.ExitStack() as stack:
+        yield FromTask(stack, retries)
 
 
 def _quiet_teardown() -> None:
@@ -187,36 +253,65 @@ def _quiet_teardown() -> None:
             lg.setLevel(logging.ERROR)
 
 
+def _workers(client) -> int:
+    return len(client.scheduler_info(n_workers=-1).get("workers", {})) or 1
+
+
+def _send(ex, client, fn, items, pending: "_Pending") -> "_Pending":
+    """Send ``fn`` over ``items`` through ``client`` (one task per item, in ``pending``)."""
+    token = uuid.uuid4().hex[:10]
+    name = getattr(fn, "__name__", "task")
+    keys = [f"relcheck-{name}-{token}-{i}" for i in range(len(items))]
+    futures = client.map(fn, items, key=keys, retries=ex.retries, pure=False)
+    with ex._lock:                          # submit may be called from two threads (certify's thm2)
+        ex._pending[token] = futures
+    pending.token, pending.futures, pending.client = token, futures, client
+    pending.sent.set()
+    return pending
+
+
 class _Pending:
     """Submitted tasks (:meth:`DaskExecutor.submit`): ``result()`` waits for them, in
     item order, a :class:`TaskFailed` marker per failed task; ``cancel()`` drops them."""
 
-    def __init__(self, ex: DaskExecutor, token: str, futures):
-        self.ex, self.token, self.futures = ex, token, futures
+    def __init__(self, ex):
+        self.ex, self.token, self.futures, self.client = ex, None, None, None
+        self.sent = threading.Event()         # set once the tasks are with the scheduler
 
     def result(self) -> list:
-        ex, futures = self.ex, self.futures
+        if not self.sent.is_set():
+            self.ex.start()                   # the background start sends them before it ends
+            if not self.sent.is_set():
+                raise RuntimeError("the Dask executor closed before these tasks were sent")
+        ex, futures, client = self.ex, self.futures, self.client
         dist = _distributed()
         try:
-            with ex.client.as_current():
+            with client.as_current():
                 _wait_all(dist, futures)
             done = [f for f in futures if f.status == "finished"]
-            values = dict(zip((f.key for f in done), ex.client.gather(done))) if done else {}
+            values = dict(zip((f.key for f in done), client.gather(done))) if done else {}
             out = [values[f.key] if f.key in values else _failed(f) for f in futures]
         except BaseException:                    # Ctrl-C, a lost scheduler: stop what is left
-            ex.client.cancel(futures)
+            client.cancel(futures)
             raise
         finally:
             ex._pending.pop(self.token, None)    # dropping the futures releases their results
-        ex.jobs = ex._workers()
+        if not isinstance(ex, FromTask):
+            ex.jobs = _workers(client)
         return out
 
     def cancel(self) -> None:
-        if self.ex._pending.pop(self.token, None) is not None:
-            self.ex.client.cancel(self.futures)
+        if self.token is not None and self.ex._pending.pop(self.token, None) is not None:
+            self.client.cancel(self.futures)
 
 
-FORKSERVER = {"distributed.worker.multiprocessing-method": "forkserver"}
+# The LocalCluster's workers do not sample their own stacks: distributed's profiler
+# (``distributed.worker.profile``) takes the GIL from the task's thread every 10 ms to walk
+# its stack, which made a certify job 10 % slower in a worker than in this process
+# (bench/README: the sweep).  Workers a user starts have their own settings
+# (docs/distributed.md says how to switch it off there).
+WORKER_SETTINGS = {"distributed.worker.profile.enabled": False}
+FORKSERVER = {"distributed.worker.multiprocessing-method": "forkserver", **WORKER_SETTINGS}
 
 
 class _Starting:
@@ -225,8 +320,18 @@ class _Starting:
 
     def __init__(self, jobs, config):
         self.config, self.box = config, {}
+        self.lock, self.queue, self.up = threading.Lock(), [], False
         self.thread = threading.Thread(target=self._run, args=(jobs,), name="relcheck-dask-start", daemon=True)
         self.thread.start()
+
+    def later(self, send) -> bool:
+        """Have ``send(client)`` called once the cluster is up; False when it is up (or
+        failed) already: the caller then sends itself."""
+        with self.lock:
+            if self.up:
+                return False
+            self.queue.append(send)
+            return True
 
     def _run(self, jobs):
         try:
@@ -236,6 +341,13 @@ class _Starting:
             self.box["client"] = dist.Client(self.box["cluster"], set_as_default=False)
         except BaseException as e:       # raised again by join()
             self.box["error"] = e
+        with self.lock:
+            self.up, queue, self.queue = True, self.queue, []
+        for send in queue if "error" not in self.box else ():
+            try:
+                send(self.box["client"])
+            except BaseException as e:   # raised again by join(); the waiting handle reports it
+                self.box.setdefault("error", e)
 
     def join(self) -> tuple:
         while self.thread.is_alive():
@@ -248,7 +360,10 @@ class _Starting:
         return self.box.get("cluster"), self.box.get("client"), self.config
 
 
-PRELOAD = ["distributed", "relcheck.smt.task"]      # what a forked worker has imported already
+# what a forked worker has imported already: the shards' solver, the relation obligations'
+# task and the sweep's job (imported once in the forkserver instead of once per worker)
+PRELOAD = ["distributed", "relcheck.smt.task", "relcheck.pipeline.relations", "relcheck.pipeline.sweep",
+           "relcheck.pipeline.certify"]
 
 
 def _background_start(jobs):
@@ -270,15 +385,36 @@ def _background_start(jobs):
     key = next(iter(FORKSERVER))
     if dask.config.get(key, None) not in (None, "spawn", "forkserver"):
         return None
-    config = dask.config.set(FORKSERVER)        # before distributed is imported: it keeps the setting
+    config = _Settings(FORKSERVER)              # before distributed is imported: it keeps the setting
     try:
         multiprocessing.get_context("forkserver").set_forkserver_preload(PRELOAD)
         with _sigint_ignored_by_children():
             fs.ensure_running()
         return _Starting(jobs, config)
     except BaseException:
-        config.__exit__(None, None, None)
+        config.restore()
         raise
+
+
+class _Settings:
+    """Dask settings for this executor's cluster, in force until :meth:`restore`.  Not
+    ``dask.config.set``'s context: made before distributed is imported, its exit would
+    also remove the defaults that the import added under the same top-level key (and break
+    the next executor in this process)."""
+
+    def __init__(self, settings: dict):
+        import dask
+        self.old = {k: dask.config.get(k, _MISSING) for k in settings}
+        dask.config.set(settings)            # kept until restore()
+
+    def restore(self) -> None:
+        import dask
+        defaults = dask.config.merge(*dask.config.defaults)
+        back = {k: dask.config.get(k, _MISSING, config=defaults) if v is _MISSING else v for k, v in self.old.items()}
+        dask.config.set({k: v for k, v in back.items() if v is not _MISSING})
+
+
+_MISSING = object()
 
 
 @contextlib.contextmanager
