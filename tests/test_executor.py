@@ -188,9 +188,10 @@ def test_ctrl_c_while_waiting_for_the_background_worker_kills_it(tmp_path):
         import os, signal, time, threading
         from pathlib import Path
         import relcheck.pipeline.certify as C
+        import relcheck.pipeline.relations as R
         from relcheck.io.loader import load_design
         d = load_design(Path({str(Path(__file__).parent / "designs" / "cases" / "certify-small.toml")!r}))
-        real = C.run_obligations
+        real = R.run_obligations
         def slow(ctx, only=None, progress=None):
             if only:
                 return real(ctx, only=only)
@@ -198,7 +199,7 @@ def test_ctrl_c_while_waiting_for_the_background_worker_kills_it(tmp_path):
             time.sleep(5)
             Path({str(tmp_path / "done")!r}).write_text("finished")
             return real(ctx, progress=progress)
-        C.run_obligations = slow
+        R.run_obligations = slow      # the relation obligations' child (relcheck.pipeline.relations)
         threading.Timer(1.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
         t0 = time.time()
         try:

@@ -16,6 +16,7 @@ from ..obligations.catalogue import run_obligations
 from ..obligations.context import CheckContext, Options
 from ..obligations.plant_guarantee import check_plant_guarantee, plant_regions
 from ..obligations.result import HOLDS, UNKNOWN, VIOLATED, Counterexample, Result
+from .relations import Relations
 
 HYPOTHESES = ("c.acasr.monotone", "c.acasr.init", "c.acasr.step", "o.acsr.monotone", "o.acsr.init", "o.acsr.step",
               "o.output-consistency", "side.d-bar", "side.uniform-input-r", "side.uniform-input-rcheck",
@@ -85,50 +86,6 @@ def _fill_statements(cert):
             r.statement = STATEMENTS[r.id].format(**vals)
 
 
-def _relations_job(key):
-    """The relation obligations (the catalogue) and, when asked, the tightest κ."""
-    from ..runtime.executor import shared
-    from ..obligations.tightest import tightest_parameters
-    from ..runtime.executor import ships_tasks
-    ctx, tightest, progress, executor = shared(key)
-    if ships_tasks(executor):              # the explicit engine's per-mode shards go there too
-        ctx.executor = executor
-    results = run_obligations(ctx, progress=progress)
-    return results, (tightest_parameters(ctx, executor) if tightest else {})
-
-
-class _Relations:
-    """The relation obligations and the tightest κ: nothing later in the pipeline needs
-    them until thm1 (the synthesis, the observer and the controller do not), so with
-    workers they run in a forked child meanwhile (:class:`relcheck.runtime.executor.Background`)
-    and :meth:`join` puts their results first in ``cert.results``.  With an executor whose
-    tasks leave this process (Dask) they run here instead, at :meth:`join` (when thm1
-    needs them), and the tightest κ's symbolic confirmations go to the executor as shards."""
-
-    def __init__(self, cert, tightest, jobs, say, executor=None):
-        from ..runtime.executor import Background
-        self.cert, self.done = cert, False
-        # in a child too: its lines (stage "obligations", the same clock) interleave with ours
-        progress = (lambda i: say(i, stage="obligations"))
-        self.bg = Background(_relations_job, "relations", (cert.ctx, tightest, progress, executor), jobs)
-        if jobs > 1:
-            say("relation obligations and tightest κ (in the background)", stage="obligations")
-
-    def cancel(self):
-        """Stop the background relation obligations (kills the child)."""
-        if not self.done:
-            self.done = True
-            self.bg.cancel()
-
-    def join(self):
-        """Wait for the relation obligations and put their results first."""
-        if not self.done:
-            results, params = self.bg.result()      # (if interrupted here, cancel() still kills the child)
-            self.done = True
-            self.cert.results[:0] = results
-            self.cert.parameters = params
-
-
 def certify(design, options: Options | None = None, progress=None, tightest: bool = True, jobs: int = 1,
             figures_dir=None, executor=None) -> Certification:
     """The whole pipeline (see the module docstring); ``jobs`` worker processes for the
@@ -142,7 +99,7 @@ def certify(design, options: Options | None = None, progress=None, tightest: boo
             helper.cancel()
         raise
     for helper in pending:
-        if isinstance(helper, _Relations):
+        if isinstance(helper, Relations):
             helper.join()        # the relation results go first in cert.results
     return cert
 
@@ -168,10 +125,10 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     state_feedback = "o" not in ctx.roles         # no measurement channel: Thm. 1 is the conclusion
     # o.acsr.init decides whether the observer has an initial state: needed now
     init_o = None if state_feedback else run_obligations(ctx, only=["o.acsr.init"])[0]
-    # on Dask they run here when thm1 needs them, the cluster starting meanwhile
-    rel = _Relations(cert, tightest, 1 if shards else jobs, say, ex if shards else None)
+    # on Dask a task sent once the cluster is up (relcheck.pipeline.relations)
+    rel = Relations(cert, tightest, jobs, say, ex if shards else None)
     pending_out.append(rel)
-    if jobs <= 1:
+    if jobs <= 1 and not shards:
         rel.join()
     say("Ŝ_C", stage="synthesis")
     spec = design.controller.specification
@@ -205,30 +162,28 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     say("observer and controller", stage="output feedback")
     if init_o.verdict == VIOLATED:
         thm1()
-        # no o-abstract initial state is related to a plant initial state: the observer has
-        # no initial state, so bar-R_C's initial condition (Def. 3, cond. 1) fails
-        cert.results.append(Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", VIOLATED, 0, 0, "exact",
-                                   "initial condition", Counterexample(init_o.counterexample.data,
-                                   "no initial controller state: " + init_o.counterexample.summary, replayed=True)))
-        cert.verdict, cert.basis = VIOLATED, "the initial condition of thm4.closed-loop fails (o.acsr.init)"
-        cert.failed_stage = "obligation"
-        _fill_statements(cert)
-        cert.seconds = time.perf_counter() - t0
-        return cert
+        return _no_initial_state(cert, init_o, t0)
     if figures_dir is not None and jobs > 1:
         from ..io.report_figures import FigureWorker
         cert.figure_worker = FigureWorker(cert, figures_dir)
         pending_out.append(cert.figure_worker)
     if shards:      # after the last fork: a LocalCluster starts in a helper thread while the controller is built
         ex.start(wait=False)
+        rel.send()  # the relation obligations: a task sent by that thread once the cluster is up
 
     def built(K):                  # the figure worker gets the relation results with K
         cert.controller = K
+        if shards:                 # on Dask the relations' task may still run: thm1 waits until the end
+            return
         thm1()
         if cert.figure_worker is not None:
             cert.figure_worker.send_beliefs(K, cert)
     K, closed = output_feedback(ctx, cert.sc, jobs=jobs, say=say, on_controller=built, executor=ex)
     cert.results += closed.values()
+    if shards:
+        thm1()
+        if cert.figure_worker is not None:
+            cert.figure_worker.send_beliefs(K, cert)
     t4 = closed["thm4.closed-loop"]
     if t4.verdict == HOLDS:
         say("thm4 for every ε", stage="closed loop")
@@ -241,6 +196,19 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     cert.sizes = _sizes(cert, K, cg, composed_reachable)
     if getattr(K, "deploy_stats", None):
         cert.extra["deployed"] = K.deploy_stats
+    cert.seconds = time.perf_counter() - t0
+    return cert
+
+
+def _no_initial_state(cert, init_o, t0):
+    """No o-abstract initial state is related to a plant initial state: the observer has
+    no initial state, so bar-R_C's initial condition (Def. 3, cond. 1) fails."""
+    cert.results.append(Result("thm4.closed-loop", "Thm. 4 (eq. def_bf_RCbar(epsilon))", "", VIOLATED, 0, 0, "exact",
+                               "initial condition", Counterexample(init_o.counterexample.data,
+                               "no initial controller state: " + init_o.counterexample.summary, replayed=True)))
+    cert.verdict, cert.basis = VIOLATED, "the initial condition of thm4.closed-loop fails (o.acsr.init)"
+    cert.failed_stage = "obligation"
+    _fill_statements(cert)
     cert.seconds = time.perf_counter() - t0
     return cert
 

@@ -1,0 +1,176 @@
+"""The relation obligations as one task on a Dask cluster (relcheck.pipeline.relations),
+the executor's background start (tasks sent while the LocalCluster starts, from two
+threads), sub-tasks sent from inside a task (relcheck.runtime.dask_executor.from_task)
+and the LocalCluster's worker settings.
+
+Every test is bounded (an alarm per test, tests/conftest.py) and closes what it starts.
+"""
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import pytest
+
+distributed = pytest.importorskip("distributed")
+
+from relcheck.io.loader import load_design  # noqa: E402
+from relcheck.obligations.context import CheckContext, Options  # noqa: E402
+from relcheck.pipeline.certify import Certification  # noqa: E402
+from relcheck.pipeline.relations import Relations  # noqa: E402
+from relcheck.runtime.executor import TaskFailed, make_executor  # noqa: E402
+
+CASES = Path(__file__).parent / "designs" / "cases"
+BOUND_S = 90          # per test (tests/conftest.py)
+
+
+@pytest.fixture(scope="module")
+def local_dask():
+    ex = make_executor(2, kind="dask")          # a LocalCluster of 2 worker processes
+    try:
+        yield ex
+    finally:
+        ex.close()
+
+
+def _cert(name):
+    d = load_design(name)
+    return Certification(d, CheckContext(d, Options()))
+
+
+def _joined(cert, executor, jobs=1):
+    rel = Relations(cert, True, jobs, lambda *a, **k: None, executor)
+    rel.join()
+    return [(r.id, r.verdict, r.counterexample is not None) for r in cert.results], cert.parameters
+
+
+@pytest.mark.parametrize("name", [str(CASES / "certify-small.toml"), "mizoguchi-ushio-2016"])
+def test_the_relations_task_agrees_with_this_process(local_dask, name):
+    """The same verdicts, counterexamples and tightest κ as the serial run here."""
+    here = _joined(_cert(name), None)
+    before = local_dask.tasks
+    there = _joined(_cert(name), local_dask)
+    assert there == here
+    assert dict(here[1]) and {r: p.get("tightest_kappa") for r, p in there[1].items()} == \
+        {r: p.get("tightest_kappa") for r, p in here[1].items()}
+    assert local_dask.tasks == before + 1        # one task (no sub-task: no explicit mode shards here)
+
+
+class _Raising:
+    """An executor whose tasks raise in the worker (an injected bug there)."""
+
+    remote = True
+
+    def __init__(self, ex):
+        self.ex, self.kind, self.jobs, self._lock, self.tasks = ex, ex.kind, ex.jobs, threading.Lock(), 0
+
+    def submit(self, fn, items):
+        return self.ex.submit(_Boom(fn), items)
+
+
+class _Boom:
+    def __init__(self, fn):
+        self.fn = fn
+
+    def __call__(self, item):
+        raise RuntimeError(f"injected failure in {self.fn.__name__}")
+
+
+def test_a_relations_task_that_raises_makes_every_relation_obligation_unknown(local_dask):
+    cert = _cert(str(CASES / "certify-small.toml"))
+    got, params = _joined(cert, _Raising(local_dask))
+    ids = [i for i, _, _ in _joined(_cert(str(CASES / "certify-small.toml")), None)[0]]
+    assert [i for i, _, _ in got] == ids and {v for _, v, _ in got} == {"unknown"} and params == {}
+    for r in cert.results:
+        assert r.reason.startswith("the relation obligations' task failed: RuntimeError: injected failure in "
+                                   "relations_task"), r.reason
+        assert r.statement                     # the row's statement, as when it runs
+
+
+def _plus_one(x):
+    return x + 1
+
+
+def _fails_on_three(x):
+    if x == 3:
+        raise ValueError("three")
+    return x
+
+
+def _fan_out(n):
+    """A task that sends sub-tasks on its own cluster and gathers them."""
+    from relcheck.runtime.dask_executor import from_task
+    with from_task() as ex:
+        ok = ex.map(_plus_one, range(n))
+        mixed = ex.map(_fails_on_three, range(5))
+        return ok, [(type(m).__name__, str(m)) if isinstance(m, TaskFailed) else m for m in mixed], ex.tasks, ex.jobs
+
+
+def test_a_task_sends_sub_tasks_on_its_own_cluster(local_dask):
+    ok, mixed, sent, jobs = local_dask.map(_fan_out, [4])[0]
+    assert ok == [1, 2, 3, 4] and sent == 9 and jobs == 2
+    assert mixed[:3] == [0, 1, 2] and mixed[4] == 4
+    assert mixed[3][0] == "TaskFailed" and "ValueError: three" in mixed[3][1]
+
+
+def test_tasks_sent_while_the_cluster_starts_do_not_wait_for_it():
+    """submit() during a background start queues the tasks with the starting thread and
+    returns without waiting (the client is not there yet); result() gets them."""
+    with make_executor(2, kind="dask") as ex:
+        ex.start(wait=False)
+        h = ex.submit(_plus_one, [1, 2, 3])
+        assert ex.client is None and ex.tasks == 3
+        assert h.result() == [2, 3, 4]
+        assert ex.client is not None and {f.client.id for f in h.futures} == {ex.client.id}
+
+
+def test_two_threads_sending_during_the_start_share_one_cluster():
+    """certify's thm2 (a thread) and thm4 (the main thread) send while the LocalCluster
+    starts: one cluster, one client, every task answered (a race once started a second
+    LocalCluster, and gathering then failed)."""
+    with make_executor(2, kind="dask") as ex:
+        ex.start(wait=False)
+        out, barrier = {}, threading.Barrier(2)
+
+        def send(tag):
+            barrier.wait(timeout=30)
+            h = ex.submit(_plus_one, range(4))
+            out[tag] = (h.result(), {f.client.id for f in h.futures})
+        th = threading.Thread(target=send, args=("thread",), daemon=True)
+        th.start()
+        send("main")
+        th.join(timeout=60)
+        assert not th.is_alive()
+        clients = out["main"][1] | out["thread"][1]
+        assert out["main"][0] == out["thread"][0] == [1, 2, 3, 4]
+        assert clients == {ex.client.id} and ex.tasks == 8
+        assert len(ex.client.scheduler_info(n_workers=-1)["workers"]) == 2
+
+
+def _profiling(_):
+    import dask
+    return dask.config.get("distributed.worker.profile.enabled")
+
+
+def test_local_cluster_workers_do_not_profile_and_the_settings_are_restored():
+    import dask
+    before = dask.config.get("distributed.worker.profile.enabled")
+    for wait in (True, False):
+        with make_executor(2, kind="dask") as ex:
+            ex.start(wait=wait)
+            assert ex.map(_profiling, [0, 1]) == [False, False]
+        assert dask.config.get("distributed.worker.profile.enabled") == before
+
+
+def test_executors_one_after_another_in_a_fresh_process():
+    """The first executor of a process imports distributed under its settings; closing it
+    keeps distributed's defaults (the next one starts)."""
+    code = ("from relcheck.runtime.executor import make_executor\n"
+            "if __name__ == '__main__':\n"
+            "    for wait in (True, False, True):\n"
+            "        with make_executor(1, kind='dask') as ex:\n"
+            "            ex.start(wait=wait)\n"
+            "            assert ex.map(abs, [-2]) == [2]\n"
+            "    print('ok')\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=80)
+    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]
