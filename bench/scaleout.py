@@ -29,7 +29,8 @@ def bench_dask(cfg, R, h):
     for key in ("certify", "sweep"):
         pt = D[key]
         if pt.get("status") == "ok":
-            h.say(f"dask {key}: {pt['ratio']:.2f}× the {'fork executor' if key == 'certify' else 'serial sweep'}")
+            h.say(f"dask {key}: {pt['ratio']:.2f}× the {'fork executor' if key == 'certify' else 'serial sweep'}"
+                  + (f" (fork executor {pt['fork_ratio']:.2f}×)" if "fork_ratio" in pt else ""))
         else:
             h.say(f"dask {key}: {h.fig(pt)}")
 
@@ -44,7 +45,8 @@ def dask_targets(R, h) -> list[dict]:
                 "figure": f"{c['ratio']:.2f}× ({h.fmt_s(c['dask']['median_s'])} vs {h.fmt_s(c['fork']['median_s'])})"
                 if c.get("status") == "ok" else h.fig(c),
                 "met": (c["ratio"] <= 1.5) if c.get("status") == "ok" else None,
-                "detail": (f"{c['dask']['executor']['tasks']} executor tasks (thm2, thm4, the tightest-κ confirmations), "
+                "detail": (f"{c['dask']['executor']['tasks']} executor tasks (thm2, thm4, one for the relation obligations "
+                           f"and the tightest κ), "
                            f"{c['dask']['executor']['local_tasks']} in the local pool; the LocalCluster's start included; "
                            f"load average {min(c['fork']['loads'] + c['dask']['loads']):.1f}–"
                            f"{max(c['fork']['loads'] + c['dask']['loads']):.1f}")
@@ -52,7 +54,12 @@ def dask_targets(R, h) -> list[dict]:
     out.append({"id": "dask.sweep", "target": "sweep of 8 η'×κ' combinations on 2 workers ≤ 0.6× one after another",
                 "figure": f"{s['ratio']:.2f}× ({h.fmt_s(s['dask_s'])} vs {h.fmt_s(s['serial_s'])})"
                 if s.get("status") == "ok" else h.fig(s),
-                "met": (s["ratio"] <= 0.6 and s["same_rows"]) if s.get("status") == "ok" else None})
+                "met": (s["ratio"] <= 0.6 and s["same_rows"]) if s.get("status") == "ok" else None,
+                "detail": (f"median of {s['rounds']} interleaved rounds, the LocalCluster's start included; the same jobs on "
+                           f"2 forked processes (no scheduler): {s['fork_ratio']:.2f}×, Dask/fork {s['dask_over_fork']:.2f}×; "
+                           f"a job runs {s['job_slowdown_in_parallel']:.2f}× slower when two run at once on this machine; "
+                           f"load average {min(s['loads']):.1f}–{max(s['loads']):.1f}")
+                if s.get("status") == "ok" and "fork_ratio" in s else ""})
     out.append({"id": "dask.overhead", "target": "report the per-task overhead (scheduling + transfer) on loopback",
                 "figure": f"{h.fmt_s(o['empty_per_task_s'])} per empty task, {h.fmt_s(o['round_trip_s'])} round trip, "
                           f"{h.fmt_s(o['dask_smt_overhead_per_task_s'])} per small SMT task"

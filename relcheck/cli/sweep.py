@@ -44,7 +44,7 @@ def run(args) -> int:
     od = OutputDir(args.out, force=args.force, command="sweep", protect=[args.design]) if args.out else None
     with od if od is not None else contextlib.nullcontext():
         with make_executor(n_jobs, kind=args.executor or "fork", scheduler=args.scheduler) as ex:
-            ex.start()
+            ex.start(wait=False)         # a LocalCluster starts in the background: the first tasks wait for it
             prog(f"{len(jobs)} combinations on {ex.kind} ({ex.jobs} worker(s))", stage="sweep")
             sweep = execute(source, jobs, ex, settings)
         if od is not None:
