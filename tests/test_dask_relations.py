@@ -120,8 +120,12 @@ def test_tasks_sent_while_the_cluster_starts_do_not_wait_for_it():
         ex.start(wait=False)
         h = ex.submit(_plus_one, [1, 2, 3])
         assert ex.client is None and ex.tasks == 3
+        assert h.sent.wait(timeout=60)          # sent by the starting thread; this one never joined it
         assert h.result() == [2, 3, 4]
-        assert ex.client is not None and {f.client.id for f in h.futures} == {ex.client.id}
+        assert {f.client.id for f in h.futures} == {h.client.id}
+    # the start was joined only by close(): the report still names the cluster
+    d = ex.describe()
+    assert d["scheduler"].startswith("tcp://127.0.0.1:") and d["workers"] == 2 and d["tasks"] == 3
 
 
 def test_two_threads_sending_during_the_start_share_one_cluster():

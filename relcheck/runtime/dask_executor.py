@@ -169,9 +169,10 @@ class DaskExecutor(_Base):
             return
         self._closed = True
         _quiet_teardown()
-        if self._starting is not None:          # closed before its first task: wait for the start
+        if self._starting is not None:          # the start not joined yet (its tasks may have run): wait for it
             try:
                 self.cluster, self.client, self._config = self._starting.join()
+                self.scheduler = self.client.scheduler.address       # for describe()
             except BaseException:
                 self.cluster, self.client, self._config = self._starting.parts()
             self._starting = None
