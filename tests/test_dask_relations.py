@@ -178,3 +178,41 @@ def test_executors_one_after_another_in_a_fresh_process():
             "    print('ok')\n")
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=80)
     assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]
+
+
+# ------------------------------------------------- thm2 on the first observer states
+@pytest.fixture(scope="module")
+def small_cert():
+    from relcheck.pipeline.certify import certify
+    return certify(load_design(CASES / "certify-small.toml"), tightest=False, jobs=1)
+
+
+def test_thm2_on_the_first_observer_states_as_a_task_agrees_with_this_process(local_dask, small_cert):
+    """Step 2 on Dask: the worker builds the same observer from the design and decides
+    thm2 on its states; with the states the controller adds, the same result as one process."""
+    from relcheck.pipeline.output_feedback import output_feedback
+    here = small_cert.result("thm2.observer")
+    before = local_dask.tasks
+    _, closed = output_feedback(small_cert.ctx, small_cert.sc, jobs=2, executor=local_dask)
+    there = closed["thm2.observer"]
+    assert (there.verdict, there.queries, there.reason) == (here.verdict, here.queries, here.reason)
+    assert local_dask.tasks > before
+
+
+def test_thm2_first_parts_failed_or_foreign_answers(small_cert):
+    """A failed task is unknown with the reason; an answer from a worker whose observer
+    is not this one's is not used: those states are decided here."""
+    from relcheck.obligations.thm2 import thm2_result
+    from relcheck.pipeline.output_feedback import _first_observer, _first_parts, _thm2_timed
+    ctx = small_cert.ctx
+    obs, fingerprint, _ = _first_observer(ctx)
+    first = range(len(obs.beliefs))
+    parts, _ = _first_parts([TaskFailed("injected", "RuntimeError")], fingerprint, ctx, obs, first, None)
+    r = thm2_result(parts, 0.0)
+    assert r.verdict == "unknown" and "a task failed: injected" in r.reason
+    mine, _ = _thm2_timed(ctx, obs, first)
+    forged = (fingerprint[::-1] + ((10 ** 6,),), [(0, ["forged"], None, [])], 0.0)     # another observer's answer
+    parts, _ = _first_parts([forged], fingerprint, ctx, obs, first, None)
+    assert [p[:3] for p in parts] == [p[:3] for p in mine] and all("forged" not in p[1] for p in parts)
+    ok, _ = _first_parts([(fingerprint, [(0, ["theirs"], None, [])], 0.0)], fingerprint, ctx, obs, first, None)
+    assert ok == [(0, ["theirs"], None, [])]        # the same observer: its answer is used

@@ -17,9 +17,12 @@ With workers, independent work overlaps:
    ctrl.nonblocking.deployed (docs/deployment.md).
 
 With one job the same steps run one after the other.  On an executor whose tasks leave
-this process (Dask) nothing is forked: thm2 runs once over every observer state after
-step 3, in a helper thread that sends its shards while this one sends thm4's (the client
-mostly waits on the cluster; the obligations only read the built observer and controller).
+this process (Dask) nothing is forked: step 2 is one task that carries the design to a
+worker, builds the same observer there (its states' fingerprint is compared with this
+one's) and decides thm2 on its states while this process builds the controller; the
+states step 3 adds are sent as shards from a helper thread while this one sends thm4's
+(the client mostly waits on the cluster; the obligations only read the built observer
+and controller).
 """
 from __future__ import annotations
 
@@ -39,6 +42,47 @@ def _thm2_timed(ctx, obs, bids, executor=None):
     return parts, tm.seconds
 
 
+def _first_observer(ctx):
+    """The observer closed from its initial states (step 1), as the client and a worker
+    build it, and its states' fingerprint."""
+    from ..systems.controller import make_observer
+    obs = make_observer(ctx)
+    with Timer() as t_close:
+        obs.initial_beliefs()
+        obs.close()
+    return obs, tuple(tuple(sorted(b)) for b in obs.beliefs), t_close.seconds
+
+
+def thm2_first_task(item) -> tuple:
+    """In a Dask worker (step 2 there): ``(design, options, overrides, (start, stop))`` in;
+    the observer built from them as the client builds it, thm2 on its states start…stop−1;
+    ``(the states' fingerprint, the parts, seconds)`` out."""
+    from ..obligations.context import CheckContext
+    design, options, overrides, (start, stop) = item
+    ctx = CheckContext(design, options, overrides)
+    obs, fingerprint, t_close = _first_observer(ctx)
+    parts, seconds = _thm2_timed(ctx, obs, range(start, min(stop, len(obs.beliefs))))
+    return fingerprint, parts, t_close + seconds
+
+
+def _first_parts(got: list, fingerprint, ctx, obs, first, ex) -> tuple:
+    """thm2's parts for the first observer states from the answers of
+    :func:`thm2_first_task`, in state order: a failed task is unknown with the reason; a
+    worker whose observer is not this one's (never seen: the construction is
+    deterministic) is not trusted, and those states are decided here."""
+    from ..runtime.executor import TaskFailed
+    parts, seconds = [], 0.0
+    for g in got:
+        if isinstance(g, TaskFailed):
+            parts.append((0, [f"thm2 on the first {len(first)} observer states: a task failed: {g}"], None, []))
+        elif g[0] != fingerprint:
+            return _thm2_timed(ctx, obs, first, ex)
+        else:
+            parts += g[1]
+            seconds = max(seconds, g[2])
+    return parts, seconds
+
+
 ORDER = ("ctrl.nonblocking", "thm2.observer", "thm3.bold-rc", "thm4.closed-loop", "thm4.deployed",
          "ctrl.nonblocking.deployed")
 FEW = 16          # added observer states checked without the worker pool
@@ -48,22 +92,24 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, exe
     """Build the observer and the controller on ``sc`` and decide their obligations.
     ``on_controller(K)`` is called as soon as the controller is built.  Returns
     ``(controller, {obligation id: Result})`` in the order of :data:`ORDER`."""
-    from ..systems.controller import build_controller, make_observer
-    from ..runtime.executor import Background, Threaded, make_executor, ships_tasks
+    from ..systems.controller import build_controller
+    from ..runtime.executor import Background, Threaded, chunks, make_executor, ships_tasks
     from ..obligations import thm2, thm4
     from ..obligations import nonblocking, thm3
     say = say or (lambda *a, **k: None)
     ex = executor or make_executor(jobs)
-    obs = make_observer(ctx)
-    with Timer() as t_close:
-        obs.initial_beliefs()
-        obs.close()
+    obs, fingerprint, t_close = _first_observer(ctx)
     first = range(len(obs.beliefs))
     shards = ships_tasks(ex)
+    # step 2 on Dask: a task that builds the same observer in a worker (sent once the cluster is up)
+    task = ex.submit(thm2_first_task, [(ctx.design, ctx.options, dict(ctx.overrides), (r.start, r.stop))
+                                       # one worker left for the relation obligations' task
+                                       for r in chunks(len(first), max(1, ex.jobs - 1))]) if shards else None
     bg = None if shards else Background(_thm2_job, "thm2-first", (ctx, obs, first), jobs)
     try:
-        if bg is not None and jobs > 1:
-            say(f"thm2.observer on {len(first)} observer states (in the background)", stage="closed loop")
+        if jobs > 1 or shards:
+            say(f"thm2.observer on {len(first)} observer states ({'a task on the cluster' if shards else 'in the background'})",
+                stage="closed loop")
         K = build_controller(ctx, sc, observer=obs)
         _deploy(ctx, K, say)       # before the observer is closed again: it may add observer states
         if on_controller is not None:
@@ -78,8 +124,8 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, exe
             # checked here at once (a worker pool would cost more than they do)
             added = range(len(first), len(obs.beliefs))
             rest = [] if shards else thm2.thm2_parts(ctx, obs, added, executor=ex if len(added) > FEW else None)
-        if shards:                 # every state's shards, sent from a thread while thm4's are built here
-            bg = Threaded(lambda: _thm2_timed(ctx, obs, range(len(obs.beliefs)), ex))
+        if shards:                 # the added states' shards, sent from a thread while thm4's are built here
+            bg = Threaded(lambda: _thm2_timed(ctx, obs, added, ex))
         # thm4 does not wait for the child: its workers share the cores with it
         say("thm4.closed-loop", stage="closed loop")
         out["thm4.closed-loop"] = thm4.thm4_closed_loop(ctx, K, executor=ex)
@@ -91,11 +137,14 @@ def output_feedback(ctx, sc, *, jobs: int = 1, say=None, on_controller=None, exe
             out["ctrl.nonblocking.deployed"] = dep.ctrl_nonblocking_deployed(ctx, K.det, K.deployed)
         say("thm2.observer", stage="closed loop")
         parts, t_first = bg.result()
+        if shards:                 # the first states' parts come first (state order)
+            rest, (parts, t_first) = parts, _first_parts(task.result(), fingerprint, ctx, obs, first, ex)
     except BaseException:
-        if bg is not None:
-            bg.cancel()
+        for helper in (bg, task):
+            if helper is not None:
+                helper.cancel()
         raise
-    out["thm2.observer"] = thm2.thm2_result(parts + rest, t_close.seconds + t_first + t_rest.seconds)
+    out["thm2.observer"] = thm2.thm2_result(parts + rest, t_close + t_first + t_rest.seconds)
     return K, {k: out[k] for k in ORDER if k in out}
 
 
