@@ -171,19 +171,19 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
         ex.start(wait=False)
         rel.send()  # the relation obligations: a task sent by that thread once the cluster is up
 
-    def built(K):                  # the figure worker gets the relation results with K
-        cert.controller = K
-        if shards:                 # on Dask the relations' task may still run: thm1 waits until the end
-            return
+    def with_relations(K):         # the figure worker gets the relation results with K
         thm1()
         if cert.figure_worker is not None:
             cert.figure_worker.send_beliefs(K, cert)
+
+    def built(K):                  # on Dask, if the relations' task still runs, after thm4
+        cert.controller = K
+        if not shards or rel.ready():
+            with_relations(K)
     K, closed = output_feedback(ctx, cert.sc, jobs=jobs, say=say, on_controller=built, executor=ex)
     cert.results += closed.values()
-    if shards:
-        thm1()
-        if cert.figure_worker is not None:
-            cert.figure_worker.send_beliefs(K, cert)
+    if cert.result("thm1.state-feedback") is None:
+        with_relations(K)
     t4 = closed["thm4.closed-loop"]
     if t4.verdict == HOLDS:
         say("thm4 for every ε", stage="closed loop")

@@ -72,6 +72,13 @@ class Relations:
             self.task = self.ex.submit(relations_task, [(ctx.design, ctx.options, dict(ctx.overrides), self.tightest)])
             self.say("relation obligations and tightest κ (a task on the cluster)", stage="obligations")
 
+    def ready(self) -> bool:
+        """Whether :meth:`join` would not wait (on Dask: the task has come back)."""
+        if self.done:
+            return True
+        futures = getattr(self.task, "futures", None)
+        return bool(futures) and all(f.done() for f in futures)
+
     def cancel(self):
         """Stop them (kills the child, drops the task)."""
         if not self.done:
