@@ -143,6 +143,7 @@ def cli_cluster(tmp_path_factory):
         start("scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file", str(sfile),
               log="scheduler.log")
         address = _wait_for(ready, 60, "the scheduler's address file")
+        env["DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED"] = "False"     # as the README starts workers
         for i in range(2):
             start("worker", address, "--host", "127.0.0.1", "--nthreads", "1", "--nworkers", "1", "--no-dashboard",
                   "--name", f"w{i}", "--local-directory", str(d / f"w{i}"), log=f"worker{i}.log")
@@ -409,6 +410,19 @@ def test_a_worker_killed_mid_run_is_rescheduled(cli_cluster, shards, tmp_path):
 
 def _pid(_):
     return os.getpid()
+
+
+def _profiling(_):
+    import dask
+    return dask.config.get("distributed.worker.profile.enabled")
+
+
+def test_the_readmes_worker_setting_switches_the_profiler_off(cli_cluster):
+    """The README starts workers with DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False: the
+    workers then do not sample their tasks' stacks."""
+    with make_executor(None, kind="dask", scheduler=cli_cluster) as ex:
+        ex.client.wait_for_workers(2, timeout=60)
+        assert set(ex.client.run(_profiling, None).values()) == {False}
 
 
 # ------------------------------------------------------------------------ the command
