@@ -380,45 +380,48 @@ def dask_overhead(emit, workers=2, n_empty=200, repeat=5, budget=20.0):
     emit({**out, "median_s": out["empty_per_task_s"], "n": repeat})
 
 
-def dask_sweep(emit, workers=2, rounds=2):
-    """A sweep of 8 combinations of the paper's η' (abstractions.o.eta) and κ'
-    (relations.o.kappa): one after another (serial), on ``workers`` forked processes and
-    on a LocalCluster of ``workers`` (started as ``relcheck sweep`` starts it, in the
-    background, its start included), the three interleaved round by round so that they
-    see the same machine.  The fork executor's ratio is this machine's ceiling for any
-    executor: the same jobs in ``workers`` processes, with no scheduler between them."""
+def dask_sweep(emit, workers=2, rounds=3):
+    """``relcheck sweep`` of 8 combinations of the paper's η' (abstractions.o.eta) and κ'
+    (relations.o.kappa), each run a fresh process as a user runs it: one after another
+    (``--executor serial``), on ``workers`` forked processes (``fork``) and on a
+    LocalCluster of ``workers`` (``dask``, its start included), the three interleaved
+    round by round so that they see the same machine.  The fork executor's ratio is this
+    machine's ceiling for any executor: the same jobs in ``workers`` processes with no
+    scheduler between them."""
+    import json
     import statistics
-    from relcheck.runtime.executor import ForkExecutor, SerialExecutor, make_executor
-    from relcheck.pipeline.sweep import execute, parse_set, plan
+    import subprocess
+    import sys
+    import tempfile
     from .machine import load
-    settings = [parse_set("abstractions.o.eta=0.05,0.04"), parse_set("relations.o.kappa=0.05,0.06,0.08,0.1")]
-    source, jobs = plan(None, settings)
+    sets = ["--set", "abstractions.o.eta=0.05,0.04", "--set", "relations.o.kappa=0.05,0.06,0.08,0.1"]
     walls = {"serial": [], "fork": [], "dask": []}
     job_s, loads, rows, executor = {k: [] for k in walls}, [], {}, None
     for _ in range(rounds):
         for kind in walls:
-            loads.append(load()[0])
-            t0 = time.perf_counter()
-            if kind == "dask":
-                with make_executor(workers, kind="dask") as ex:
-                    ex.start(wait=False)             # as relcheck sweep does
-                    got = execute(source, jobs, ex, settings)
-            else:
-                got = execute(source, jobs, SerialExecutor() if kind == "serial" else ForkExecutor(workers), settings)
-            walls[kind].append(time.perf_counter() - t0)
-            job_s[kind].append(sum(r["seconds"] or 0 for r in got.rows))
-            rows.setdefault(kind, got.rows)
-            executor = got.executor if kind == "dask" else executor
+            with tempfile.TemporaryDirectory() as d:
+                loads.append(load()[0])
+                t0 = time.perf_counter()
+                p = subprocess.run([sys.executable, "-m", "relcheck.cli", "sweep", *sets, "--executor", kind,
+                                    "--jobs", str(workers), "--quiet", "--out", f"{d}/o"],
+                                   capture_output=True, text=True, timeout=900)
+                walls[kind].append(time.perf_counter() - t0)
+                if p.returncode not in (0, 1, 3):
+                    raise RuntimeError(p.stderr[-2000:])
+                with open(f"{d}/o/sweep.json") as f:
+                    doc = json.load(f)
+            job_s[kind].append(sum(r["seconds"] or 0 for r in doc["rows"]))
+            rows.setdefault(kind, [{k: v for k, v in r.items() if k != "seconds"} for r in doc["rows"]])
+            executor = doc["executor"] if kind == "dask" else executor
             emit({"kind": kind, "wall_s": walls[kind][-1], "job_seconds": job_s[kind][-1]})
     med = {k: statistics.median(v) for k, v in walls.items()}
-    strip = (lambda rows: [{k: v for k, v in r.items() if k != "seconds"} for r in rows])
     emit({"serial_s": med["serial"], "dask_s": med["dask"], "fork_s": med["fork"], "walls_s": walls,
           "ratio": med["dask"] / med["serial"], "fork_ratio": med["fork"] / med["serial"],
           "dask_over_fork": med["dask"] / med["fork"],
           # how much slower one job runs when `workers` run at once (the machine, not the executor)
           "job_slowdown_in_parallel": statistics.median(job_s["fork"]) / statistics.median(job_s["serial"]),
-          "combinations": len(jobs), "workers": workers, "rounds": rounds, "loads": loads,
-          "same_rows": strip(rows["serial"]) == strip(rows["dask"]) == strip(rows["fork"]),
+          "combinations": len(rows["serial"]), "workers": workers, "rounds": rounds, "loads": loads,
+          "same_rows": rows["serial"] == rows["dask"] == rows["fork"],
           "executor": executor, "median_s": med["dask"], "n": rounds})
 
 
