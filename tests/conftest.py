@@ -27,6 +27,26 @@ def paper_cert():
     return certify(load_design(), tightest=True)
 
 
+@pytest.fixture(scope="session")
+def small_cert():
+    """tests/designs/cases/certify-small.toml certified in one process (no tightest κ)."""
+    from relcheck.pipeline.certify import certify
+    from relcheck.io.loader import load_design
+    return certify(load_design(DESIGNS / "cases" / "certify-small.toml"), tightest=False, jobs=1)
+
+
+@pytest.fixture(scope="module")
+def local_dask():
+    """A LocalCluster of 2 worker processes (the Dask executor), closed after the module."""
+    pytest.importorskip("distributed")
+    from relcheck.runtime.executor import make_executor
+    ex = make_executor(2, kind="dask")
+    try:
+        yield ex
+    finally:
+        ex.close()
+
+
 @pytest.fixture(autouse=True)
 def _module_deadline(request):
     """A module that sets ``BOUND_S`` has each of its tests end within that many seconds (an

@@ -97,13 +97,6 @@ def serial_answers(shards):
 
 
 # ----------------------------------------------------------------------- the clusters
-@pytest.fixture(scope="module")
-def local_dask():
-    ex = make_executor(2, kind="dask")          # a LocalCluster of 2 worker processes
-    try:
-        yield ex
-    finally:
-        ex.close()
 
 
 def _dask_cli():
@@ -308,12 +301,6 @@ class FailOn:
         if self.target in names:
             raise RuntimeError(f"injected failure on {self.target}")
         return self.fn(item)
-
-
-@pytest.fixture(scope="module")
-def small_cert():
-    from relcheck.pipeline.certify import certify
-    return certify(load_design(CASES / "certify-small.toml"), tightest=False, jobs=1)
 
 
 def test_a_worker_that_raises_makes_a_sharded_thm4_unknown(local_dask, small_cert, monkeypatch):

@@ -24,15 +24,6 @@ CASES = Path(__file__).parent / "designs" / "cases"
 BOUND_S = 90          # per test (tests/conftest.py)
 
 
-@pytest.fixture(scope="module")
-def local_dask():
-    ex = make_executor(2, kind="dask")          # a LocalCluster of 2 worker processes
-    try:
-        yield ex
-    finally:
-        ex.close()
-
-
 def _cert(name):
     d = load_design(name)
     return Certification(d, CheckContext(d, Options()))
@@ -181,10 +172,6 @@ def test_executors_one_after_another_in_a_fresh_process():
 
 
 # ------------------------------------------------- thm2 on the first observer states
-@pytest.fixture(scope="module")
-def small_cert():
-    from relcheck.pipeline.certify import certify
-    return certify(load_design(CASES / "certify-small.toml"), tightest=False, jobs=1)
 
 
 def test_thm2_on_the_first_observer_states_as_a_task_agrees_with_this_process(local_dask, small_cert):

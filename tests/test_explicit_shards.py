@@ -14,7 +14,7 @@ import pytest
 from relcheck.io.loader import load_design
 from relcheck.obligations.context import CheckContext, Options
 from relcheck.obligations.explicit import explicit_acasr_step, explicit_acsr_step
-from relcheck.runtime.executor import SerialExecutor, TaskFailed, make_executor
+from relcheck.runtime.executor import SerialExecutor, TaskFailed
 
 HERE = Path(__file__).parent / "designs"
 BOUND_S = 120       # per test (tests/conftest.py)
@@ -110,16 +110,6 @@ def test_the_context_travels_without_its_executor():
     ctx.executor = Loopback()
     again = pickle.loads(pickle.dumps(ctx))
     assert again.executor is None and again.design == ctx.design
-
-
-@pytest.fixture(scope="module")
-def local_dask():
-    pytest.importorskip("distributed")
-    ex = make_executor(2, kind="dask")
-    try:
-        yield ex
-    finally:
-        ex.close()
 
 
 @pytest.mark.parametrize("kappa", [None, F(4, 1000)])

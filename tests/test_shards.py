@@ -27,7 +27,7 @@ from relcheck.io.loader import load_design
 from relcheck.obligations import closed, thm2, thm4
 from relcheck.obligations.context import CheckContext, Options
 from relcheck.obligations.result import Counterexample
-from relcheck.runtime.executor import ForkExecutor, SerialExecutor, make_executor, ships_tasks
+from relcheck.runtime.executor import ForkExecutor, SerialExecutor, ships_tasks
 from relcheck.smt.task import SmtAnswer, SmtScopes
 from relcheck.smt.text import Script
 
@@ -182,16 +182,6 @@ EXPECTED = {   # (thm2, thm4) in the band; without the band both are violated on
 def certs():
     from relcheck.pipeline.certify import certify
     return {k: certify(f(), Options(keep_smt2=True), tightest=False, jobs=1) for k, f in DESIGNS.items()}
-
-
-@pytest.fixture(scope="module")
-def local_dask():
-    pytest.importorskip("distributed")
-    ex = make_executor(2, kind="dask")
-    try:
-        yield ex
-    finally:
-        ex.close()
 
 
 def _executors(request):
