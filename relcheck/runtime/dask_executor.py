@@ -14,7 +14,10 @@ cluster and gathers the results in item order:
   :class:`relcheck.runtime.executor.TaskFailed` marker;
 - a task that raises is retried ``retries`` times (a transient failure of a machine) and
   then comes back as a ``TaskFailed`` marker with the exception's text: the caller makes
-  its obligation unknown with that reason, never holds.
+  its obligation unknown with that reason, never holds;
+- tasks submitted while the LocalCluster starts in the background are queued with the
+  starting thread, which sends them once the cluster is up (the caller goes on);
+- a task can send sub-tasks to its own cluster (:func:`from_task`).
 
 dask and distributed are an optional extra (``relcheck[dask]``), imported here only.
 """
@@ -308,9 +311,9 @@ class _Pending:
 
 # The LocalCluster's workers do not sample their own stacks: distributed's profiler
 # (``distributed.worker.profile``) takes the GIL from the task's thread every 10 ms to walk
-# its stack, which made a certify job 10 % slower in a worker than in this process
-# (bench/README: the sweep).  Workers a user starts have their own settings
-# (docs/distributed.md says how to switch it off there).
+# its stack, which made a certify job 10 % slower in a worker than in this process.
+# Workers a user starts have their own settings (docs/distributed.md, "A cluster", says
+# how to switch it off there).
 WORKER_SETTINGS = {"distributed.worker.profile.enabled": False}
 FORKSERVER = {"distributed.worker.multiprocessing-method": "forkserver", **WORKER_SETTINGS}
 
