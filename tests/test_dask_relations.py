@@ -53,7 +53,7 @@ class _Raising:
     remote = True
 
     def __init__(self, ex):
-        self.ex, self.kind, self.jobs, self._lock, self.tasks = ex, ex.kind, ex.jobs, threading.Lock(), 0
+        self.ex, self.kind, self.jobs, self.tasks = ex, ex.kind, ex.jobs, 0
 
     def submit(self, fn, items):
         return self.ex.submit(_Boom(fn), items)

@@ -109,6 +109,5 @@ class Relations:
             return [Result(ob.id, ob.reference, ob.render(ctx), UNKNOWN, reason=why) for ob in CATALOGUE
                     if set(ob.needs) <= set(ctx.roles)], {}
         results, params, sub = got
-        with self.ex._lock:
-            self.ex.tasks += sub
+        self.ex.add_tasks(sub)
         return results, params

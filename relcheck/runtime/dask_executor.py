@@ -148,6 +148,12 @@ class DaskExecutor(_Base):
     def map(self, fn: Callable, items: Iterable) -> list:
         return self.submit(fn, items).result()
 
+    def add_tasks(self, n: int) -> None:
+        """Count ``n`` tasks that one of this executor's tasks sent from its worker
+        (:func:`from_task`) in :meth:`describe`'s ``tasks``."""
+        with self._lock:
+            self.tasks += n
+
     def run(self, fn: Callable, items: Iterable, state: dict):
         """Inherited-state work cannot travel: it runs in the local fork pool."""
         items = list(items)
