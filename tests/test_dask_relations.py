@@ -142,19 +142,26 @@ def test_two_threads_sending_during_the_start_share_one_cluster():
         assert len(ex.client.scheduler_info(n_workers=-1)["workers"]) == 2
 
 
-def _profiling(_):
+def _settings(_):
     import dask
-    return dask.config.get("distributed.worker.profile.enabled")
+    from relcheck.runtime.dask_executor import WORKER_SETTINGS
+    return {k: dask.config.get(k) for k in WORKER_SETTINGS}
 
 
-def test_local_cluster_workers_do_not_profile_and_the_settings_are_restored():
+def test_local_cluster_workers_run_without_monitoring_and_the_settings_are_restored():
+    """The LocalCluster's workers run with distributed's profiler off and its monitors at
+    their slow rates (dask_executor.WORKER_SETTINGS), started now or in the background; the
+    process's own settings are back once the executor is closed."""
     import dask
-    before = dask.config.get("distributed.worker.profile.enabled")
+    from relcheck.runtime.dask_executor import WORKER_SETTINGS
+    assert WORKER_SETTINGS["distributed.worker.profile.enabled"] is False
+    before = {k: dask.config.get(k) for k in WORKER_SETTINGS}
+    assert before != WORKER_SETTINGS               # the defaults differ: the check below can fail
     for wait in (True, False):
         with make_executor(2, kind="dask") as ex:
             ex.start(wait=wait)
-            assert ex.map(_profiling, [0, 1]) == [False, False]
-        assert dask.config.get("distributed.worker.profile.enabled") == before
+            assert ex.map(_settings, [0, 1]) == [WORKER_SETTINGS, WORKER_SETTINGS]
+        assert {k: dask.config.get(k) for k in WORKER_SETTINGS} == before
 
 
 def test_executors_one_after_another_in_a_fresh_process():

@@ -315,12 +315,23 @@ class _Pending:
             self.client.cancel(self.futures)
 
 
-# The LocalCluster's workers do not sample their own stacks: distributed's profiler
-# (``distributed.worker.profile``) takes the GIL from the task's thread every 10 ms to walk
-# its stack, which made a certify job 10 % slower in a worker than in this process.
-# Workers a user starts have their own settings (docs/distributed.md, "A cluster", says
-# how to switch it off there).
-WORKER_SETTINGS = {"distributed.worker.profile.enabled": False}
+# The LocalCluster's processes spend no CPU on monitoring that a run of relcheck does not
+# read, since on a machine whose cores the workers fill, every CPU-second taken beside the
+# tasks is taken from them:
+# - distributed's profiler (``distributed.worker.profile``) takes the GIL from the task's
+#   thread every 10 ms to walk its stack, which made a certify job 10 % slower in a worker
+#   than in this process: off;
+# - the event-loop health check (``admin.tick``, every 20 ms: it only warns about a blocked
+#   loop), the system monitor (``admin.system-monitor``, CPU and memory figures for the
+#   dashboard, every 0.5 s) and the memory monitor (every 0.1 s: spilling, pausing, and the
+#   nanny's restart of a worker beyond 95 % of its memory limit) ran at about 2 % of a core
+#   per idle worker and 5 % in this process (the scheduler and the nannies live here); at
+#   1 s, 2 s and 1 s they take 0.5 %.
+# Workers a user starts have their own settings (docs/distributed.md, "A cluster", says how
+# to set the same there).
+WORKER_SETTINGS = {"distributed.worker.profile.enabled": False, "distributed.admin.tick.interval": "1s",
+                   "distributed.admin.system-monitor.interval": "2s",
+                   "distributed.worker.memory.monitor-interval": "1s"}
 FORKSERVER = {"distributed.worker.multiprocessing-method": "forkserver", **WORKER_SETTINGS}
 
 
