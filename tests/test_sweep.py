@@ -164,6 +164,39 @@ def test_the_same_rows_on_a_local_dask_cluster(kappa_sweep, tmp_path):
     strip = (lambda rows: [{k: v for k, v in r.items() if k != "seconds"} for r in rows])
     assert strip(a["rows"]) == strip(b["rows"])
     assert b["executor"]["kind"] == "dask" and b["executor"]["workers"] == 2 and b["executor"]["tasks"] == 2
+    assert (tmp_path / "out" / "sweep.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"   # its modules loaded meanwhile
+
+
+@pytest.mark.parametrize("kind, preloads", [("dask", True), ("fork", False), ("serial", False)])
+def test_the_plot_modules_load_while_a_dask_cluster_runs_the_combinations(kind, preloads, monkeypatch, tmp_path):
+    """The plot's matplotlib modules are imported beside the combinations only where they
+    run outside this process (Dask), never beside a fork executor (which forks this process
+    while the tasks run) nor in the process that runs them (serial)."""
+    if kind == "dask":
+        pytest.importorskip("distributed")
+    import relcheck.pipeline.sweep_table as table
+    from relcheck.cli.main import main
+    calls = []
+    real = table.preload_plot
+    monkeypatch.setattr(table, "preload_plot", lambda: calls.append(kind) or real())
+    code = main(["sweep", str(SMALL), "--set", "relations.c.kappa=0.025", "--no-tightest", "--executor", kind,
+                 "--jobs", "2", "--out", str(tmp_path / "out"), "--quiet"])
+    assert code == 0 and calls == ([kind] if preloads else [])
+    assert (tmp_path / "out" / "sweep.png").stat().st_size > 0
+
+
+def test_preloading_the_plot_modules_imports_them_in_a_helper_thread():
+    code = ("import sys, threading\n"
+            "from relcheck.pipeline.sweep_table import preload_plot\n"
+            "assert 'matplotlib.figure' not in sys.modules\n"
+            "t = preload_plot()\n"
+            "assert isinstance(t, threading.Thread) and t.daemon and t is not threading.current_thread()\n"
+            "t.join(120)\n"
+            "assert not t.is_alive() and 'matplotlib.figure' in sys.modules\n"
+            "assert 'matplotlib.backends.backend_agg' in sys.modules\n"
+            "print('ok')\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-2000:]
 
 
 def test_all_violated_is_exit_1_and_a_failed_task_is_unknown_exit_3():

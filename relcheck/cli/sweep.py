@@ -32,7 +32,7 @@ def run(args) -> int:
     """``relcheck sweep``: validate every combination, run them on the executor, write the table."""
     from ..runtime.executor import default_jobs, make_executor
     from ..pipeline.sweep import exit_verdict, execute, parse_set, plan
-    from ..pipeline.sweep_table import markdown, write_sweep
+    from ..pipeline.sweep_table import markdown, preload_plot, write_sweep
     settings = [parse_set(s) for s in args.set]
     source, jobs = plan(args.design, settings, command=args.command, timeout_s=args.timeout,
                         tightest=not args.no_tightest)           # every variant validated before anything runs
@@ -46,7 +46,13 @@ def run(args) -> int:
         with make_executor(n_jobs, kind=args.executor or "fork", scheduler=args.scheduler) as ex:
             ex.start(wait=False)         # a LocalCluster starts in the background: the first tasks wait for it
             prog(f"{len(jobs)} combinations on {ex.kind} ({ex.jobs} worker(s))", stage="sweep")
+            plot_import = None
+            if od is not None and ex.remote:       # the combinations run elsewhere; this process only waits
+                ex.start()                         # (for the cluster, whose start imports on this process's threads)
+                plot_import = preload_plot()
             sweep = execute(source, jobs, ex, settings)
+            if plot_import is not None:
+                plot_import.join()
         if od is not None:
             files, note = write_sweep(od.staging, sweep)
             od.commit()

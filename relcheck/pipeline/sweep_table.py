@@ -9,6 +9,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import threading
 from fractions import Fraction
 from pathlib import Path
 
@@ -114,6 +115,24 @@ def _float(v):
         return float(Fraction(v))
     except (TypeError, ValueError, ZeroDivisionError):
         return None
+
+
+def preload_plot() -> threading.Thread:
+    """Import the plot's matplotlib modules in a helper thread, and return it (join it
+    before :func:`plot_sweep`).  For a sweep whose combinations run outside this process
+    (a Dask cluster, once it is up), which meanwhile only waits: the import, most of the
+    plot's time, then no longer follows the last combination.  Not beside a fork
+    executor, which forks this process while the tasks run (a child would inherit the
+    import's locks)."""
+    def load():
+        try:
+            from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: F401
+            from matplotlib.figure import Figure  # noqa: F401
+        except Exception:        # plot_sweep imports them again and says why it cannot plot
+            pass
+    t = threading.Thread(target=load, name="relcheck-plot-import", daemon=True)
+    t.start()
+    return t
 
 
 def plot_sweep(sweep: Sweep, path: Path) -> str:
