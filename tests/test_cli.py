@@ -116,6 +116,25 @@ def test_show_paper_sizes():
     assert "41 × 41" in out and "5 × 5" in out
 
 
+def test_the_program_freezes_its_objects_before_the_exit_and_a_library_call_does_not():
+    """main() as the program leaves its objects out of the interpreter's last collection
+    (the exit is 0.1–0.2 s shorter); called with arguments (a library caller, a test) it
+    leaves the caller's garbage collector as it was.  Both print the same summary."""
+    code = ("import gc, sys\n"
+            "from relcheck.cli.main import main\n"
+            "lib = main(['show'])\n"
+            "after_lib = gc.get_freeze_count()\n"
+            "sys.argv = ['relcheck', 'show']\n"
+            "prog = main()\n"
+            "print('FREEZE', lib, after_lib, prog, gc.get_freeze_count() > 0)\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.splitlines()[-1] == "FREEZE 0 0 0 True"
+    summary = p.stdout.split("FREEZE")[0]
+    half = len(summary) // 2
+    assert summary[:half] == summary[half:] and "6724" in summary
+
+
 # ------------------------------------------------------------------- bad input
 @pytest.fixture
 def write(tmp_path):

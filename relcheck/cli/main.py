@@ -259,11 +259,22 @@ def main(argv=None) -> int:
         finally:
             if hard_exit:     # the work is done (or failing): a late Ctrl-C changes nothing
                 signal.signal(signal.SIGINT, signal.SIG_IGN)
+                _skip_the_last_collection()
         return code
     except KeyboardInterrupt:
         return _interrupted(hard_exit)
     except BrokenPipeError:
         return _stdout_closed()
+
+
+def _skip_the_last_collection() -> None:
+    """The interpreter's exit collects every tracked object once more for reference cycles
+    (0.1–0.2 s once distributed, sympy and z3 are loaded) before the process ends; frozen
+    objects are left out of it.  Everything relcheck writes is closed before this point
+    (relcheck.io.outdir commits --out), objects freed by their last reference are still
+    finalized, and the exit handlers and the flushing of stdout and stderr still run."""
+    import gc
+    gc.freeze()
 
 
 def _run(argv) -> int:
