@@ -155,8 +155,7 @@ def test_local_cluster_workers_run_without_monitoring_and_the_settings_are_resto
     import dask
     from relcheck.runtime.dask_executor import WORKER_SETTINGS
     assert WORKER_SETTINGS["distributed.worker.profile.enabled"] is False
-    before = {k: dask.config.get(k) for k in WORKER_SETTINGS}
-    assert before != WORKER_SETTINGS               # the defaults differ: the check below can fail
+    before = {k: dask.config.get(k) for k in WORKER_SETTINGS}     # (another module's cluster may be open)
     for wait in (True, False):
         with make_executor(2, kind="dask") as ex:
             ex.start(wait=wait)
@@ -166,13 +165,50 @@ def test_local_cluster_workers_run_without_monitoring_and_the_settings_are_resto
 
 def test_executors_one_after_another_in_a_fresh_process():
     """The first executor of a process imports distributed under its settings; closing it
-    keeps distributed's defaults (the next one starts)."""
-    code = ("from relcheck.runtime.executor import make_executor\n"
+    keeps distributed's defaults (the next one starts) and puts its own settings back to
+    them."""
+    code = ("import dask\n"
+            "from relcheck.runtime.executor import make_executor\n"
+            "from relcheck.runtime.dask_executor import WORKER_SETTINGS\n"
             "if __name__ == '__main__':\n"
             "    for wait in (True, False, True):\n"
             "        with make_executor(1, kind='dask') as ex:\n"
             "            ex.start(wait=wait)\n"
             "            assert ex.map(abs, [-2]) == [2]\n"
+            "        defaults = dask.config.merge(*dask.config.defaults)       # distributed's own\n"
+            "        expect = {k: dask.config.get(k, config=defaults) for k in WORKER_SETTINGS}\n"
+            "        assert expect != WORKER_SETTINGS and expect['distributed.admin.tick.interval'] == '20ms'\n"
+            "        back = {k: dask.config.get(k) for k in WORKER_SETTINGS}\n"
+            "        assert back == expect, back\n"
+            "    print('ok')\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=80)
+    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]
+
+
+def test_prepare_imports_distributed_and_starts_the_forkserver_and_nothing_else():
+    """DaskExecutor.prepare (certify calls it first, before its figure worker's fork):
+    distributed imported and the forkserver running, in a fresh process, with no new
+    thread and no cluster started; off the main thread it does nothing; the cluster started
+    afterwards forks its workers from that forkserver and runs tasks."""
+    code = ("import sys, threading\n"
+            "import multiprocessing.forkserver as fs\n"
+            "from relcheck.runtime.executor import make_executor\n"
+            "if __name__ == '__main__':\n"
+            "    with make_executor(2, kind='dask') as ex:\n"
+            "        threads = set(threading.enumerate())\n"
+            "        t = threading.Thread(target=ex.prepare); t.start(); t.join()\n"
+            "        assert 'distributed' not in sys.modules and fs._forkserver._forkserver_pid is None\n"
+            "        ex.prepare()\n"
+            "        pid = fs._forkserver._forkserver_pid\n"
+            "        assert 'distributed' in sys.modules and pid is not None\n"
+            "        assert set(threading.enumerate()) == threads and ex.client is None and ex.describe()['workers'] == 0\n"
+            "        ex.prepare()                       # idempotent\n"
+            "        assert fs._forkserver._forkserver_pid == pid\n"
+            "        ex.start(wait=False)\n"
+            "        assert ex.map(abs, [-1, -2, -3]) == [1, 2, 3]\n"
+            "        import os, psutil\n"
+            "        parents = {psutil.Process(w).ppid() for w in ex.client.run(os.getpid).values()}\n"
+            "        assert parents == {pid}, (parents, pid)\n"
             "    print('ok')\n")
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=80)
     assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]

@@ -89,6 +89,25 @@ class DaskExecutor(_Base):
                 self.close()
                 raise
 
+    def prepare(self) -> None:
+        """For a LocalCluster not started yet, from the main thread: start the forkserver
+        that its workers are forked from (:func:`_warm_forkserver`; it imports
+        :data:`PRELOAD` in its own process from now on) and import distributed here, in
+        this thread, while no other thread runs.  A later ``start(wait=False)`` then
+        only starts the scheduler and the workers on its helper thread.  That thread
+        shares this process's interpreter lock with the caller's work: importing
+        distributed on it (0.5–0.7 s of Python) while certify built the controller took
+        1.6 s, and every task waited for it.  A no-op otherwise (a connected executor, a
+        start under way, another thread)."""
+        with self._start_lock:
+            if self.client is not None or self._starting is not None or self._closed or not self._local_cluster \
+                    or threading.current_thread() is not threading.main_thread():
+                return
+            _require_distributed()
+            if _forkserver_allowed():
+                _warm_forkserver()          # first: it imports in its own process meanwhile
+            _distributed()
+
     def start(self, wait: bool = True) -> None:
         """Start the LocalCluster now (idempotent; a connected executor is started).
         ``wait=False``: start it in a helper thread while this one goes on (the next task,
@@ -387,30 +406,45 @@ PRELOAD = ["distributed", "relcheck.smt.task", "relcheck.pipeline.relations", "r
            "relcheck.pipeline.certify"]
 
 
+def _forkserver_allowed() -> bool:
+    """Whether the LocalCluster's workers may come from the forkserver: not off the main
+    thread (see :func:`_background_start`), where there is none, or when the user chose
+    another start method in dask's settings."""
+    import multiprocessing
+    if threading.current_thread() is not threading.main_thread() or "forkserver" not in \
+            multiprocessing.get_all_start_methods():
+        return False
+    import dask
+    return dask.config.get(next(iter(FORKSERVER)), None) in (None, "spawn", "forkserver")
+
+
+def _warm_forkserver() -> None:
+    """Start the forkserver (from the main thread) with SIGINT ignored, which its children
+    inherit, preloading :data:`PRELOAD`; one that runs already (an earlier executor's, or
+    :meth:`DaskExecutor.prepare`'s) is used as it is."""
+    import multiprocessing
+    import multiprocessing.forkserver as fs
+    multiprocessing.get_context("forkserver").set_forkserver_preload(PRELOAD)
+    with _sigint_ignored_by_children():
+        fs.ensure_running()
+
+
 def _background_start(jobs):
     """Start a LocalCluster in a helper thread, or None where that cannot be done safely.
     Its workers must ignore SIGINT (a Ctrl-C is the client's), and a signal disposition
     can only be set from the main thread, for the whole process: so the workers are forked
-    from a forkserver started here, from the main thread, with SIGINT ignored, which its
-    children inherit; the helper thread then starts the cluster.  The forkserver preloads
-    distributed and the solver (:data:`PRELOAD`), so a worker starts in a fraction of a
-    fresh interpreter's time.  Not when the user chose another start method (a forkserver
-    that already runs, for an earlier executor, is used as it is)."""
-    import multiprocessing
-    import multiprocessing.forkserver as fs
-    if threading.current_thread() is not threading.main_thread() or "forkserver" not in \
-            multiprocessing.get_all_start_methods():
-        return None
+    from a forkserver started here (or by :meth:`DaskExecutor.prepare`), from the main
+    thread, with SIGINT ignored, which its children inherit; the helper thread then starts
+    the cluster.  The forkserver preloads distributed and the solver (:data:`PRELOAD`), so
+    a worker starts in a fraction of a fresh interpreter's time.  Not when the user chose
+    another start method (a forkserver that already runs, for an earlier executor, is
+    used as it is)."""
     _require_distributed()
-    import dask
-    key = next(iter(FORKSERVER))
-    if dask.config.get(key, None) not in (None, "spawn", "forkserver"):
+    if not _forkserver_allowed():
         return None
-    config = _Settings(FORKSERVER)              # before distributed is imported: it keeps the setting
+    config = _Settings(FORKSERVER)              # until close(): read as the nannies start their workers
     try:
-        multiprocessing.get_context("forkserver").set_forkserver_preload(PRELOAD)
-        with _sigint_ignored_by_children():
-            fs.ensure_running()
+        _warm_forkserver()
         return _Starting(jobs, config)
     except BaseException:
         config.restore()

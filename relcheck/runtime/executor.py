@@ -58,6 +58,11 @@ class Executor(Protocol):
     def describe(self) -> dict:
         """For report.json (``extra.executor``): kind, scheduler, workers, tasks."""
 
+    def prepare(self) -> None:
+        """Do now, in this thread, what starting the workers needs and can do before the
+        caller forks its own helpers (imports, helper processes), so that a later
+        ``start(wait=False)`` has less to do beside the caller's work."""
+
     def start(self, wait: bool = True) -> None:
         """Have the workers ready now (else with the first task); ``wait=False``: begin
         starting them while the caller goes on."""
@@ -87,6 +92,9 @@ class _Base:
 
     def submit(self, fn: Callable, items: Iterable) -> "Done":
         return Done(self.map(fn, items))
+
+    def prepare(self) -> None:
+        pass
 
     def start(self, wait: bool = True) -> None:
         pass
