@@ -59,7 +59,7 @@ def config(quick: bool) -> dict:
             "certify": {"mizoguchi-ushio-2016": 1, "quantized-inputs": 1},
             "repeat": 3, "budget": 10.0, "cap": 120, "cex_cap": 15, "tightest_cap": 20,
             "explicit_cap": 300, "observer_cap": 120, "certify_cap": 300, "side_for": side_for,
-            "dask_certify_repeat": 1, "scots_repeat": 3,
+            "dask_certify_repeat": 1, "dask_sweep_rounds": 1, "scots_repeat": 3,
         }
     return {
         "sym_proof": {"P": [2, 3, "paper", 4, 5, 6, 7, 8, 9, 10, 11, 12], "D2": [2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]},
@@ -72,7 +72,7 @@ def config(quick: bool) -> dict:
         "certify": {"mizoguchi-ushio-2016": 3, "quantized-inputs": 3},
         "repeat": 5, "budget": 20.0, "cap": 180, "cex_cap": 45, "tightest_cap": 45,
         "explicit_cap": 600, "observer_cap": 150, "certify_cap": 400, "side_for": side_for,
-        "dask_certify_repeat": 3, "scots_repeat": 5,
+        "dask_certify_repeat": 5, "dask_sweep_rounds": 5, "scots_repeat": 5,
     }
 
 

@@ -18,7 +18,7 @@ def bench_dask(cfg, R, h):
     D = R.setdefault("dask", {})
     for key, task, cap in (("overhead", {"task": "dask_overhead", "repeat": cfg["repeat"]}, cfg["cap"]),
                            ("certify", {"task": "dask_certify", "repeat": cfg["dask_certify_repeat"]}, cfg["certify_cap"]),
-                           ("sweep", {"task": "dask_sweep"}, cfg["certify_cap"] * 3)):
+                           ("sweep", {"task": "dask_sweep", "rounds": cfg["dask_sweep_rounds"]}, cfg["certify_cap"] * 3)):
         D[key] = h.final(h.run_task(task, cap))
     o = D["overhead"]
     if o.get("status") == "ok":

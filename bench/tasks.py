@@ -385,7 +385,8 @@ def dask_sweep(emit, workers=2, rounds=3):
     (relations.o.kappa), each run a fresh process as a user runs it: one after another
     (``--executor serial``), on ``workers`` forked processes (``fork``) and on a
     LocalCluster of ``workers`` (``dask``, its start included), the three interleaved
-    round by round so that they see the same machine.  The fork executor's ratio is this
+    round by round so that they see the same machine, in an order that rotates from one
+    round to the next (none always follows the same one).  The fork executor's ratio is this
     machine's ceiling for any executor: the same jobs in ``workers`` processes with no
     scheduler between them."""
     import json
@@ -397,8 +398,9 @@ def dask_sweep(emit, workers=2, rounds=3):
     sets = ["--set", "abstractions.o.eta=0.05,0.04", "--set", "relations.o.kappa=0.05,0.06,0.08,0.1"]
     walls = {"serial": [], "fork": [], "dask": []}
     job_s, loads, rows, executor = {k: [] for k in walls}, [], {}, None
-    for _ in range(rounds):
-        for kind in walls:
+    kinds = list(walls)
+    for r in range(rounds):
+        for kind in kinds[r % 3:] + kinds[:r % 3]:
             with tempfile.TemporaryDirectory() as d:
                 loads.append(load()[0])
                 t0 = time.perf_counter()
@@ -428,7 +430,8 @@ def dask_sweep(emit, workers=2, rounds=3):
 def dask_certify(emit, workers=2, name="mizoguchi-ushio-2016", repeat=3):
     """``relcheck certify`` (cold, a fresh process) with the fork executor and with
     ``--executor dask`` on a LocalCluster of ``workers`` (its start included), the two
-    interleaved run by run so that both see the same load (the machine is shared)."""
+    interleaved run by run so that both see the same load (the machine is shared), the
+    first of each pair alternating."""
     import json
     import statistics
     import subprocess
@@ -436,8 +439,9 @@ def dask_certify(emit, workers=2, name="mizoguchi-ushio-2016", repeat=3):
     import tempfile
     from .machine import load
     out = {kind: {"walls_s": [], "loads": []} for kind in ("fork", "dask")}
-    for _ in range(repeat):
-        for kind, extra in (("fork", ["--jobs", str(workers)]), ("dask", ["--executor", "dask", "--jobs", str(workers)])):
+    pair = (("fork", ["--jobs", str(workers)]), ("dask", ["--executor", "dask", "--jobs", str(workers)]))
+    for r in range(repeat):
+        for kind, extra in pair[::-1] if r % 2 else pair:
             with tempfile.TemporaryDirectory() as d:
                 out[kind]["loads"].append(load()[0])
                 t0 = time.perf_counter()
