@@ -214,3 +214,35 @@ def test_ctrl_c_while_waiting_for_the_background_worker_kills_it(tmp_path):
     assert float(p.stdout.split("after")[1].split()[0]) < 5
     time.sleep(4.5)
     assert not (tmp_path / "done").exists(), "the background child ran to the end"
+
+
+# --------------------------------------------------- map's on_done (progress as tasks finish)
+def _slow_square(x):
+    """x², after a wait that depends on x, so that the items finish out of order on
+    parallel workers; x = 3 fails (a TaskFailed in map's result, and in on_done)."""
+    if x == 3:
+        raise ValueError("injected failure on 3")
+    time.sleep(0.05 * (5 - x))
+    return x * x
+
+
+@pytest.mark.parametrize("which", ["serial", "fork", "fork-one", "dask-local"])
+def test_map_reports_every_item_once_as_it_finishes(which, request):
+    """Conformance: on every executor, ``map(fn, items, on_done=…)`` calls on_done exactly
+    once per item, with the result that map returns for that item (a TaskFailed for the
+    item that raised), and the returned list is in item order whatever the finishing order."""
+    from relcheck.runtime.executor import ForkExecutor, SerialExecutor, TaskFailed
+    if which.startswith("fork") and not hasattr(os, "fork"):
+        pytest.skip("needs os.fork")
+    ex = {"serial": SerialExecutor, "fork": lambda: ForkExecutor(2), "fork-one": lambda: ForkExecutor(2),
+          "dask-local": lambda: request.getfixturevalue("local_dask")}[which]()
+    items = [4] if which == "fork-one" else [0, 1, 2, 3, 4]
+    seen = []
+    out = ex.map(_slow_square, items, on_done=lambda k, r: seen.append((k, r)))
+    assert sorted(k for k, _ in seen) == list(range(len(items)))
+    assert dict(seen) == dict(enumerate(out))
+    assert [r for r in out if not isinstance(r, TaskFailed)] == [x * x for x in items if x != 3]
+    if 3 in items:
+        failed = out[items.index(3)]
+        assert isinstance(failed, TaskFailed) and "injected failure on 3" in failed.reason
+    assert ex.map(_slow_square, []) == [] and ex.map(_slow_square, [], on_done=seen.append) == []

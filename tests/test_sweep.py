@@ -199,6 +199,29 @@ def test_preloading_the_plot_modules_imports_them_in_a_helper_thread():
     assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-2000:]
 
 
+@pytest.mark.parametrize("kind", ["serial", "fork"])
+def test_each_combination_reports_its_progress_line_as_it_is_done(kind, tmp_path):
+    """Without --quiet, one progress line per combination as it is done (how many of how
+    many, which combination, its verdict, its time), in the order they finish; the rows
+    they announce are those of sweep.json."""
+    p = _relcheck("sweep", str(SMALL), "--set", "relations.c.kappa=0.02,0.025", "--no-tightest", "--executor", kind,
+                  "--jobs", "2", "--out", str(tmp_path / "out"))
+    assert p.returncode == 0, p.stderr
+    lines = [ln.split("sweep: ", 1)[1] for ln in p.stderr.splitlines() if " done: #" in ln]
+    assert [ln.split(" done:")[0] for ln in lines] == ["1/2", "2/2"]
+    doc = json.loads((tmp_path / "out" / "sweep.json").read_text())
+    said = {}
+    for ln in lines:
+        head, verdict = ln.split(" done: #", 1)[1].rsplit(": ", 1)
+        number, label = head.split(" ", 1)
+        said[int(number)] = (label, verdict.split(" (")[0])
+    assert said == {r["index"] + 1: (f"relations.c.kappa={r['values']['relations.c.kappa']}", r["verdict"])
+                    for r in doc["rows"]}
+    assert {v for _, v in said.values()} == {"certified", "violated"}
+    q = _relcheck("sweep", str(SMALL), "--set", "relations.c.kappa=0.025", "--no-tightest", "--quiet")
+    assert q.returncode == 0 and " done: #" not in q.stderr
+
+
 def test_all_violated_is_exit_1_and_a_failed_task_is_unknown_exit_3():
     p = _relcheck("sweep", str(DESIGNS / "cases" / "kappa-small.toml"), "--set", "relations.c.kappa=0.02,0.01",
                   "--command", "check", "--executor", "serial", "--no-tightest", "--quiet")

@@ -28,6 +28,19 @@ def add_parser(sub, design_arg, positive, executor_args):
     return w
 
 
+def _progress(prog, n):
+    """One progress line per combination as it is done: how many are done, the
+    combination, its verdict and its time (or why its task failed)."""
+    done = [0]
+
+    def on_row(job, row):
+        done[0] += 1
+        label = ", ".join(f"{k}={v}" for k, v in job.assignment)
+        how = f"{row['seconds']:.1f} s" if row.get("seconds") is not None else row.get("reason", "")
+        prog(f"{done[0]}/{n} done: #{job.index + 1} {label}: {row['verdict']} ({how})", stage="sweep")
+    return on_row
+
+
 def run(args) -> int:
     """``relcheck sweep``: validate every combination, run them on the executor, write the table."""
     from ..runtime.executor import default_jobs, make_executor
@@ -50,7 +63,7 @@ def run(args) -> int:
             if od is not None and ex.remote:       # the combinations run elsewhere; this process only waits
                 ex.start()                         # (for the cluster, whose start imports on this process's threads)
                 plot_import = preload_plot()
-            sweep = execute(source, jobs, ex, settings)
+            sweep = execute(source, jobs, ex, settings, on_row=_progress(prog, len(jobs)))
             if plot_import is not None:
                 plot_import.join()
         if od is not None:

@@ -265,13 +265,20 @@ def _number(q: Fraction) -> str:
 
 
 # -------------------------------------------------------------------------- running
-def execute(source: str, jobs: list[SweepJob], executor, settings: list[Setting]) -> Sweep:
+def execute(source: str, jobs: list[SweepJob], executor, settings: list[Setting], on_row=None) -> Sweep:
     """Every job on ``executor`` (results in combination order; a failed task is a row
-    with verdict unknown and the reason)."""
+    with verdict unknown and the reason).  ``on_row(job, row)``: called as each
+    combination is done, in the order they finish (the command line's progress)."""
     from ..runtime.executor import TaskFailed
+
+    def row(job, r):
+        return failed_row(job, r) if isinstance(r, TaskFailed) else r
     t0 = time.perf_counter()
-    results = executor.map(sweep_job, jobs)
-    rows = [failed_row(j, r) if isinstance(r, TaskFailed) else r for j, r in zip(jobs, results)]
+    if on_row is None:
+        results = executor.map(sweep_job, jobs)
+    else:
+        results = executor.map(sweep_job, jobs, on_done=lambda k, r: on_row(jobs[k], row(jobs[k], r)))
+    rows = [row(j, r) for j, r in zip(jobs, results)]
     cmd = jobs[0].command if jobs else "certify"
     return Sweep(source, cmd, settings, rows, executor.describe(), time.perf_counter() - t0)
 

@@ -164,8 +164,8 @@ class DaskExecutor(_Base):
             self.tasks += len(items)
         return _send(self, self.client, fn, items, pending)
 
-    def map(self, fn: Callable, items: Iterable) -> list:
-        return self.submit(fn, items).result()
+    def map(self, fn: Callable, items: Iterable, on_done: Callable | None = None) -> list:
+        return self.submit(fn, items).result(on_done)
 
     def add_tasks(self, n: int) -> None:
         """Count ``n`` tasks that one of this executor's tasks sent from its worker
@@ -256,8 +256,8 @@ class FromTask(_Base):
             self.tasks += len(items)
         return _send(self, self.client, fn, items, _Pending(self))
 
-    def map(self, fn: Callable, items: Iterable) -> list:
-        return self.submit(fn, items).result()
+    def map(self, fn: Callable, items: Iterable, on_done: Callable | None = None) -> list:
+        return self.submit(fn, items).result(on_done)
 
     def run(self, fn: Callable, items: Iterable, state: dict):
         raise RuntimeError("work that inherits this process's state cannot be sent from inside a Dask task")
@@ -307,7 +307,8 @@ class _Pending:
         self.ex, self.token, self.futures, self.client = ex, None, None, None
         self.sent = threading.Event()         # set once the tasks are with the scheduler
 
-    def result(self) -> list:
+    def result(self, on_done: Callable | None = None) -> list:
+        """The results in item order; ``on_done(k, result)`` as each task ``k`` finishes."""
         if not self.sent.is_set():
             self.ex.start()                   # the background start sends them before it ends
             if not self.sent.is_set():
@@ -316,9 +317,10 @@ class _Pending:
         dist = _distributed()
         try:
             with client.as_current():
-                _wait_all(dist, futures)
-            done = [f for f in futures if f.status == "finished"]
+                got = _wait_all(dist, futures, on_done)
+            done = [f for f in futures if f.status == "finished" and f.key not in got]
             values = dict(zip((f.key for f in done), client.gather(done))) if done else {}
+            values.update(got)
             out = [values[f.key] if f.key in values else _failed(f) for f in futures]
         except BaseException:                    # Ctrl-C, a lost scheduler: stop what is left
             client.cancel(futures)
@@ -527,14 +529,32 @@ def _same_relcheck(client, scheduler):
                          f"relcheck[dask] on the scheduler and every worker")
 
 
-def _wait_all(dist, futures):
-    """Wait in short slices: a Ctrl-C taken by another thread still reaches this one."""
-    while True:
+def _wait_all(dist, futures, on_done=None) -> dict:
+    """Wait in short slices: a Ctrl-C taken by another thread still reaches this one.
+    With ``on_done``: each task's result (or :class:`TaskFailed`) is fetched as it
+    finishes and passed to ``on_done(k, result)``; returns the finished ones' values by key."""
+    if on_done is None:
+        while True:
+            try:
+                dist.wait(futures, timeout=0.2)
+                return {}
+            except TimeoutError:
+                pass
+    index = {f.key: k for k, f in enumerate(futures)}
+    left, got = set(futures), {}
+    while left:
         try:
-            dist.wait(futures, timeout=0.2)
-            return
+            finished = dist.wait(list(left), timeout=0.2, return_when="FIRST_COMPLETED").done
         except TimeoutError:
-            pass
+            continue
+        for f in sorted(finished, key=lambda f: index[f.key]):
+            left.discard(f)
+            if f.status == "finished":
+                got[f.key] = r = f.result()
+            else:
+                r = _failed(f)
+            on_done(index[f.key], r)
+    return got
 
 
 def _failed(future) -> TaskFailed:

@@ -43,8 +43,10 @@ class Executor(Protocol):
     kind: str          # "serial" | "fork" | "dask"
     jobs: int          # workers
 
-    def map(self, fn: Callable, items: Iterable) -> list:
-        """``[fn(i) for i in items]`` (or :class:`TaskFailed` per failed item), in item order."""
+    def map(self, fn: Callable, items: Iterable, on_done: Callable | None = None) -> list:
+        """``[fn(i) for i in items]`` (or :class:`TaskFailed` per failed item), in item order.
+        ``on_done(k, result)``: called in this thread as each item ``k`` is done, in the
+        order they finish (for progress on long tasks)."""
 
     def submit(self, fn: Callable, items: Iterable):
         """``map`` in two steps: a handle whose ``result()`` is ``map``'s list and whose
@@ -116,7 +118,9 @@ class Done:
     def __init__(self, results: list):
         self._results = results
 
-    def result(self) -> list:
+    def result(self, on_done: Callable | None = None) -> list:
+        for k, r in enumerate(self._results if on_done is not None else ()):
+            on_done(k, r)
         return self._results
 
     def cancel(self) -> None:
@@ -153,6 +157,17 @@ class _Guard:
         return guarded(self.fn, item)
 
 
+class _Indexed:
+    """``(k, item) -> (k, fn(item))``, picklable: results that come back out of order."""
+
+    def __init__(self, fn):
+        self.fn = fn
+
+    def __call__(self, pair):
+        k, item = pair
+        return k, self.fn(item)
+
+
 class SerialExecutor(_Base):
     kind = "serial"
     jobs = 1
@@ -167,8 +182,12 @@ class SerialExecutor(_Base):
             for k in state:
                 _SHARED.pop(k, None)
 
-    def map(self, fn: Callable, items: Iterable) -> list:
-        out = [guarded(fn, i) for i in items]
+    def map(self, fn: Callable, items: Iterable, on_done: Callable | None = None) -> list:
+        out = []
+        for k, i in enumerate(items):
+            out.append(guarded(fn, i))
+            if on_done is not None:
+                on_done(k, out[-1])
         self.tasks += len(out)
         return out
 
@@ -193,28 +212,47 @@ class ForkExecutor(_Base):
         self.tasks += len(items)
         return out
 
-    def map(self, fn: Callable, items: Iterable) -> list:
+    def map(self, fn: Callable, items: Iterable, on_done: Callable | None = None) -> list:
         """The tasks in forked workers.  A worker that dies (killed, out of memory) is not
         survived here: the pool waits for it (the Dask executor reschedules instead)."""
         items = list(items)
-        out = [guarded(fn, i) for i in items] if len(items) <= 1 else _pool_map(_Guard(fn), items, self.jobs)
+        if len(items) <= 1:
+            out = SerialExecutor().map(fn, items, on_done)
+        else:
+            out = _pool_map(_Guard(fn), items, self.jobs, on_done)
         self.tasks += len(items)
         return out
 
 
-def _pool_map(fn, items, jobs):
+def _pool_map(fn, items, jobs, on_done=None):
     ctx = mp.get_context("fork")
     # Ctrl-C goes to the whole process group: the workers ignore it, this process gets
     # KeyboardInterrupt and leaving the ``with`` terminates them
     with _sigint_blocked():      # a Ctrl-C while a worker starts waits until it ignores SIGINT
         pool = ctx.Pool(min(jobs, len(items)), initializer=_ignore_sigint)
     with pool:
+        if on_done is not None:
+            return _as_done(pool.imap_unordered(_Indexed(fn), list(enumerate(items)), chunksize=1), len(items), on_done)
         res = pool.map_async(fn, items, chunksize=1)
         while True:        # short waits: a Ctrl-C taken by another thread still gets here
             try:
                 return res.get(timeout=0.2)
             except mp.TimeoutError:
                 pass
+
+
+def _as_done(results, n, on_done) -> list:
+    """The ``(k, result)`` pairs of an unordered pool map, in item order, each one passed to
+    ``on_done`` as it arrives (in short waits, as above)."""
+    out, left = [None] * n, n
+    while left:
+        try:
+            k, r = results.next(timeout=0.2)
+        except mp.TimeoutError:
+            continue
+        out[k], left = r, left - 1
+        on_done(k, r)
+    return out
 
 
 def _ignore_sigint():
