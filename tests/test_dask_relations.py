@@ -5,6 +5,7 @@ and the LocalCluster's worker settings.
 
 Every test is bounded (an alarm per test, tests/conftest.py) and closes what it starts.
 """
+import os
 import subprocess
 import sys
 import threading
@@ -150,16 +151,22 @@ def _settings(_):
 
 def test_local_cluster_workers_run_without_monitoring_and_the_settings_are_restored():
     """The LocalCluster's workers run with distributed's profiler off and its monitors at
-    their slow rates (dask_executor.WORKER_SETTINGS), started now or in the background; the
-    process's own settings are back once the executor is closed."""
+    their slow rates (dask_executor.WORKER_SETTINGS), started now or in the background,
+    forked from the forkserver either way; the process's own settings are back once the
+    executor is closed."""
     import dask
     from relcheck.runtime.dask_executor import WORKER_SETTINGS
     assert WORKER_SETTINGS["distributed.worker.profile.enabled"] is False
     before = {k: dask.config.get(k) for k in WORKER_SETTINGS}     # (another module's cluster may be open)
+    import multiprocessing.forkserver as fs
+    import psutil
     for wait in (True, False):
         with make_executor(2, kind="dask") as ex:
             ex.start(wait=wait)
             assert ex.map(_settings, [0, 1]) == [WORKER_SETTINGS, WORKER_SETTINGS]
+            # started now or in the background, the workers are forked from the preloaded forkserver
+            parents = {psutil.Process(w).ppid() for w in ex.client.run(os.getpid).values()}
+            assert parents == {fs._forkserver._forkserver_pid}
         assert {k: dask.config.get(k) for k in WORKER_SETTINGS} == before
 
 
@@ -212,6 +219,36 @@ def test_prepare_imports_distributed_and_starts_the_forkserver_and_nothing_else(
             "    print('ok')\n")
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=80)
     assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]
+
+
+def _wait_for_file(path):
+    """Return once ``path`` exists (the test creates it), "timed out" after 60 s."""
+    import os
+    import time
+    end = time.monotonic() + 60
+    while time.monotonic() < end:
+        if os.path.exists(path):
+            return "went on"
+        time.sleep(0.01)
+    return "timed out"
+
+
+@pytest.mark.parametrize("progress", [False, True])
+def test_a_cancelled_task_is_a_failed_item_not_an_error(local_dask, tmp_path, progress):
+    """A task cancelled while the others run (a scheduler that restarted drops its tasks)
+    comes back as a TaskFailed in its place, with and without on_done, and the others'
+    results are there: the caller makes its item unknown instead of stopping."""
+    from relcheck.runtime.executor import TaskFailed
+    go = tmp_path / "go"
+    pending = local_dask.submit(_wait_for_file, [str(go)] * 3)
+    assert pending.sent.wait(60)
+    pending.client.cancel([pending.futures[1]])
+    go.touch()
+    seen = []
+    out = pending.result(lambda k, r: seen.append((k, r))) if progress else pending.result()
+    assert out[0] == out[2] == "went on"
+    assert isinstance(out[1], TaskFailed) and "cancelled" in out[1].reason
+    assert (sorted(seen, key=lambda kr: kr[0]) == list(enumerate(out))) if progress else seen == []
 
 
 # ------------------------------------------------- thm2 on the first observer states

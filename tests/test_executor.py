@@ -217,32 +217,64 @@ def test_ctrl_c_while_waiting_for_the_background_worker_kills_it(tmp_path):
 
 
 # --------------------------------------------------- map's on_done (progress as tasks finish)
-def _slow_square(x):
-    """x², after a wait that depends on x, so that the items finish out of order on
-    parallel workers; x = 3 fails (a TaskFailed in map's result, and in on_done)."""
+def _square_or_fail(x):
+    """x²; x = 3 fails (a TaskFailed in map's result, and in on_done)."""
     if x == 3:
         raise ValueError("injected failure on 3")
-    time.sleep(0.05 * (5 - x))
     return x * x
+
+
+def _gate(item):
+    """("first", path): at once; ("gate", path): once the file at path exists (which the
+    test's on_done creates when "first" is done), "timed out" after 60 s without it."""
+    what, path = item
+    if what == "first":
+        return "first"
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        if os.path.exists(path):
+            return "opened"
+        time.sleep(0.01)
+    return "timed out"
+
+
+def _executor(which, request):
+    from relcheck.runtime.executor import ForkExecutor, SerialExecutor
+    if which.startswith("fork") and not hasattr(os, "fork"):
+        pytest.skip("needs os.fork")
+    return {"serial": SerialExecutor, "fork": lambda: ForkExecutor(2), "fork-one": lambda: ForkExecutor(2),
+            "dask-local": lambda: request.getfixturevalue("local_dask")}[which]()
 
 
 @pytest.mark.parametrize("which", ["serial", "fork", "fork-one", "dask-local"])
 def test_map_reports_every_item_once_as_it_finishes(which, request):
     """Conformance: on every executor, ``map(fn, items, on_done=…)`` calls on_done exactly
     once per item, with the result that map returns for that item (a TaskFailed for the
-    item that raised), and the returned list is in item order whatever the finishing order."""
-    from relcheck.runtime.executor import ForkExecutor, SerialExecutor, TaskFailed
-    if which.startswith("fork") and not hasattr(os, "fork"):
-        pytest.skip("needs os.fork")
-    ex = {"serial": SerialExecutor, "fork": lambda: ForkExecutor(2), "fork-one": lambda: ForkExecutor(2),
-          "dask-local": lambda: request.getfixturevalue("local_dask")}[which]()
+    item that raised), and the returned list is in item order."""
+    from relcheck.runtime.executor import TaskFailed
+    ex = _executor(which, request)
     items = [4] if which == "fork-one" else [0, 1, 2, 3, 4]
     seen = []
-    out = ex.map(_slow_square, items, on_done=lambda k, r: seen.append((k, r)))
+    out = ex.map(_square_or_fail, items, on_done=lambda k, r: seen.append((k, r)))
     assert sorted(k for k, _ in seen) == list(range(len(items)))
     assert dict(seen) == dict(enumerate(out))
     assert [r for r in out if not isinstance(r, TaskFailed)] == [x * x for x in items if x != 3]
     if 3 in items:
         failed = out[items.index(3)]
         assert isinstance(failed, TaskFailed) and "injected failure on 3" in failed.reason
-    assert ex.map(_slow_square, []) == [] and ex.map(_slow_square, [], on_done=seen.append) == []
+    assert ex.map(_square_or_fail, []) == [] and ex.map(_square_or_fail, [], on_done=seen.append) == []
+
+
+@pytest.mark.parametrize("which", ["serial", "fork", "dask-local"])
+def test_on_done_comes_while_the_other_tasks_still_run(which, request, tmp_path):
+    """on_done is called as each item finishes, not once the map is over: the second task
+    waits for a file that on_done creates when the first is done (a map that reported
+    only at its end would leave it waiting out its 60 s, and it would answer "timed out")."""
+    ex = _executor(which, request)
+    marker = tmp_path / "first-done"
+    items = [("first", str(marker)), ("gate", str(marker))]
+
+    def on_done(k, r):
+        if r == "first":
+            marker.touch()
+    assert ex.map(_gate, items, on_done=on_done) == ["first", "opened"]

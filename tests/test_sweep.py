@@ -185,6 +185,19 @@ def test_the_plot_modules_load_while_a_dask_cluster_runs_the_combinations(kind, 
     assert (tmp_path / "out" / "sweep.png").stat().st_size > 0
 
 
+def test_no_plot_import_beside_workers_forked_from_this_process():
+    """With dask's ``multiprocessing-method: fork`` the LocalCluster's nannies fork this
+    process for their workers: the executor says so, and the sweep then imports nothing
+    in a helper thread (a forked child would inherit its import locks)."""
+    pytest.importorskip("distributed")
+    import dask
+    from relcheck.runtime.executor import make_executor
+    with make_executor(1, kind="dask") as ex:
+        assert ex.forks_this_process is False
+        with dask.config.set({"distributed.worker.multiprocessing-method": "fork"}):
+            assert ex.forks_this_process is True
+
+
 def test_preloading_the_plot_modules_imports_them_in_a_helper_thread():
     code = ("import sys, threading\n"
             "from relcheck.pipeline.sweep_table import preload_plot\n"
@@ -199,11 +212,13 @@ def test_preloading_the_plot_modules_imports_them_in_a_helper_thread():
     assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-2000:]
 
 
-@pytest.mark.parametrize("kind", ["serial", "fork"])
+@pytest.mark.parametrize("kind", ["serial", "fork", "dask"])
 def test_each_combination_reports_its_progress_line_as_it_is_done(kind, tmp_path):
     """Without --quiet, one progress line per combination as it is done (how many of how
     many, which combination, its verdict, its time), in the order they finish; the rows
     they announce are those of sweep.json."""
+    if kind == "dask":
+        pytest.importorskip("distributed")
     p = _relcheck("sweep", str(SMALL), "--set", "relations.c.kappa=0.02,0.025", "--no-tightest", "--executor", kind,
                   "--jobs", "2", "--out", str(tmp_path / "out"))
     assert p.returncode == 0, p.stderr

@@ -62,7 +62,8 @@ def run(args) -> int:
             plot_import = None
             if od is not None and ex.remote:       # the combinations run elsewhere; this process only waits
                 ex.start()                         # (for the cluster, whose start imports on this process's threads)
-                plot_import = preload_plot()
+                if not ex.forks_this_process:
+                    plot_import = preload_plot()
             sweep = execute(source, jobs, ex, settings, on_row=_progress(prog, len(jobs)))
             if plot_import is not None:
                 plot_import.join()

@@ -112,8 +112,8 @@ def _certify(design, options, progress, tightest, jobs, pending_out, figures_dir
     ex = executor or make_executor(jobs)       # executor: relcheck.runtime.executor.Executor (--executor)
     shards = ships_tasks(ex)                   # Dask: the sharded work goes there, nothing forks beside its client
     t0 = time.perf_counter()
-    if shards:      # a LocalCluster's imports now, before the figure worker's fork (its start comes after it)
-        ex.prepare()
+    if shards and hasattr(ex, "prepare"):      # a LocalCluster's imports now, before the figure worker's fork
+        ex.prepare()                           # (its start comes after that fork)
     say = progress or (lambda *a, **k: None)
     ctx = CheckContext(design, options or Options())
     cert = Certification(design, ctx)

@@ -132,7 +132,10 @@ class DaskExecutor(_Base):
                 self.cluster, self.client, self._config = parts
             else:
                 dist = _distributed()
-                self._config = _Settings(WORKER_SETTINGS)           # read by the workers as they start
+                forkserver = _forkserver_allowed()      # (the main thread: it ignores SIGINT, as do its children)
+                self._config = _Settings(FORKSERVER if forkserver else WORKER_SETTINGS)   # read as the workers start
+                if forkserver:
+                    _warm_forkserver()                  # (started already by prepare(), if it was called)
                 with _sigint_ignored_by_children():
                     self.cluster = dist.LocalCluster(n_workers=self.jobs, threads_per_worker=1, processes=True,
                                                      dashboard_address=":0", silence_logs=logging.CRITICAL)
@@ -145,6 +148,14 @@ class DaskExecutor(_Base):
 
     def _workers(self) -> int:
         return _workers(self.client)
+
+    @property
+    def forks_this_process(self) -> bool:
+        """Whether the LocalCluster's nannies fork this process for a worker (the user
+        chose ``distributed.worker.multiprocessing-method: fork``): then no helper thread
+        may import modules meanwhile (a forked child would inherit its import locks)."""
+        import dask
+        return self._local_cluster and dask.config.get("distributed.worker.multiprocessing-method", None) == "fork"
 
     def submit(self, fn: Callable, items: Iterable) -> "_Pending":
         """The tasks sent now; the handle's ``result()`` waits for them (``map`` in two
@@ -532,27 +543,30 @@ def _same_relcheck(client, scheduler):
 def _wait_all(dist, futures, on_done=None) -> dict:
     """Wait in short slices: a Ctrl-C taken by another thread still reaches this one.
     With ``on_done``: each task's result (or :class:`TaskFailed`) is fetched as it
-    finishes and passed to ``on_done(k, result)``; returns the finished ones' values by key."""
-    if on_done is None:
-        while True:
-            try:
-                dist.wait(futures, timeout=0.2)
-                return {}
-            except TimeoutError:
-                pass
+    finishes and passed to ``on_done(k, result)``; returns the finished ones' values by
+    key.  A cancelled task (a restarted scheduler) is done: it comes back as a TaskFailed."""
+    cancelled = dist.client.FuturesCancelledError
     index = {f.key: k for k, f in enumerate(futures)}
     left, got = set(futures), {}
     while left:
         try:
-            finished = dist.wait(list(left), timeout=0.2, return_when="FIRST_COMPLETED").done
+            ready = dist.wait(list(left), timeout=0.2, return_when="ALL_COMPLETED" if on_done is None
+                              else "FIRST_COMPLETED").done
         except TimeoutError:
             continue
-        for f in sorted(finished, key=lambda f: index[f.key]):
+        except cancelled:          # raised for the others too: they are looked at again
+            ready = {f for f in left if f.status != "pending"}
+        for f in sorted(ready, key=lambda f: index[f.key]):
             left.discard(f)
-            if f.status == "finished":
-                got[f.key] = r = f.result()
-            else:
+            if on_done is None:
+                continue
+            if f.status != "finished":
                 r = _failed(f)
+            else:
+                try:
+                    got[f.key] = r = f.result()
+                except Exception as e:      # its result was lost with its worker after all
+                    r = failure(e)
             on_done(index[f.key], r)
     return got
 
