@@ -35,6 +35,20 @@ def small_cert():
     return certify(load_design(DESIGNS / "cases" / "certify-small.toml"), tightest=False, jobs=1)
 
 
+@pytest.fixture
+def fresh_python():
+    """Run Python ``code`` in a fresh interpreter (nothing imported, no forkserver, no
+    cluster yet) that prints ``ok`` as its last line once its own assertions held; fail
+    with its stderr otherwise."""
+    import subprocess
+    import sys
+
+    def run(code: str, timeout: float = 80) -> None:
+        p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=timeout)
+        assert p.returncode == 0 and p.stdout.strip().splitlines()[-1:] == ["ok"], p.stderr[-3000:]
+    return run
+
+
 @pytest.fixture(scope="module")
 def local_dask():
     """A LocalCluster of 2 worker processes (the Dask executor), closed after the module."""

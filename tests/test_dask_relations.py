@@ -6,8 +6,6 @@ and the LocalCluster's worker settings.
 Every test is bounded (an alarm per test, tests/conftest.py) and closes what it starts.
 """
 import os
-import subprocess
-import sys
 import threading
 from pathlib import Path
 
@@ -170,7 +168,7 @@ def test_local_cluster_workers_run_without_monitoring_and_the_settings_are_resto
         assert {k: dask.config.get(k) for k in WORKER_SETTINGS} == before
 
 
-def test_executors_one_after_another_in_a_fresh_process():
+def test_executors_one_after_another_in_a_fresh_process(fresh_python):
     """The first executor of a process imports distributed under its settings; closing it
     keeps distributed's defaults (the next one starts) and puts its own settings back to
     them."""
@@ -188,11 +186,10 @@ def test_executors_one_after_another_in_a_fresh_process():
             "        back = {k: dask.config.get(k) for k in WORKER_SETTINGS}\n"
             "        assert back == expect, back\n"
             "    print('ok')\n")
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=80)
-    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]
+    fresh_python(code)
 
 
-def test_prepare_imports_distributed_and_starts_the_forkserver_and_nothing_else():
+def test_prepare_imports_distributed_and_starts_the_forkserver_and_nothing_else(fresh_python):
     """DaskExecutor.prepare (certify calls it first, before its figure worker's fork):
     distributed imported and the forkserver running, in a fresh process, with no new
     thread and no cluster started; off the main thread it does nothing; the cluster started
@@ -217,8 +214,7 @@ def test_prepare_imports_distributed_and_starts_the_forkserver_and_nothing_else(
             "        parents = {psutil.Process(w).ppid() for w in ex.client.run(os.getpid).values()}\n"
             "        assert parents == {pid}, (parents, pid)\n"
             "    print('ok')\n")
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=80)
-    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-3000:]
+    fresh_python(code)
 
 
 def _wait_for_file(path):

@@ -198,7 +198,7 @@ def test_no_plot_import_beside_workers_forked_from_this_process():
             assert ex.forks_this_process is True
 
 
-def test_preloading_the_plot_modules_imports_them_in_a_helper_thread():
+def test_preloading_the_plot_modules_imports_them_in_a_helper_thread(fresh_python):
     code = ("import sys, threading\n"
             "from relcheck.pipeline.sweep_table import preload_plot\n"
             "assert 'matplotlib.figure' not in sys.modules\n"
@@ -208,8 +208,7 @@ def test_preloading_the_plot_modules_imports_them_in_a_helper_thread():
             "assert not t.is_alive() and 'matplotlib.figure' in sys.modules\n"
             "assert 'matplotlib.backends.backend_agg' in sys.modules\n"
             "print('ok')\n")
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
-    assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr[-2000:]
+    fresh_python(code, timeout=120)
 
 
 @pytest.mark.parametrize("kind", ["serial", "fork", "dask"])
