@@ -30,7 +30,8 @@ def bench_dask(cfg, R, h):
         pt = D[key]
         if pt.get("status") == "ok":
             h.say(f"dask {key}: {pt['ratio']:.2f}× the {'fork executor' if key == 'certify' else 'serial sweep'}"
-                  + (f" (fork executor {pt['fork_ratio']:.2f}×)" if "fork_ratio" in pt else ""))
+                  + (f" (fork executor {pt['fork_ratio']:.2f}×)" if "fork_ratio" in pt else "")
+                  + (f"; on a running cluster {pt['running_ratio']:.2f}×" if "running_ratio" in pt else ""))
         else:
             h.say(f"dask {key}: {h.fig(pt)}")
 
@@ -57,6 +58,8 @@ def dask_targets(R, h) -> list[dict]:
                 "met": (s["ratio"] <= 0.6 and s["same_rows"]) if s.get("status") == "ok" else None,
                 "detail": (f"median of {s['rounds']} interleaved rounds, the LocalCluster's start included; the same jobs on "
                            f"2 forked processes (no scheduler): {s['fork_ratio']:.2f}×, Dask/fork {s['dask_over_fork']:.2f}×; "
+                           + (f"on 2 workers of a cluster started before (--scheduler): {s['running_ratio']:.2f}×; "
+                              if "running_ratio" in s else "") +
                            f"a job runs {s['job_slowdown_in_parallel']:.2f}× slower when two run at once on this machine; "
                            f"load average {min(s['loads']):.1f}–{max(s['loads']):.1f}")
                 if s.get("status") == "ok" and "fork_ratio" in s else ""})

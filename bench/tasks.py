@@ -3,6 +3,7 @@ emits its results with ``emit`` (one JSON object per call, flushed at once, so t
 killed by its time cap still hands back what it finished)."""
 from __future__ import annotations
 
+import contextlib
 import time
 from fractions import Fraction as F
 
@@ -380,15 +381,68 @@ def dask_overhead(emit, workers=2, n_empty=200, repeat=5, budget=20.0):
     emit({**out, "median_s": out["empty_per_task_s"], "n": repeat})
 
 
+# the README's worker settings ("A cluster" in docs/distributed.md): as a user starts them
+CLUSTER_ENV = {"DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False", "DASK_DISTRIBUTED__ADMIN__TICK__INTERVAL": "1s",
+               "DASK_DISTRIBUTED__ADMIN__SYSTEM_MONITOR__INTERVAL": "2s",
+               "DASK_DISTRIBUTED__WORKER__MEMORY__MONITOR_INTERVAL": "1s"}
+
+
+@contextlib.contextmanager
+def running_cluster(workers=2):
+    """``dask scheduler`` and ``dask worker`` processes on 127.0.0.1, started as a user
+    starts them (the README's settings), before the runs that use them; stopped after.
+    Yields the scheduler's address."""
+    import json
+    import os
+    import signal
+    import subprocess
+    import sys
+    import tempfile
+    from pathlib import Path
+    dask_cmd = str(Path(sys.executable).parent / "dask")
+    procs = []
+    with tempfile.TemporaryDirectory() as d:
+        sfile = Path(d) / "scheduler.json"
+        env = {**os.environ, **CLUSTER_ENV}
+
+        def start(*args):
+            procs.append(subprocess.Popen([dask_cmd, *args], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                          cwd=d, env=env, start_new_session=True))
+        try:
+            start("scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file", str(sfile))
+            end = time.monotonic() + 120
+            while not sfile.exists() or not sfile.read_text().strip():
+                if time.monotonic() > end or procs[0].poll() is not None:
+                    raise RuntimeError("dask scheduler did not start")
+                time.sleep(0.05)
+            address = json.loads(sfile.read_text())["address"]
+            start("worker", address, "--host", "127.0.0.1", "--nthreads", "1", "--nworkers", str(workers),
+                  "--no-dashboard", "--local-directory", d)
+            import distributed
+            with distributed.Client(address, timeout="60s", set_as_default=False) as c:
+                c.wait_for_workers(workers, timeout=120)
+            yield address
+        finally:
+            for p in procs:
+                for sig in (signal.SIGTERM, signal.SIGKILL):
+                    if p.poll() is None:
+                        os.killpg(p.pid, sig)
+                        try:
+                            p.wait(timeout=15)
+                        except subprocess.TimeoutExpired:
+                            pass
+
+
 def dask_sweep(emit, workers=2, rounds=3):
     """``relcheck sweep`` of 8 combinations of the paper's η' (abstractions.o.eta) and κ'
     (relations.o.kappa), each run a fresh process as a user runs it: one after another
-    (``--executor serial``), on ``workers`` forked processes (``fork``) and on a
-    LocalCluster of ``workers`` (``dask``, its start included), the three interleaved
-    round by round so that they see the same machine, in an order that rotates from one
-    round to the next (none always follows the same one).  The fork executor's ratio is this
-    machine's ceiling for any executor: the same jobs in ``workers`` processes with no
-    scheduler between them."""
+    (``--executor serial``), on ``workers`` forked processes (``fork``), on a LocalCluster
+    of ``workers`` (``dask``, its start included) and on a cluster of ``workers`` started
+    before the runs (``dask-running``: ``--scheduler``, as the README starts one), the four
+    interleaved round by round so that they see the same machine, in an order that rotates
+    from one round to the next (none always follows the same one).  The fork executor's
+    ratio is this machine's ceiling for any executor: the same jobs in ``workers``
+    processes with no scheduler between them."""
     import json
     import statistics
     import subprocess
@@ -396,34 +450,36 @@ def dask_sweep(emit, workers=2, rounds=3):
     import tempfile
     from .machine import load
     sets = ["--set", "abstractions.o.eta=0.05,0.04", "--set", "relations.o.kappa=0.05,0.06,0.08,0.1"]
-    walls = {"serial": [], "fork": [], "dask": []}
+    walls = {"serial": [], "fork": [], "dask": [], "dask-running": []}
     job_s, loads, rows, executor = {k: [] for k in walls}, [], {}, None
     kinds = list(walls)
-    for r in range(rounds):
-        for kind in kinds[r % 3:] + kinds[:r % 3]:
-            with tempfile.TemporaryDirectory() as d:
-                loads.append(load()[0])
-                t0 = time.perf_counter()
-                p = subprocess.run([sys.executable, "-m", "relcheck.cli", "sweep", *sets, "--executor", kind,
-                                    "--jobs", str(workers), "--quiet", "--out", f"{d}/o"],
-                                   capture_output=True, text=True, timeout=900)
-                walls[kind].append(time.perf_counter() - t0)
-                if p.returncode not in (0, 1, 3):
-                    raise RuntimeError(p.stderr[-2000:])
-                with open(f"{d}/o/sweep.json") as f:
-                    doc = json.load(f)
-            job_s[kind].append(sum(r["seconds"] or 0 for r in doc["rows"]))
-            rows.setdefault(kind, [{k: v for k, v in r.items() if k != "seconds"} for r in doc["rows"]])
-            executor = doc["executor"] if kind == "dask" else executor
-            emit({"kind": kind, "wall_s": walls[kind][-1], "job_seconds": job_s[kind][-1]})
+    with running_cluster(workers) as address:
+        for r in range(rounds):
+            for kind in kinds[r % len(kinds):] + kinds[:r % len(kinds)]:
+                how = ["--executor", "dask", "--scheduler", address] if kind == "dask-running" else ["--executor", kind]
+                with tempfile.TemporaryDirectory() as d:
+                    loads.append(load()[0])
+                    t0 = time.perf_counter()
+                    p = subprocess.run([sys.executable, "-m", "relcheck.cli", "sweep", *sets, *how,
+                                        "--jobs", str(workers), "--quiet", "--out", f"{d}/o"],
+                                       capture_output=True, text=True, timeout=900)
+                    walls[kind].append(time.perf_counter() - t0)
+                    if p.returncode not in (0, 1, 3):
+                        raise RuntimeError(p.stderr[-2000:])
+                    with open(f"{d}/o/sweep.json") as f:
+                        doc = json.load(f)
+                job_s[kind].append(sum(r["seconds"] or 0 for r in doc["rows"]))
+                rows.setdefault(kind, [{k: v for k, v in r.items() if k != "seconds"} for r in doc["rows"]])
+                executor = doc["executor"] if kind == "dask" else executor
+                emit({"kind": kind, "wall_s": walls[kind][-1], "job_seconds": job_s[kind][-1]})
     med = {k: statistics.median(v) for k, v in walls.items()}
-    emit({"serial_s": med["serial"], "dask_s": med["dask"], "fork_s": med["fork"], "walls_s": walls,
-          "ratio": med["dask"] / med["serial"], "fork_ratio": med["fork"] / med["serial"],
-          "dask_over_fork": med["dask"] / med["fork"],
+    emit({"serial_s": med["serial"], "dask_s": med["dask"], "fork_s": med["fork"], "running_s": med["dask-running"],
+          "walls_s": walls, "ratio": med["dask"] / med["serial"], "fork_ratio": med["fork"] / med["serial"],
+          "running_ratio": med["dask-running"] / med["serial"], "dask_over_fork": med["dask"] / med["fork"],
           # how much slower one job runs when `workers` run at once (the machine, not the executor)
           "job_slowdown_in_parallel": statistics.median(job_s["fork"]) / statistics.median(job_s["serial"]),
           "combinations": len(rows["serial"]), "workers": workers, "rounds": rounds, "loads": loads,
-          "same_rows": rows["serial"] == rows["dask"] == rows["fork"],
+          "same_rows": all(v == rows["serial"] for v in rows.values()),
           "executor": executor, "median_s": med["dask"], "n": rounds})
 
 
