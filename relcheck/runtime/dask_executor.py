@@ -414,9 +414,10 @@ class _Starting:
 
 
 # what a forked worker has imported already: the shards' solver, the relation obligations'
-# task and the sweep's job (imported once in the forkserver instead of once per worker)
+# task and the sweep's job (imported once in the forkserver instead of once per worker);
+# last, the forkserver's own fast exit when its parent ends (relcheck.runtime.forkserver_exit)
 PRELOAD = ["distributed", "relcheck.smt.task", "relcheck.pipeline.relations", "relcheck.pipeline.sweep",
-           "relcheck.pipeline.certify"]
+           "relcheck.pipeline.certify", "relcheck.runtime.forkserver_exit"]
 
 
 def _forkserver_allowed() -> bool:
