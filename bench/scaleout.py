@@ -61,6 +61,9 @@ def dask_targets(R, h) -> list[dict]:
                            + (f"on 2 workers of a cluster started before (--scheduler): {s['running_ratio']:.2f}×; "
                               if "running_ratio" in s else "") +
                            f"a job runs {s['job_slowdown_in_parallel']:.2f}× slower when two run at once on this machine; "
+                           + (f"the output ends {h.fmt_s(s['output_tail_s']['dask'])} after the command's exit on the "
+                              f"LocalCluster ({h.fmt_s(s['output_tail_s']['fork'])} with fork); "
+                              if "output_tail_s" in s else "") +
                            f"load average {min(s['loads']):.1f}–{max(s['loads']):.1f}")
                 if s.get("status") == "ok" and "fork_ratio" in s else ""})
     out.append({"id": "dask.overhead", "target": "report the per-task overhead (scheduling + transfer) on loopback",

@@ -433,6 +433,26 @@ def running_cluster(workers=2):
                             pass
 
 
+def _run_read(cmd, timeout):
+    """Run ``cmd`` with its stdout and stderr read through pipes, as a script or CI reads
+    them: ``(the completed process, the seconds from its exit to the end of its output)``."""
+    import subprocess
+    import threading
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    exited = []
+    waiter = threading.Thread(target=lambda: (p.wait(), exited.append(time.perf_counter())), daemon=True)
+    waiter.start()
+    try:
+        out, err = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        p.communicate()
+        raise
+    eof = time.perf_counter()
+    waiter.join()
+    return subprocess.CompletedProcess(cmd, p.returncode, out, err), max(0.0, eof - exited[0])
+
+
 def dask_sweep(emit, workers=2, rounds=3):
     """``relcheck sweep`` of 8 combinations of the paper's η' (abstractions.o.eta) and κ'
     (relations.o.kappa), each run a fresh process as a user runs it: one after another
@@ -452,6 +472,7 @@ def dask_sweep(emit, workers=2, rounds=3):
     sets = ["--set", "abstractions.o.eta=0.05,0.04", "--set", "relations.o.kappa=0.05,0.06,0.08,0.1"]
     walls = {"serial": [], "fork": [], "dask": [], "dask-running": []}
     job_s, loads, rows, executor = {k: [] for k in walls}, [], {}, None
+    tails = {k: [] for k in walls}
     kinds = list(walls)
     with running_cluster(workers) as address:
         for r in range(rounds):
@@ -460,10 +481,10 @@ def dask_sweep(emit, workers=2, rounds=3):
                 with tempfile.TemporaryDirectory() as d:
                     loads.append(load()[0])
                     t0 = time.perf_counter()
-                    p = subprocess.run([sys.executable, "-m", "relcheck.cli", "sweep", *sets, *how,
-                                        "--jobs", str(workers), "--quiet", "--out", f"{d}/o"],
-                                       capture_output=True, text=True, timeout=900)
+                    p, tail = _run_read([sys.executable, "-m", "relcheck.cli", "sweep", *sets, *how,
+                                         "--jobs", str(workers), "--quiet", "--out", f"{d}/o"], timeout=900)
                     walls[kind].append(time.perf_counter() - t0)
+                    tails[kind].append(tail)
                     if p.returncode not in (0, 1, 3):
                         raise RuntimeError(p.stderr[-2000:])
                     with open(f"{d}/o/sweep.json") as f:
@@ -480,6 +501,9 @@ def dask_sweep(emit, workers=2, rounds=3):
           "job_slowdown_in_parallel": statistics.median(job_s["fork"]) / statistics.median(job_s["serial"]),
           "combinations": len(rows["serial"]), "workers": workers, "rounds": rounds, "loads": loads,
           "same_rows": all(v == rows["serial"] for v in rows.values()),
+          # from the command's exit to the end of its output (the pipes closed by every
+          # process that holds them: a LocalCluster's forkserver too)
+          "output_tail_s": {k: statistics.median(v) for k, v in tails.items()},
           "executor": executor, "median_s": med["dask"], "n": rounds})
 
 
