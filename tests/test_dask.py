@@ -15,7 +15,6 @@ import socket
 import subprocess
 import sys
 import threading
-import time
 from fractions import Fraction
 from pathlib import Path
 
@@ -28,6 +27,7 @@ from relcheck.io.loader import load_design  # noqa: E402
 from relcheck.obligations.context import Options  # noqa: E402
 from relcheck.runtime.executor import ForkExecutor, SerialExecutor, TaskFailed, make_executor  # noqa: E402
 from relcheck.smt.task import SmtTask, solve_task, solve_tasks  # noqa: E402
+from waiting import until  # noqa: E402
 
 
 CASES = Path(__file__).parent / "designs" / "cases"
@@ -37,13 +37,7 @@ needs_fork = pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
 
 def _wait_for(cond, timeout, what):
     """Wait for an event (a file, a process state), polling; fail after ``timeout``."""
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        v = cond()
-        if v:
-            return v
-        time.sleep(0.05)
-    pytest.fail(f"timed out after {timeout} s waiting for {what}")
+    return until(cond, timeout, 0.05) or pytest.fail(f"timed out after {timeout} s waiting for {what}")
 
 
 # ------------------------------------------------------------------------- the shards
@@ -343,11 +337,8 @@ class Gated:
 
     def __call__(self, task):
         Path(self.gate, f"started.{task.name.replace('/', '_')}.{os.getpid()}").touch()
-        end = time.monotonic() + 60
-        while not Path(self.gate, "release").exists():
-            if time.monotonic() > end:
-                raise TimeoutError("never released")
-            time.sleep(0.02)
+        if not until(lambda: Path(self.gate, "release").exists(), 60, 0.02):
+            raise TimeoutError("never released")
         return solve_task(task)
 
 

@@ -18,6 +18,7 @@ from relcheck.obligations.context import CheckContext, Options  # noqa: E402
 from relcheck.pipeline.certify import Certification  # noqa: E402
 from relcheck.pipeline.relations import Relations  # noqa: E402
 from relcheck.runtime.executor import TaskFailed, make_executor  # noqa: E402
+from waiting import until  # noqa: E402
 
 CASES = Path(__file__).parent / "designs" / "cases"
 BOUND_S = 90          # per test (tests/conftest.py)
@@ -219,14 +220,7 @@ def test_prepare_imports_distributed_and_starts_the_forkserver_and_nothing_else(
 
 def _wait_for_file(path):
     """Return once ``path`` exists (the test creates it), "timed out" after 60 s."""
-    import os
-    import time
-    end = time.monotonic() + 60
-    while time.monotonic() < end:
-        if os.path.exists(path):
-            return "went on"
-        time.sleep(0.01)
-    return "timed out"
+    return "went on" if until(lambda: os.path.exists(path)) else "timed out"
 
 
 @pytest.mark.parametrize("progress", [False, True])

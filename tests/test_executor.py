@@ -7,6 +7,7 @@ import pytest
 
 from relcheck.model.errors import LimitExceeded
 from relcheck.runtime.executor import Background, default_jobs, shared
+from waiting import until
 
 needs_fork = pytest.mark.skipif(not hasattr(os, "fork"), reason="needs os.fork")
 
@@ -230,12 +231,7 @@ def _gate(item):
     what, path = item
     if what == "first":
         return "first"
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        if os.path.exists(path):
-            return "opened"
-        time.sleep(0.01)
-    return "timed out"
+    return "opened" if until(lambda: os.path.exists(path)) else "timed out"
 
 
 def _executor(which, request):

@@ -38,13 +38,14 @@ FORKSERVER = """\
 import multiprocessing as mp
 import multiprocessing.forkserver as fs
 import os
-import time
 mp.set_forkserver_preload({preload!r})
 fs.ensure_running()
-end = time.monotonic() + 60
-while not os.path.exists({loaded!r}):    # the preload has run (nothing forked from it)
-    assert time.monotonic() < end, "the forkserver did not preload the probe"
-    time.sleep(0.01)
+# the forkserver serves a fork only once its preload has run; this child leaves with
+# os._exit at once, so it does not flush the copy of the probe's buffered line it inherits
+p = mp.get_context("forkserver").Process(target=os._exit, args=(0,))
+p.start()
+p.join()
+assert p.exitcode == 0 and os.path.exists({loaded!r}), (p.exitcode, "the forkserver did not preload the probe")
 target = {target!r}
 if target:
     import probe_preload
